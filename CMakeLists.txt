@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because VTK's and MPI's CMake packages probe the C compiler.
+project(sph-vis VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPH_WITH_VTK "Build the VTK render library (frames, .vtp, energy plot)" OFF)
+option(SPH_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SPH_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
+
+include(GNUInstallDirs)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(src)
+if(SPH_WITH_VTK)
+  add_subdirectory(render)
+endif()
+
+if(SPH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sph-vis/cases FILES_MATCHING PATTERN "*.ini")

@@ -1,0 +1,41 @@
+#pragma once
+// The command line and case-file loader. Its implementation is the only code that sees
+// Boost.Program_options; everyone else gets the plain RunConfig below.
+
+#include <filesystem>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sph/scene.hpp"
+
+namespace sph {
+
+/// A bad option, case file or value: the message is one line meant for the user.
+class ConfigError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct RunConfig {
+    Scene scene;
+    std::filesystem::path output_dir;
+    bool quiet = false;
+    bool help = false;        ///< --help was given; help_text holds what to print
+    std::string help_text;
+};
+
+/// Parses the command line, reads the case file it names and applies the command-line overrides.
+/// Throws ConfigError on any unknown option or key, malformed or impossible value.
+RunConfig load_run_config(const std::vector<std::string>& args);
+
+/// Checks the values a run cannot start with (h <= 0, dt <= 0, T < 0, e outside [0, 1], NaN, ...).
+/// Throws ConfigError naming the key; `where(key)` says where a key's value came from ("file:line" or
+/// "command line: --key"), and `where("")` names the scene's source as a whole.
+void validate_scene(const Scene& scene, const std::function<std::string(const std::string&)>& where);
+
+/// Where a case name is looked up: the source tree's cases/ and the installed share folder.
+std::vector<std::filesystem::path> case_search_path();
+
+}  // namespace sph

@@ -1,0 +1,63 @@
+#pragma once
+// The three kernels of model.md (steps 1, 3 and 4) and the pair terms built on them. Each function
+// is pure and works on one pair, so tests can check it in isolation and the loops in forces.cpp
+// only decide which pairs to visit.
+
+#include <numbers>
+
+namespace sph {
+
+/// Kernel constants for one support radius h [m].
+struct Kernels {
+    explicit Kernels(double h)
+        : h(h), h2(h * h), inverse_h(1.0 / h), inverse_h2(1.0 / (h * h)),
+          density_coefficient(4.0 / (std::numbers::pi * h * h)),
+          pressure_coefficient(30.0 / (std::numbers::pi * h * h * h)),
+          viscous_coefficient(40.0 / (std::numbers::pi * h * h * h * h)) {}
+
+    double h, h2, inverse_h, inverse_h2;
+    double density_coefficient;   ///< 4 / (pi h^2)
+    double pressure_coefficient;  ///< 30 / (pi h^3)
+    double viscous_coefficient;   ///< 40 / (pi h^4)
+
+    /// Step 1: phi_d(r) = 4 / (pi h^2) (1 - q^2)^3 for q < 1, from r^2 [m^2].
+    double density(double r2) const {
+        if (!(r2 < h2)) return 0.0;
+        const double t = 1.0 - r2 * inverse_h2;
+        return density_coefficient * t * t * t;
+    }
+    /// The shape (1 - q^2)^3 alone: loops sum it and multiply by m * 4 / (pi h^2) once.
+    double density_shape(double r2) const {
+        const double t = 1.0 - r2 * inverse_h2;
+        return r2 < h2 ? t * t * t : 0.0;
+    }
+    /// Step 3: magnitude factor of grad phi_p = -30 / (pi h^3) r_ij (1 - q)^2 / q, i.e. the value
+    /// that multiplies r_ij [1/m^4]. Zero for coincident particles, where the direction is undefined.
+    double pressure_gradient_factor(double r) const {
+        if (!(r > 0.0) || !(r < h)) return 0.0;
+        const double q = r * inverse_h;
+        return -pressure_coefficient * (1.0 - q) * (1.0 - q) / q;
+    }
+    /// Step 4: laplacian of phi_v = 40 / (pi h^4) (1 - q) [1/m^4], finite at r = 0.
+    double viscous_laplacian(double r) const {
+        if (!(r < h)) return 0.0;
+        return viscous_coefficient * (1.0 - r * inverse_h);
+    }
+};
+
+/// Step 2: the equation of state p = k (rho - rho0) [Pa].
+inline double pressure_of(double rho, double k, double rho0) { return k * (rho - rho0); }
+
+/// Step 3, one pair: the scalar s with F^p_i += s * r_ij, from
+/// F^p_i = -sum_j (m / rho_j) (p_i + p_j) / 2 grad phi_p(r_ij).
+inline double pressure_pair(const Kernels& kernels, double r, double volume_j, double p_i, double p_j) {
+    return -volume_j * (p_i + p_j) * 0.5 * kernels.pressure_gradient_factor(r);
+}
+
+/// Step 4, one pair: the scalar s with F^v_i += s * v_ij, from
+/// F^v_i = -mu sum_j (m / rho_j) v_ij lap phi_v(r_ij).
+inline double viscous_pair(const Kernels& kernels, double r, double volume_j, double mu) {
+    return -mu * volume_j * kernels.viscous_laplacian(r);
+}
+
+}  // namespace sph

@@ -1,0 +1,27 @@
+#pragma once
+// Particle state as one array per field (structure of arrays), so the neighbour loops stream
+// through memory. The order of the arrays is the cell order of the last binning; the global id is
+// the identity that outputs and tests match on.
+
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+struct Particles {
+    std::vector<double> x, y;    ///< position [m]
+    std::vector<double> vx, vy;  ///< velocity [m/s] (at half steps once the run has started)
+    std::vector<double> rho;     ///< density [kg/m^3]
+    std::vector<double> p;       ///< pressure [Pa]
+    std::vector<double> ax, ay;  ///< acceleration [m/s^2]
+    std::vector<std::int64_t> id;
+
+    std::size_t size() const { return x.size(); }
+    void resize(std::size_t n);
+
+    /// Reorders every field so that new position k holds what was at position order[k].
+    /// `scratch` is reused between calls to avoid allocating each step.
+    void permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch);
+};
+
+}  // namespace sph

@@ -1,0 +1,77 @@
+#pragma once
+// A scene: everything a case file (and the command line over it) says about one run.
+// Plain data; the loader in src/config.cpp is the only code that fills it from text.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+/// The physical and numerical parameters of model.md, SI units.
+struct ModelParams {
+    double k = 2000.0;     ///< gas constant of the equation of state [m^2/s^2]
+    double rho0 = 1000.0;  ///< resting density [kg/m^3]
+    double mu = 1.0;       ///< viscosity [Pa s]
+    double g = 9.81;       ///< gravitational acceleration, towards -y [m/s^2]
+    double h = 0.01;       ///< kernel support radius [m]
+    double e = 0.5;        ///< coefficient of restitution at the walls [-]
+    double dt = 1e-4;      ///< time step [s]
+    double T = 2.0;        ///< total integration time [s]
+};
+
+/// round(T / dt): the number of steps a run takes.
+long step_count(const ModelParams& params);
+
+enum class WallMode {
+    clamp,     ///< model.md step 8: put back on the wall, normal velocity times -e
+    approach,  ///< the original report's variant: reverse and damp when within h and approaching
+    none,      ///< no walls (free space), for tests of the pair terms alone
+};
+
+struct Terms {
+    bool pressure = true;
+    bool viscosity = true;
+    bool gravity = true;
+};
+
+/// Axis-aligned block [x0, x1] x [y0, y1] filled on a grid (model.md, "Grid block").
+struct GridBlock {
+    double x0, x1, y0, y1;
+};
+
+/// Disc of radius r centred at (cx, cy) filled on a grid (model.md, "Grid disc").
+struct GridDisc {
+    double cx, cy, r;
+};
+
+struct ParticleSources {
+    std::vector<std::array<double, 2>> points;
+    std::vector<GridBlock> blocks;
+    std::vector<GridDisc> discs;
+    double spacing = 0.0;         ///< grid spacing [m]; 0 means "use h"
+    double noise = 0.0;           ///< amplitude of the initial noise as a fraction of the spacing
+    std::uint64_t seed = 0;       ///< key of the counter-based noise generator
+    /// Initial velocity given to every particle [m/s].
+    std::array<double, 2> velocity = {0.0, 0.0};
+};
+
+struct Outputs {
+    bool energy = true;     ///< energy.txt
+    bool positions = true;  ///< output.txt
+};
+
+struct Scene {
+    std::string name;          ///< used for the default output folder and reports
+    std::string source_file;   ///< the case file it was read from (empty if none)
+    ModelParams params;
+    WallMode walls = WallMode::clamp;
+    Terms terms;
+    ParticleSources particles;
+    Outputs outputs;
+};
+
+const char* to_string(WallMode mode);
+
+}  // namespace sph

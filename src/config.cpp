@@ -1,0 +1,353 @@
+// The only translation unit that uses Boost.Program_options: command line and case files share one
+// set of option names, so `--T 0.5` on the command line overrides `T = 2` in the file.
+
+#include "sph/config.hpp"
+
+#include <boost/program_options.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace po = boost::program_options;
+
+namespace sph {
+namespace {
+
+// The coursework's own selectors: --ic-<name> picks cases/<name>.ini.
+const std::vector<std::string> coursework_cases = {
+    "dam-break", "block-drop", "droplet", "one-particle", "two-particles", "three-particles", "four-particles",
+};
+
+// What each scene key expects, for error messages.
+const std::map<std::string, std::string> expected_value = {
+    {"k", "a number"},       {"rho0", "a number"},      {"mu", "a number"},   {"g", "a number"},
+    {"h", "a number"},       {"e", "a number"},         {"dt", "a number"},   {"T", "a number"},
+    {"spacing", "a number"}, {"noise", "a number"},     {"seed", "a non-negative integer"},
+    {"walls", "clamp, approach or none"},
+    {"terms", "a list of pressure, viscosity, gravity"},
+    {"outputs", "a list of energy, positions"},
+};
+
+std::string format_default(double value) {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+}
+
+po::options_description scene_options() {
+    const ModelParams defaults;
+    po::options_description scene("Scene keys (case file or command line)");
+    // clang-format off
+    scene.add_options()
+        ("name", po::value<std::string>(), "scene name (default: the case file's name)")
+        ("k", po::value<double>(), ("gas constant [m^2/s^2] (" + format_default(defaults.k) + ")").c_str())
+        ("rho0", po::value<double>(), ("resting density [kg/m^3] (" + format_default(defaults.rho0) + ")").c_str())
+        ("mu", po::value<double>(), ("viscosity [Pa s] (" + format_default(defaults.mu) + ")").c_str())
+        ("g", po::value<double>(), ("gravity, towards -y [m/s^2] (" + format_default(defaults.g) + ")").c_str())
+        ("h", po::value<double>(), ("kernel radius [m] (" + format_default(defaults.h) + ")").c_str())
+        ("e", po::value<double>(), ("coefficient of restitution (" + format_default(defaults.e) + ")").c_str())
+        ("dt", po::value<double>(), ("time step [s] (" + format_default(defaults.dt) + ")").c_str())
+        ("T", po::value<double>(), ("total time [s] (" + format_default(defaults.T) + ")").c_str())
+        ("walls", po::value<std::string>(), "clamp (default), approach or none")
+        ("terms", po::value<std::vector<std::string>>()->multitoken(),
+            "force terms: pressure viscosity gravity (default: all three)")
+        ("point", po::value<std::vector<std::string>>()->multitoken(),
+            "a particle at X Y [m]; a coordinate may be the word h (repeatable)")
+        ("block", po::value<std::vector<std::string>>()->multitoken(),
+            "grid block X0 X1 Y0 Y1 [m] (repeatable)")
+        ("disc", po::value<std::vector<std::string>>()->multitoken(),
+            "grid disc CX CY R [m] (repeatable)")
+        ("spacing", po::value<double>(), "grid spacing [m] (default: h)")
+        ("noise", po::value<double>(), "initial noise amplitude, fraction of the spacing (0)")
+        ("seed", po::value<std::uint64_t>(), "seed of the initial noise (0)")
+        ("velocity", po::value<std::vector<std::string>>()->multitoken(), "initial velocity VX VY [m/s] (0 0)")
+        ("outputs", po::value<std::vector<std::string>>()->multitoken(),
+            "files to write: energy positions (default: both)");
+    // clang-format on
+    return scene;
+}
+
+po::options_description command_line_options() {
+    po::options_description cli("Run options (command line only)");
+    // clang-format off
+    cli.add_options()
+        ("help", "print this help and exit")
+        ("case", po::value<std::string>(), "scene: a name from cases/ or a path to an .ini file")
+        ("output", po::value<std::string>(), "output folder (default: output/<scene name>)")
+        ("quiet", po::bool_switch(), "no progress line and no summary");
+    // clang-format on
+    for (const auto& name : coursework_cases) {
+        cli.add_options()(("ic-" + name).c_str(), po::bool_switch(), ("same as --case " + name).c_str());
+    }
+    return cli;
+}
+
+// The first line of a case file that sets `key`, for error messages ("file:line: ...").
+std::string locate_key(const std::filesystem::path& file, const std::string& key) {
+    std::ifstream in(file);
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        const auto first = line.find_first_not_of(" \t");
+        if (first == std::string::npos) continue;
+        const auto eq = line.find('=', first);
+        auto name = line.substr(first, eq == std::string::npos ? std::string::npos : eq - first);
+        name.erase(name.find_last_not_of(" \t") + 1);
+        if (name == key) return file.string() + ":" + std::to_string(number);
+    }
+    return file.string();
+}
+
+std::string strip_dashes(std::string name) {
+    while (!name.empty() && name.front() == '-') name.erase(name.begin());
+    return name;
+}
+
+// Turns Boost's exceptions into one line that names where the problem is and what was expected.
+[[noreturn]] void rethrow_as_config_error(const po::error& error, const std::string& origin,
+                                          const std::filesystem::path& file) {
+    std::string key;
+    if (const auto* with_name = dynamic_cast<const po::error_with_option_name*>(&error)) {
+        key = strip_dashes(with_name->get_option_name());
+    }
+    const std::string where = (!file.empty() && !key.empty()) ? locate_key(file, key) : origin;
+    if (dynamic_cast<const po::unknown_option*>(&error)) {
+        throw ConfigError(where + ": unknown " + (file.empty() ? "option '--" : "key '") + key + "'");
+    }
+    if (dynamic_cast<const po::invalid_option_value*>(&error)) {
+        const auto it = expected_value.find(key);
+        throw ConfigError(where + ": " + error.what() +
+                          (it != expected_value.end() ? " (expected " + it->second + ")" : ""));
+    }
+    throw ConfigError(where + ": " + error.what());
+}
+
+std::filesystem::path find_case(const std::string& name) {
+    const std::filesystem::path given(name);
+    if (given.has_extension() || name.find('/') != std::string::npos) {
+        if (std::filesystem::is_regular_file(given)) return given;
+        throw ConfigError("--case " + name + ": no such file");
+    }
+    std::string looked;
+    for (const auto& dir : case_search_path()) {
+        const auto candidate = dir / (name + ".ini");
+        if (std::filesystem::is_regular_file(candidate)) return candidate;
+        looked += (looked.empty() ? "" : ", ") + dir.string();
+    }
+    throw ConfigError("--case " + name + ": no scene of that name (looked in " + looked + ")");
+}
+
+std::filesystem::path chosen_case(const po::variables_map& vm) {
+    std::vector<std::string> chosen;
+    if (vm.count("case")) chosen.push_back(vm["case"].as<std::string>());
+    for (const auto& name : coursework_cases) {
+        if (vm["ic-" + name].as<bool>()) chosen.push_back(name);
+    }
+    if (chosen.empty()) throw ConfigError("no scene given: pass --case NAME|PATH or an --ic-* flag (see --help)");
+    if (chosen.size() > 1) throw ConfigError("more than one scene given: pass only one of --case and the --ic-* flags");
+    return find_case(chosen.front());
+}
+
+// Multi-token keys arrive as several tokens (command line) or one spaced string (file): split both.
+std::vector<std::string> tokens_of(const po::variables_map& vm, const std::string& key) {
+    std::vector<std::string> tokens;
+    if (!vm.count(key)) return tokens;
+    for (const auto& value : vm[key].as<std::vector<std::string>>()) {
+        std::istringstream words(value);
+        for (std::string word; words >> word;) tokens.push_back(word);
+    }
+    return tokens;
+}
+
+double parse_coordinate(const std::string& token, double h, const std::string& key, const std::string& origin) {
+    if (token == "h") return h;
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+        value = std::stod(token, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != token.size()) {
+        throw ConfigError(origin + ": key '" + key + "': '" + token + "' is not a number");
+    }
+    return value;
+}
+
+// Groups the tokens of `key` into tuples of `arity` numbers.
+std::vector<std::vector<double>> tuples_of(const po::variables_map& vm, const std::string& key, std::size_t arity,
+                                           double h, const std::string& origin) {
+    const auto tokens = tokens_of(vm, key);
+    if (tokens.size() % arity != 0) {
+        throw ConfigError(origin + ": key '" + key + "': expected groups of " + std::to_string(arity) +
+                          " numbers, got " + std::to_string(tokens.size()));
+    }
+    std::vector<std::vector<double>> tuples;
+    for (std::size_t i = 0; i < tokens.size(); i += arity) {
+        std::vector<double> tuple;
+        for (std::size_t j = 0; j < arity; ++j) tuple.push_back(parse_coordinate(tokens[i + j], h, key, origin));
+        tuples.push_back(tuple);
+    }
+    return tuples;
+}
+
+void read_terms(const po::variables_map& vm, Terms& terms, const std::string& origin) {
+    if (!vm.count("terms")) return;
+    terms = Terms{false, false, false};
+    for (const auto& term : tokens_of(vm, "terms")) {
+        if (term == "pressure") terms.pressure = true;
+        else if (term == "viscosity") terms.viscosity = true;
+        else if (term == "gravity") terms.gravity = true;
+        else throw ConfigError(origin + ": key 'terms': unknown term '" + term + "' (expected pressure, viscosity, gravity)");
+    }
+}
+
+void read_outputs(const po::variables_map& vm, Outputs& outputs, const std::string& origin) {
+    if (!vm.count("outputs")) return;
+    outputs = Outputs{false, false};
+    for (const auto& name : tokens_of(vm, "outputs")) {
+        if (name == "energy") outputs.energy = true;
+        else if (name == "positions") outputs.positions = true;
+        else throw ConfigError(origin + ": key 'outputs': unknown output '" + name + "' (expected energy, positions)");
+    }
+}
+
+WallMode parse_walls(const std::string& text, const std::string& origin) {
+    if (text == "clamp") return WallMode::clamp;
+    if (text == "approach") return WallMode::approach;
+    if (text == "none") return WallMode::none;
+    throw ConfigError(origin + ": key 'walls': '" + text + "' is not one of clamp, approach, none");
+}
+
+Scene scene_from(const po::variables_map& vm, const std::filesystem::path& file) {
+    const std::string origin = file.string();
+    Scene scene;
+    scene.source_file = file.string();
+    scene.name = vm.count("name") ? vm["name"].as<std::string>() : file.stem().string();
+    auto& p = scene.params;
+    const std::pair<const char*, double*> numbers[] = {
+        {"k", &p.k}, {"rho0", &p.rho0}, {"mu", &p.mu}, {"g", &p.g}, {"h", &p.h}, {"e", &p.e}, {"dt", &p.dt},
+        {"T", &p.T}, {"spacing", &scene.particles.spacing}, {"noise", &scene.particles.noise},
+    };
+    for (const auto& [key, target] : numbers) {
+        if (vm.count(key)) *target = vm[key].as<double>();
+    }
+    if (vm.count("seed")) scene.particles.seed = vm["seed"].as<std::uint64_t>();
+    if (vm.count("walls")) scene.walls = parse_walls(vm["walls"].as<std::string>(), origin);
+    read_terms(vm, scene.terms, origin);
+    read_outputs(vm, scene.outputs, origin);
+
+    for (const auto& t : tuples_of(vm, "point", 2, p.h, origin)) scene.particles.points.push_back({t[0], t[1]});
+    for (const auto& t : tuples_of(vm, "block", 4, p.h, origin)) scene.particles.blocks.push_back({t[0], t[1], t[2], t[3]});
+    for (const auto& t : tuples_of(vm, "disc", 3, p.h, origin)) scene.particles.discs.push_back({t[0], t[1], t[2]});
+    const auto velocity = tuples_of(vm, "velocity", 2, p.h, origin);
+    if (velocity.size() > 1) throw ConfigError(origin + ": key 'velocity': expected one pair VX VY");
+    if (velocity.size() == 1) scene.particles.velocity = {velocity[0][0], velocity[0][1]};
+    return scene;
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> case_search_path() {
+    return {SPH_SOURCE_CASES_DIR, SPH_INSTALLED_CASES_DIR};
+}
+
+void validate_scene(const Scene& scene, const std::function<std::string(const std::string&)>& where) {
+    const auto& p = scene.params;
+    const std::string origin = where("");
+    const auto require = [&](bool ok, const std::string& key, double value, const std::string& expected) {
+        if (!ok) {
+            std::ostringstream message;
+            message << where(key) << ": " << key << " = " << value << " is impossible (expected " << expected << ")";
+            throw ConfigError(message.str());
+        }
+    };
+    for (const auto& [key, value] : {std::pair{"k", p.k}, {"rho0", p.rho0}, {"mu", p.mu}, {"g", p.g}, {"h", p.h},
+                                     {"e", p.e}, {"dt", p.dt}, {"T", p.T}, {"spacing", scene.particles.spacing},
+                                     {"noise", scene.particles.noise}}) {
+        require(std::isfinite(value), key, value, "a finite number");
+    }
+    require(p.h > 0 && p.h < 0.5, "h", p.h, "0 < h < 0.5, the box is 1 m wide");
+    require(p.dt > 0, "dt", p.dt, "dt > 0");
+    require(p.T >= 0, "T", p.T, "T >= 0");
+    require(p.T / p.dt < 1e12, "T", p.T, "T / dt below 1e12 steps");
+    require(p.e >= 0 && p.e <= 1, "e", p.e, "0 <= e <= 1");
+    require(p.k >= 0, "k", p.k, "k >= 0");
+    require(p.rho0 > 0, "rho0", p.rho0, "rho0 > 0");
+    require(p.mu >= 0, "mu", p.mu, "mu >= 0");
+    require(scene.particles.spacing >= 0, "spacing", scene.particles.spacing, "spacing > 0, or 0 for h");
+    require(scene.particles.noise >= 0 && scene.particles.noise < 0.5, "noise", scene.particles.noise,
+            "0 <= noise < 0.5");
+    for (const auto& [x, y] : scene.particles.points) {
+        if (!(x >= 0 && x <= 1 && y >= 0 && y <= 1)) {
+            std::ostringstream message;
+            message << origin << ": point (" << x << ", " << y << ") lies outside the box [0, 1] x [0, 1]";
+            throw ConfigError(message.str());
+        }
+    }
+    for (const auto& b : scene.particles.blocks) {
+        if (!(std::isfinite(b.x0 + b.x1 + b.y0 + b.y1) && b.x0 <= b.x1 && b.y0 <= b.y1)) {
+            throw ConfigError(origin + ": block needs finite X0 <= X1 and Y0 <= Y1");
+        }
+    }
+    for (const auto& d : scene.particles.discs) {
+        if (!(std::isfinite(d.cx + d.cy + d.r) && d.r >= 0)) throw ConfigError(origin + ": disc needs a finite radius >= 0");
+    }
+    for (const double v : scene.particles.velocity) require(std::isfinite(v), "velocity", v, "finite numbers");
+    if (scene.particles.points.empty() && scene.particles.blocks.empty() && scene.particles.discs.empty()) {
+        throw ConfigError(origin + ": the scene has no particles (give point, block or disc)");
+    }
+}
+
+RunConfig load_run_config(const std::vector<std::string>& args) {
+    RunConfig config;
+    po::options_description all;
+    all.add(command_line_options()).add(scene_options());
+
+    po::variables_map vm;
+    // No guessing of abbreviated options: --m must not silently mean --mu.
+    const int style = po::command_line_style::unix_style & ~po::command_line_style::allow_guessing &
+                      ~po::command_line_style::allow_short;
+    try {
+        po::store(po::command_line_parser(args).options(all).style(style).run(), vm);
+    } catch (const po::error& error) {
+        rethrow_as_config_error(error, "command line", {});
+    }
+    if (vm.count("help")) {
+        std::ostringstream help;
+        help << "Usage: sph-vis --case NAME|PATH [options]\n"
+                "Smoothed particle hydrodynamics in a 1 m x 1 m box with walls.\n\n"
+             << all;
+        config.help = true;
+        config.help_text = help.str();
+        return config;
+    }
+
+    const auto file = chosen_case(vm);
+    std::set<std::string> set_on_command_line;
+    for (const auto& [key, value] : vm) {
+        if (!value.defaulted()) set_on_command_line.insert(key);
+    }
+    std::ifstream in(file);
+    if (!in) throw ConfigError(file.string() + ": cannot be read");
+    try {
+        po::store(po::parse_config_file(in, scene_options(), /*allow_unregistered=*/false), vm);
+        po::notify(vm);
+    } catch (const po::error& error) {
+        rethrow_as_config_error(error, file.string(), file);
+    }
+
+    config.scene = scene_from(vm, file);
+    validate_scene(config.scene, [&](const std::string& key) {
+        if (set_on_command_line.count(key)) return "command line: --" + key;
+        return key.empty() ? file.string() : locate_key(file, key);
+    });
+    config.output_dir = vm.count("output") ? std::filesystem::path(vm["output"].as<std::string>())
+                                           : std::filesystem::path("output") / config.scene.name;
+    config.quiet = vm["quiet"].as<bool>();
+    return config;
+}
+
+}  // namespace sph

@@ -1,0 +1,22 @@
+#include "sph/particles.hpp"
+
+namespace sph {
+
+void Particles::resize(std::size_t n) {
+    for (auto* field : {&x, &y, &vx, &vy, &rho, &p, &ax, &ay}) field->resize(n);
+    id.resize(n);
+}
+
+void Particles::permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch) {
+    const std::size_t n = order.size();
+    scratch.resize(n);
+    for (auto* field : {&x, &y, &vx, &vy, &rho, &p, &ax, &ay}) {
+        for (std::size_t k = 0; k < n; ++k) scratch[k] = (*field)[order[k]];
+        field->swap(scratch);
+    }
+    std::vector<std::int64_t> ids(n);
+    for (std::size_t k = 0; k < n; ++k) ids[k] = id[order[k]];
+    id.swap(ids);
+}
+
+}  // namespace sph

@@ -1,0 +1,51 @@
+#include "sph/run_report.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace sph {
+
+void RunReport::start(const Simulation&) { started_ = std::chrono::steady_clock::now(); }
+
+void RunReport::finish(const Simulation& simulation) {
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    if (simulation.comm().rank() != 0) return;
+    const Scene& scene = simulation.scene();
+    const ModelParams& p = scene.params;
+    const double particle_steps = static_cast<double>(simulation.global_count()) * simulation.steps_done();
+
+    nlohmann::ordered_json report;
+    report["scene"] = scene.name;
+    report["case_file"] = scene.source_file;
+    report["parameters"] = {{"k", p.k},   {"rho0", p.rho0}, {"mu", p.mu}, {"g", p.g},
+                            {"h", p.h},   {"e", p.e},       {"dt", p.dt}, {"T", p.T}};
+    report["walls"] = to_string(scene.walls);
+    auto terms = nlohmann::json::array();
+    if (scene.terms.pressure) terms.push_back("pressure");
+    if (scene.terms.viscosity) terms.push_back("viscosity");
+    if (scene.terms.gravity) terms.push_back("gravity");
+    report["terms"] = terms;
+    report["particles"] = simulation.global_count();
+    report["mass"] = simulation.mass();
+    report["ranks"] = simulation.comm().size();
+    report["steps"] = simulation.steps_done();
+    report["simulated_time_s"] = simulation.time();
+    report["wall_time_s"] = wall;
+    report["particle_steps_per_second"] = wall > 0 ? particle_steps / wall : 0.0;
+    auto stages = nlohmann::ordered_json::object();
+    const auto& names = simulation.timers().names();
+    for (std::size_t s = 0; s < names.size(); ++s) stages[names[s]] = simulation.timers().seconds()[s];
+    report["stage_seconds"] = stages;
+    const Energies& e = simulation.energies();
+    report["final_energies"] = {{"kinetic", e.kinetic}, {"potential", e.potential}, {"total", e.total}};
+    report["build_type"] = SPH_BUILD_TYPE;
+
+    std::ofstream file(path_, std::ios::out | std::ios::trunc);
+    file << report.dump(2) << '\n';
+    file.close();
+    if (!file) throw std::runtime_error(path_.string() + ": write failed");
+}
+
+}  // namespace sph
