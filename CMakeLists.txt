@@ -19,6 +19,8 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt need not set errno: lets the compiler drop a branch from the pair loop. Results are unchanged.
+add_compile_options(-fno-math-errno)
 
 add_subdirectory(src)
 if(SPH_WITH_VTK)

@@ -10,30 +10,6 @@ namespace {
 __extension__ using Uint128 = unsigned __int128;
 }  // namespace
 
-void ExactSum::add(double value) {
-    const auto bits = std::bit_cast<std::uint64_t>(value);
-    const auto biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
-    std::uint64_t mantissa = bits & ((std::uint64_t{1} << 52) - 1);
-    if (biased_exponent == 0x7ff) {
-        non_finite_ = true;
-        return;
-    }
-    if (mantissa == 0 && biased_exponent == 0) return;  // +0 and -0
-    // value = +-mantissa * 2^(shift - 1074), shift = bit offset of the mantissa's lowest bit.
-    int shift = 0;
-    if (biased_exponent != 0) {
-        mantissa |= std::uint64_t{1} << 52;
-        shift = biased_exponent - 1;
-    }
-    const Uint128 wide = static_cast<Uint128>(mantissa) << (shift % 32);
-    const int limb = shift / 32;
-    const std::int64_t sign = (bits >> 63) ? -1 : 1;
-    limbs_[limb] += sign * static_cast<std::int64_t>(wide & 0xffffffffu);
-    limbs_[limb + 1] += sign * static_cast<std::int64_t>((wide >> 32) & 0xffffffffu);
-    limbs_[limb + 2] += sign * static_cast<std::int64_t>(wide >> 64);
-    if (++adds_since_carry_ == adds_between_carries) carry();
-}
-
 void ExactSum::carry() {
     // Leaves every limb but the last in [0, 2^32); the last keeps the sign.
     for (int i = 0; i + 1 < limb_count; ++i) {

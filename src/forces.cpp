@@ -20,75 +20,85 @@ Neighbourhood neighbourhood(const CellGrid& grid, int column, int row) {
     return n;
 }
 
-template <typename PerCell>
-void for_each_occupied_cell(const CellGrid& grid, PerCell&& per_cell) {
-    for (int row = 0; row < grid.rows(); ++row) {
-        for (int column = 0; column < grid.columns(); ++column) {
-            const IndexRange cell = grid.cell(column, row);
-            if (cell.begin != cell.end) per_cell(cell, neighbourhood(grid, column, row));
-        }
-    }
-}
-
 // One pass over all pairs for the pair terms chosen at compile time, then step 6 with gravity.
+// Candidates outside the support add exact zeros, which leave a sum's bits unchanged: the result
+// is the same as visiting only the interacting pairs, in the same order.
 template <bool with_pressure, bool with_viscosity>
 void pair_loop(Particles& particles, const CellGrid& grid, const Kernels& kernels, const std::vector<double>& volume,
                double mu, double g) {
-    const double* x = particles.x.data();
-    const double* y = particles.y.data();
-    const double* vx = particles.vx.data();
-    const double* vy = particles.vy.data();
-    const double* p = particles.p.data();
-    const double* vol = volume.data();
-    const double h2 = kernels.h2;
-    for_each_occupied_cell(grid, [&](IndexRange cell, const Neighbourhood& around) {
-        for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
-            double fpx = 0.0, fpy = 0.0, fvx = 0.0, fvy = 0.0;
-            for (int k = 0; k < around.count; ++k) {
-                for (std::uint32_t j = around.rows[k].begin; j < around.rows[k].end; ++j) {
-                    const double dx = x[i] - x[j];
-                    const double dy = y[i] - y[j];
-                    const double r2 = dx * dx + dy * dy;
-                    if (!(r2 < h2) || j == i) continue;
-                    const double r = std::sqrt(r2);
-                    if constexpr (with_pressure) {
-                        const double s = pressure_pair(kernels, r, vol[j], p[i], p[j]);
-                        fpx += s * dx;
-                        fpy += s * dy;
-                    }
-                    if constexpr (with_viscosity) {
-                        const double s = viscous_pair(kernels, r, vol[j], mu);
-                        fvx += s * (vx[i] - vx[j]);
-                        fvy += s * (vy[i] - vy[j]);
+    const double* __restrict x = particles.x.data();
+    const double* __restrict y = particles.y.data();
+    const double* __restrict vx = particles.vx.data();
+    const double* __restrict vy = particles.vy.data();
+    const double* __restrict p = particles.p.data();
+    const double* __restrict rho = particles.rho.data();
+    const double* __restrict vol = volume.data();
+    double* __restrict ax = particles.ax.data();
+    double* __restrict ay = particles.ay.data();
+    const double h2 = kernels.h2, inverse_h = kernels.inverse_h;
+    const double p_scale = pressure_scale(kernels), v_scale = viscous_scale(kernels, mu);
+    for (int row = 0; row < grid.rows(); ++row) {
+        for (int column = 0; column < grid.columns(); ++column) {
+            const IndexRange cell = grid.cell(column, row);
+            if (cell.begin == cell.end) continue;
+            const Neighbourhood around = neighbourhood(grid, column, row);
+            for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
+                const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], pi = p[i];
+                double fpx = 0.0, fpy = 0.0, fvx = 0.0, fvy = 0.0;
+                for (int k = 0; k < around.count; ++k) {
+                    const std::uint32_t end = around.rows[k].end;
+                    for (std::uint32_t j = around.rows[k].begin; j < end; ++j) {
+                        const double dx = xi - x[j];
+                        const double dy = yi - y[j];
+                        const double r2 = dx * dx + dy * dy;
+                        const bool in_support = (r2 < h2) & (j != i);
+                        const double q = std::sqrt(r2) * inverse_h;
+                        if constexpr (with_pressure) {
+                            const double s = pressure_pair(in_support & (r2 > 0.0), q, vol[j], pi, p[j]);
+                            fpx += s * dx;
+                            fpy += s * dy;
+                        }
+                        if constexpr (with_viscosity) {
+                            const double s = viscous_pair(in_support, q, vol[j]);
+                            fvx += s * (vxi - vx[j]);
+                            fvy += s * (vyi - vy[j]);
+                        }
                     }
                 }
+                ax[i] = (p_scale * fpx + v_scale * fvx) / rho[i];
+                ay[i] = (p_scale * fpy + v_scale * fvy - rho[i] * g) / rho[i];
             }
-            const double rho = particles.rho[i];
-            particles.ax[i] = (fpx + fvx) / rho;
-            particles.ay[i] = (fpy + fvy - rho * g) / rho;
         }
-    });
+    }
 }
 
 }  // namespace
 
 void compute_density(Particles& particles, const CellGrid& grid, const Kernels& kernels, double mass) {
-    const double* x = particles.x.data();
-    const double* y = particles.y.data();
+    const double* __restrict x = particles.x.data();
+    const double* __restrict y = particles.y.data();
+    double* __restrict rho = particles.rho.data();
     const double scale = mass * kernels.density_coefficient;
-    for_each_occupied_cell(grid, [&](IndexRange cell, const Neighbourhood& around) {
-        for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
-            double sum = 0.0;
-            for (int k = 0; k < around.count; ++k) {
-                for (std::uint32_t j = around.rows[k].begin; j < around.rows[k].end; ++j) {
-                    const double dx = x[i] - x[j];
-                    const double dy = y[i] - y[j];
-                    sum += kernels.density_shape(dx * dx + dy * dy);
+    for (int row = 0; row < grid.rows(); ++row) {
+        for (int column = 0; column < grid.columns(); ++column) {
+            const IndexRange cell = grid.cell(column, row);
+            if (cell.begin == cell.end) continue;
+            const Neighbourhood around = neighbourhood(grid, column, row);
+            for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
+                const double xi = x[i], yi = y[i];
+                double sum = 0.0;
+                for (int k = 0; k < around.count; ++k) {
+                    const std::uint32_t end = around.rows[k].end;
+                    for (std::uint32_t j = around.rows[k].begin; j < end; ++j) {
+                        const double dx = xi - x[j];
+                        const double dy = yi - y[j];
+                        sum += kernels.density_shape(dx * dx + dy * dy);
+                    }
                 }
+                rho[i] = scale * sum;
             }
-            particles.rho[i] = scale * sum;
         }
-    });
+    }
 }
 
 void compute_pressure(Particles& particles, double k, double rho0, double mass, std::vector<double>& volume) {

@@ -5,6 +5,7 @@
 // rescaling and the energies stay bitwise identical on any number of ranks (model.md).
 
 #include <array>
+#include <bit>
 #include <cstdint>
 
 namespace sph {
@@ -35,5 +36,30 @@ private:
     std::uint32_t adds_since_carry_ = 0;
     bool non_finite_ = false;
 };
+
+// Inline: the energies add two terms per particle every step.
+inline void ExactSum::add(double value) {
+    const auto bits = std::bit_cast<std::uint64_t>(value);
+    const auto biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
+    std::uint64_t mantissa = bits & ((std::uint64_t{1} << 52) - 1);
+    if (biased_exponent == 0x7ff) {
+        non_finite_ = true;
+        return;
+    }
+    if (mantissa == 0 && biased_exponent == 0) return;  // +0 and -0
+    // value = +-mantissa * 2^(shift - 1074), shift = bit offset of the mantissa's lowest bit.
+    int shift = 0;
+    if (biased_exponent != 0) {
+        mantissa |= std::uint64_t{1} << 52;
+        shift = biased_exponent - 1;
+    }
+    __extension__ const unsigned __int128 wide = static_cast<unsigned __int128>(mantissa) << (shift % 32);
+    const int limb = shift / 32;
+    const std::int64_t sign = (bits >> 63) ? -1 : 1;
+    limbs_[limb] += sign * static_cast<std::int64_t>(wide & 0xffffffffu);
+    limbs_[limb + 1] += sign * static_cast<std::int64_t>((wide >> 32) & 0xffffffffu);
+    limbs_[limb + 2] += sign * static_cast<std::int64_t>(wide >> 64);
+    if (++adds_since_carry_ == adds_between_carries) carry();
+}
 
 }  // namespace sph

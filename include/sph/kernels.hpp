@@ -3,9 +3,17 @@
 // is pure and works on one pair, so tests can check it in isolation and the loops in forces.cpp
 // only decide which pairs to visit.
 
+#include <bit>
+#include <cstdint>
 #include <numbers>
 
 namespace sph {
+
+/// `value` where `keep` holds, +0.0 elsewhere, by masking bits: no branch, and a NaN or infinity
+/// computed for a pair that does not interact never leaks into a sum.
+inline double keep_if(bool keep, double value) {
+    return std::bit_cast<double>(std::bit_cast<std::uint64_t>(value) & (std::uint64_t{0} - keep));
+}
 
 /// Kernel constants for one support radius h [m].
 struct Kernels {
@@ -29,7 +37,7 @@ struct Kernels {
     /// The shape (1 - q^2)^3 alone: loops sum it and multiply by m * 4 / (pi h^2) once.
     double density_shape(double r2) const {
         const double t = 1.0 - r2 * inverse_h2;
-        return r2 < h2 ? t * t * t : 0.0;
+        return keep_if(r2 < h2, t * t * t);
     }
     /// Step 3: magnitude factor of grad phi_p = -30 / (pi h^3) r_ij (1 - q)^2 / q, i.e. the value
     /// that multiplies r_ij [1/m^4]. Zero for coincident particles, where the direction is undefined.
@@ -48,16 +56,25 @@ struct Kernels {
 /// Step 2: the equation of state p = k (rho - rho0) [Pa].
 inline double pressure_of(double rho, double k, double rho0) { return k * (rho - rho0); }
 
-/// Step 3, one pair: the scalar s with F^p_i += s * r_ij, from
-/// F^p_i = -sum_j (m / rho_j) (p_i + p_j) / 2 grad phi_p(r_ij).
-inline double pressure_pair(const Kernels& kernels, double r, double volume_j, double p_i, double p_j) {
-    return -volume_j * (p_i + p_j) * 0.5 * kernels.pressure_gradient_factor(r);
+/// Step 3, one pair, without the constant factor: F^p_i = -sum_j (m / rho_j) (p_i + p_j) / 2 grad phi_p
+/// with grad phi_p = -30 / (pi h^3) r_ij (1 - q)^2 / q equals pressure_scale(h) * sum_j s_ij r_ij with
+/// s_ij = (m / rho_j) (p_i + p_j) (1 - q)^2 / q. `interacts` is false for pairs at q >= 1 and for
+/// coincident particles (r = 0), whose direction is undefined: they add exactly zero, never NaN.
+/// Written without branches, so the loop over candidates has no unpredictable jumps.
+inline double pressure_pair(bool interacts, double q, double volume_j, double p_i, double p_j) {
+    const double one_minus_q = 1.0 - q;
+    return keep_if(interacts, volume_j * (p_i + p_j) * (one_minus_q * one_minus_q / q));
 }
+/// 1/2 * 30 / (pi h^3): the two minus signs of step 3 cancel.
+inline double pressure_scale(const Kernels& kernels) { return 0.5 * kernels.pressure_coefficient; }
 
-/// Step 4, one pair: the scalar s with F^v_i += s * v_ij, from
-/// F^v_i = -mu sum_j (m / rho_j) v_ij lap phi_v(r_ij).
-inline double viscous_pair(const Kernels& kernels, double r, double volume_j, double mu) {
-    return -mu * volume_j * kernels.viscous_laplacian(r);
+/// Step 4, one pair, without the constant factor: F^v_i = -mu sum_j (m / rho_j) v_ij lap phi_v with
+/// lap phi_v = 40 / (pi h^4) (1 - q) equals viscous_scale * sum_j s_ij v_ij, s_ij = (m / rho_j) (1 - q).
+/// Well defined at r = 0, so coincident particles interact.
+inline double viscous_pair(bool in_support, double q, double volume_j) {
+    return keep_if(in_support, volume_j * (1.0 - q));
 }
+/// -mu * 40 / (pi h^4).
+inline double viscous_scale(const Kernels& kernels, double mu) { return -mu * kernels.viscous_coefficient; }
 
 }  // namespace sph
