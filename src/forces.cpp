@@ -1,24 +1,9 @@
 #include "sph/forces.hpp"
 
-#include <array>
 #include <cmath>
 
 namespace sph {
 namespace {
-
-// The three row ranges around a cell, in cell order: these are the candidates of every particle in it.
-struct Neighbourhood {
-    std::array<IndexRange, 3> rows;
-    int count = 0;
-};
-
-Neighbourhood neighbourhood(const CellGrid& grid, int column, int row) {
-    Neighbourhood n;
-    for (int r = row - 1; r <= row + 1; ++r) {
-        if (r >= 0 && r < grid.rows()) n.rows[n.count++] = grid.row_neighbours(column, r);
-    }
-    return n;
-}
 
 // One pass over all pairs for the pair terms chosen at compile time, then step 6 with gravity.
 // Candidates outside the support add exact zeros, which leave a sum's bits unchanged: the result
@@ -41,7 +26,7 @@ void pair_loop(Particles& particles, const CellGrid& grid, const Kernels& kernel
         for (int column = 0; column < grid.columns(); ++column) {
             const IndexRange cell = grid.cell(column, row);
             if (cell.begin == cell.end) continue;
-            const Neighbourhood around = neighbourhood(grid, column, row);
+            const Neighbourhood around = grid.neighbourhood(column, row);
             for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
                 const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i], pi = p[i];
                 double fpx = 0.0, fpy = 0.0, fvx = 0.0, fvy = 0.0;
@@ -83,7 +68,7 @@ void compute_density(Particles& particles, const CellGrid& grid, const Kernels& 
         for (int column = 0; column < grid.columns(); ++column) {
             const IndexRange cell = grid.cell(column, row);
             if (cell.begin == cell.end) continue;
-            const Neighbourhood around = neighbourhood(grid, column, row);
+            const Neighbourhood around = grid.neighbourhood(column, row);
             for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
                 const double xi = x[i], yi = y[i];
                 double sum = 0.0;

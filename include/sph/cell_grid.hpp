@@ -4,6 +4,7 @@
 // one row of three neighbouring cells form one contiguous range. Every neighbour sum then runs in
 // the same order (cells in order, particles of a cell by id) on any number of ranks.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -14,6 +15,13 @@ namespace sph {
 /// A contiguous range [begin, end) of particle positions.
 struct IndexRange {
     std::uint32_t begin, end;
+};
+
+/// The candidates of every particle of one cell: the rows of three cells below, level with and
+/// above it, in cell order, clipped to the grid.
+struct Neighbourhood {
+    std::array<IndexRange, 3> rows;
+    int count = 0;
 };
 
 class CellGrid {
@@ -40,6 +48,14 @@ public:
         const int first = column > 0 ? column - 1 : 0;
         const int last = column + 1 < columns_ ? column + 1 : columns_ - 1;
         return {cell_start_[base + first], cell_start_[base + last + 1]};
+    }
+
+    Neighbourhood neighbourhood(int column, int row) const {
+        Neighbourhood around;
+        for (int r = row - 1; r <= row + 1; ++r) {
+            if (r >= 0 && r < rows_) around.rows[around.count++] = row_neighbours(column, r);
+        }
+        return around;
     }
 
     /// Global cell coordinate of a position [m], clamped to the domain's cells.

@@ -1,0 +1,164 @@
+// The cell grid and the loops built on it against the all-pairs oracle, on point sets chosen to
+// break a neighbour search: random, clustered, coincident, on cell borders and walls, outside the box.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "oracle.hpp"
+#include "sph/cell_grid.hpp"
+#include "sph/forces.hpp"
+
+namespace sph {
+namespace {
+
+constexpr double h = 0.01;
+
+Particles make_particles(const std::vector<std::array<double, 2>>& points, std::uint64_t seed) {
+    std::mt19937_64 random(seed);
+    std::uniform_real_distribution<double> speed(-1.0, 1.0);
+    Particles particles;
+    particles.resize(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        // Ids in a scrambled order, so that sorting by id inside a cell is really exercised.
+        particles.id[i] = static_cast<std::int64_t>((i * 7919) % points.size());
+        particles.x[i] = points[i][0];
+        particles.y[i] = points[i][1];
+        particles.vx[i] = speed(random);
+        particles.vy[i] = speed(random);
+    }
+    return particles;
+}
+
+std::vector<std::array<double, 2>> random_points(std::size_t n, double lo, double hi, std::uint64_t seed) {
+    std::mt19937_64 random(seed);
+    std::uniform_real_distribution<double> u(lo, hi);
+    std::vector<std::array<double, 2>> points(n);
+    for (auto& p : points) p = {u(random), u(random)};
+    return points;
+}
+
+struct PointSet {
+    const char* name;
+    std::vector<std::array<double, 2>> points;
+};
+
+std::vector<PointSet> point_sets() {
+    std::vector<PointSet> sets;
+    sets.push_back({"random", random_points(3000, 0.0, 1.0, 1)});
+    sets.push_back({"clustered", random_points(600, 0.40, 0.43, 2)});
+    // Coincident: groups of particles on exactly the same spot, and pairs 1e-12 apart.
+    auto coincident = random_points(200, 0.2, 0.3, 3);
+    for (std::size_t i = 0; i < 50; ++i) coincident.push_back(coincident[i]);
+    for (std::size_t i = 50; i < 80; ++i) coincident.push_back({coincident[i][0] + 1e-12, coincident[i][1]});
+    sets.push_back({"coincident", coincident});
+    // On walls and on cell borders: multiples of h, exactly h apart (q = 1, outside the support).
+    std::vector<std::array<double, 2>> lattice;
+    for (int i = 1; i <= 99; i += 2) {
+        for (int j = 1; j <= 99; j += 7) lattice.push_back({i * h, j * h});
+    }
+    for (int i = 0; i <= 100; i += 5) {
+        lattice.push_back({0.0, i * h});
+        lattice.push_back({1.0, i * h});
+        lattice.push_back({h, 1.0 - h});
+        lattice.push_back({1.0 - h, h});
+    }
+    sets.push_back({"on walls and cell borders", lattice});
+    // Outside the box (walls = approach or none let particles leave): clamped into the edge cells.
+    auto outside = random_points(300, -0.05, 0.05, 4);
+    auto far = random_points(300, 0.97, 1.04, 5);
+    outside.insert(outside.end(), far.begin(), far.end());
+    sets.push_back({"outside the box", outside});
+    return sets;
+}
+
+std::set<std::int64_t> ids_of(const Particles& particles, const std::vector<std::size_t>& slots) {
+    std::set<std::int64_t> ids;
+    for (const std::size_t s : slots) ids.insert(particles.id[s]);
+    return ids;
+}
+
+TEST(CellGrid, FindsExactlyTheNeighboursOfBruteForce) {
+    for (const auto& set : point_sets()) {
+        Particles particles = make_particles(set.points, 9);
+        CellGrid grid(h);
+        grid.bin(particles);
+        const auto truth = oracle::neighbours(particles, h);
+        std::size_t pairs = 0;
+        for (int row = 0; row < grid.rows(); ++row) {
+            for (int column = 0; column < grid.columns(); ++column) {
+                const IndexRange cell = grid.cell(column, row);
+                const Neighbourhood around = grid.neighbourhood(column, row);
+                for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
+                    std::vector<std::size_t> found;
+                    for (int k = 0; k < around.count; ++k) {
+                        for (std::uint32_t j = around.rows[k].begin; j < around.rows[k].end; ++j) {
+                            const double dx = particles.x[i] - particles.x[j], dy = particles.y[i] - particles.y[j];
+                            if (j != i && dx * dx + dy * dy < h * h) found.push_back(j);
+                        }
+                    }
+                    EXPECT_EQ(ids_of(particles, found), ids_of(particles, truth[i])) << set.name << ", slot " << i;
+                    pairs += found.size();
+                }
+            }
+        }
+        EXPECT_GT(pairs, 0u) << set.name << " has no pairs: the test would prove nothing";
+    }
+}
+
+TEST(CellGrid, OrdersParticlesByCellThenId) {
+    for (const auto& set : point_sets()) {
+        Particles particles = make_particles(set.points, 9);
+        CellGrid grid(h);
+        grid.bin(particles);
+        ASSERT_EQ(particles.size(), set.points.size());
+        std::size_t seen = 0;
+        for (int row = 0; row < grid.rows(); ++row) {
+            for (int column = 0; column < grid.columns(); ++column) {
+                const IndexRange cell = grid.cell(column, row);
+                EXPECT_EQ(cell.begin, seen) << set.name;
+                for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
+                    EXPECT_EQ(grid.cell_coordinate(particles.x[i]), grid.cell_coordinate(particles.x[cell.begin]));
+                    if (i > cell.begin) {
+                        EXPECT_LT(particles.id[i - 1], particles.id[i]) << set.name;
+                    }
+                }
+                seen = cell.end;
+            }
+        }
+        EXPECT_EQ(seen, particles.size()) << set.name;
+        // Sorting kept every particle with its own data.
+        std::set<std::int64_t> ids(particles.id.begin(), particles.id.end());
+        EXPECT_EQ(ids.size(), particles.size());
+    }
+}
+
+TEST(CellGrid, DensityAndAccelerationsMatchTheAllPairsOracle) {
+    ModelParams params;
+    const Terms terms;
+    const Kernels kernels(params.h);
+    for (const auto& set : point_sets()) {
+        Particles particles = make_particles(set.points, 13);
+        CellGrid grid(params.h);
+        grid.bin(particles);
+        const double mass = 0.07;
+        compute_density(particles, grid, kernels, mass);
+        std::vector<double> volume;
+        compute_pressure(particles, params.k, params.rho0, mass, volume);
+        Accelerations(params, terms).compute(particles, grid, kernels, volume);
+        const auto truth = oracle::evaluate(particles, params, terms, mass);
+        for (std::size_t i = 0; i < particles.size(); ++i) {
+            EXPECT_NEAR(particles.rho[i], truth.rho[i], 1e-12 * truth.rho[i]) << set.name;
+            EXPECT_NEAR(particles.p[i], truth.p[i], 1e-11 * params.k * truth.rho[i]) << set.name;
+            const double scale = 1e-10 * (std::abs(truth.ax[i]) + std::abs(truth.ay[i]) + params.g);
+            EXPECT_NEAR(particles.ax[i], truth.ax[i], scale) << set.name << " slot " << i;
+            EXPECT_NEAR(particles.ay[i], truth.ay[i], scale) << set.name << " slot " << i;
+            EXPECT_TRUE(std::isfinite(particles.ax[i]) && std::isfinite(particles.ay[i])) << set.name;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace sph

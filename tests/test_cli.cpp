@@ -1,0 +1,184 @@
+// sph-vis run as a user runs it: bad input gives one line and exit code 2 and writes nothing;
+// every scene writes well-formed files; the same run twice writes the same bytes.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+    int exit_code;
+    std::string out, err;
+};
+
+std::string read_file(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class Cli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("sph-cli-" + std::to_string(::getpid()) + "-" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    Result run(const std::vector<std::string>& args) const {
+        std::string command = SPH_VIS_EXECUTABLE;
+        for (const auto& a : args) command += " '" + a + "'";
+        command += " >'" + (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() + "' </dev/null";
+        const int status = std::system(command.c_str());
+        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir_ / "stdout"), read_file(dir_ / "stderr")};
+    }
+
+    fs::path dir_;
+};
+
+TEST_F(Cli, BadInputGivesOneLineExitCode2AndNoOutput) {
+    const fs::path bad_file = dir_ / "bad.ini";
+    std::ofstream(bad_file) << "k = 2000\ncolour = blue\npoint = 0.5 0.5\n";
+    const fs::path malformed = dir_ / "malformed.ini";
+    std::ofstream(malformed) << "point = 0.5 0.5\nmu = lots\n";
+    const std::vector<std::vector<std::string>> bad = {
+        {"--case", "dam-break", "--frobnicate"},
+        {"--case", "dam-break", "--h", "0"},
+        {"--case", "dam-break", "--h", "-1"},
+        {"--case", "dam-break", "--dt", "0"},
+        {"--case", "dam-break", "--dt", "-1"},
+        {"--case", "dam-break", "--T", "-0.5"},
+        {"--case", "dam-break", "--e", "2"},
+        {"--case", "dam-break", "--e", "-1"},
+        {"--case", "dam-break", "--g", "nan"},
+        {"--case", "dam-break", "--k", "twelve"},
+        {"--case", "nowhere"},
+        {"--case", bad_file.string()},
+        {"--case", malformed.string()},
+        {},
+    };
+    for (auto args : bad) {
+        const fs::path out = dir_ / "out";
+        args.insert(args.end(), {"--output", out.string()});
+        const Result result = run(args);
+        EXPECT_EQ(result.exit_code, 2) << result.err;
+        ASSERT_FALSE(result.err.empty());
+        EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << "more than one line: " << result.err;
+        EXPECT_EQ(result.err.rfind("sph-vis: ", 0), 0u) << result.err;
+        EXPECT_FALSE(fs::exists(out)) << "output written despite: " << result.err;
+        EXPECT_TRUE(result.out.empty());
+    }
+    EXPECT_NE(run({"--case", bad_file.string()}).err.find("bad.ini:2: unknown key 'colour'"), std::string::npos);
+    EXPECT_NE(run({"--case", malformed.string()}).err.find("malformed.ini:2"), std::string::npos);
+}
+
+TEST_F(Cli, HelpPrintsTheOptions) {
+    const Result result = run({"--help"});
+    EXPECT_EQ(result.exit_code, 0);
+    for (const char* option : {"--case", "--output", "--quiet", "--dt", "--T", "--ic-dam-break", "--walls"}) {
+        EXPECT_NE(result.out.find(option), std::string::npos) << option;
+    }
+}
+
+std::vector<std::vector<double>> numeric_rows(const std::string& text, std::size_t columns) {
+    std::vector<std::vector<double>> rows;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        std::istringstream fields(line);
+        std::vector<double> row;
+        for (std::string field; fields >> field;) {
+            std::size_t used = 0;
+            row.push_back(std::stod(field, &used));
+            EXPECT_EQ(used, field.size()) << line;
+        }
+        EXPECT_EQ(row.size(), columns) << line;
+        EXPECT_EQ(line.find("  "), std::string::npos) << "fields are separated by one space: " << line;
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+TEST_F(Cli, EveryScenesWritesWellFormedFiles) {
+    const std::map<std::string, std::size_t> scenes = {
+        {"one-particle", 1}, {"two-particles", 2}, {"three-particles", 3}, {"four-particles", 4},
+        {"dam-break", 400},  {"block-drop", 651},  {"droplet", 317},
+    };
+    for (const auto& [name, count] : scenes) {
+        const fs::path out = dir_ / name;
+        const Result result = run({"--case", name, "--T", "0.02", "--output", out.string()});
+        ASSERT_EQ(result.exit_code, 0) << result.err;
+        EXPECT_NE(result.err.find(name + ": " + std::to_string(count) + " particles, 200 steps"), std::string::npos)
+            << result.err;
+
+        const auto energy = numeric_rows(read_file(out / "energy.txt"), 4);
+        ASSERT_EQ(energy.size(), 201u) << name;
+        for (std::size_t n = 0; n < energy.size(); ++n) {
+            EXPECT_NEAR(energy[n][0], 1e-4 * static_cast<double>(n), 1e-15) << name;
+            for (const double v : energy[n]) EXPECT_TRUE(std::isfinite(v)) << name;
+            EXPECT_GE(energy[n][1], 0.0);
+            EXPECT_NEAR(energy[n][3], energy[n][1] + energy[n][2], 1e-14 * std::abs(energy[n][3])) << name;
+        }
+        EXPECT_EQ(energy[0][1], 0.0) << "the initial state is at rest";
+
+        const auto positions = numeric_rows(read_file(out / "output.txt"), 2);
+        ASSERT_EQ(positions.size(), count) << name;
+        for (const auto& p : positions) {
+            EXPECT_GE(p[0], 0.01);
+            EXPECT_LE(p[0], 0.99);
+            EXPECT_GE(p[1], 0.01);
+            EXPECT_LE(p[1], 0.99);
+        }
+
+        const auto report = nlohmann::json::parse(read_file(out / "run.json"));
+        EXPECT_EQ(report["scene"], name);
+        EXPECT_EQ(report["particles"], count);
+        EXPECT_EQ(report["steps"], 200);
+        EXPECT_EQ(report["ranks"], 1);
+        EXPECT_EQ(report["parameters"]["dt"], 1e-4);
+        EXPECT_GT(report["wall_time_s"].get<double>(), 0.0);
+        EXPECT_GT(report["particle_steps_per_second"].get<double>(), 0.0);
+        for (const char* stage : {"bin", "density", "pressure", "forces", "integrate", "walls", "energies", "observe"}) {
+            EXPECT_TRUE(report["stage_seconds"].contains(stage)) << stage;
+        }
+    }
+}
+
+TEST_F(Cli, TheSameRunTwiceWritesTheSameBytes) {
+    for (const char* name : {"block-drop", "four-particles"}) {
+        const Result first = run({"--case", name, "--T", "0.05", "--output", (dir_ / "a").string(), "--quiet"});
+        const Result second = run({"--case", name, "--T", "0.05", "--output", (dir_ / "b").string(), "--quiet"});
+        ASSERT_EQ(first.exit_code, 0);
+        ASSERT_EQ(second.exit_code, 0);
+        EXPECT_TRUE(first.err.empty()) << "--quiet prints nothing: " << first.err;
+        for (const char* file : {"energy.txt", "output.txt"}) {
+            const std::string a = read_file(dir_ / "a" / file);
+            EXPECT_GT(a.size(), 100u);
+            EXPECT_EQ(a, read_file(dir_ / "b" / file)) << name << " " << file;
+        }
+    }
+}
+
+TEST_F(Cli, OutputsTheSceneDoesNotAskForAreNotWritten) {
+    const fs::path scene = dir_ / "quiet.ini";
+    std::ofstream(scene) << "point = 0.5 0.5\nT = 0.01\noutputs = energy\n";
+    const Result result = run({"--case", scene.string(), "--output", (dir_ / "o").string(), "--quiet"});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_TRUE(fs::exists(dir_ / "o" / "energy.txt"));
+    EXPECT_FALSE(fs::exists(dir_ / "o" / "output.txt"));
+}
+
+}  // namespace

@@ -1,0 +1,136 @@
+// The loader's answers to good and bad input: overrides, and one clear error per mistake that
+// names the file, line or key and what was expected.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "sph/config.hpp"
+
+namespace sph {
+namespace {
+
+std::string error_of(const std::vector<std::string>& args) {
+    try {
+        load_run_config(args);
+    } catch (const ConfigError& error) {
+        return error.what();
+    }
+    return "";
+}
+
+// A case file in a temporary folder, removed at the end of the test.
+class CaseFile {
+public:
+    explicit CaseFile(const std::string& text)
+        : path_(std::filesystem::temp_directory_path() /
+                ("sph-test-" + std::to_string(counter_++) + "-" + std::to_string(::getpid()) + ".ini")) {
+        std::ofstream(path_) << text;
+    }
+    ~CaseFile() { std::filesystem::remove(path_); }
+    std::string path() const { return path_.string(); }
+
+private:
+    static inline int counter_ = 0;
+    std::filesystem::path path_;
+};
+
+constexpr const char* valid_scene = "# a comment\nk = 2000\nh = 0.01\nT = 0.1\npoint = 0.5 0.5\n";
+
+TEST(Config, CommandLineOverridesTheCaseFile) {
+    CaseFile file(valid_scene);
+    const RunConfig config = load_run_config({"--case", file.path(), "--T", "0.5", "--k", "3000"});
+    EXPECT_EQ(config.scene.params.T, 0.5);
+    EXPECT_EQ(config.scene.params.k, 3000.0);
+    EXPECT_EQ(config.scene.params.h, 0.01);
+    EXPECT_EQ(config.scene.params.mu, 1.0);  // not named anywhere: model.md's default
+    EXPECT_EQ(config.output_dir, std::filesystem::path("output") / config.scene.name);
+}
+
+TEST(Config, CourseworkFlagsAndNamesFindTheScenes) {
+    EXPECT_EQ(load_run_config({"--ic-droplet"}).scene.name, "droplet");
+    EXPECT_EQ(load_run_config({"--case", "dam-break", "--output", "/tmp/x"}).output_dir, "/tmp/x");
+    EXPECT_EQ(load_run_config({"--case", "block-drop"}).scene.particles.blocks.size(), 1u);
+}
+
+TEST(Config, SceneKeysSelectTermsWallsAndOutputs) {
+    CaseFile file(std::string(valid_scene) + "terms = pressure gravity\nwalls = approach\noutputs = energy\n");
+    const Scene scene = load_run_config({"--case", file.path()}).scene;
+    EXPECT_TRUE(scene.terms.pressure);
+    EXPECT_FALSE(scene.terms.viscosity);
+    EXPECT_TRUE(scene.terms.gravity);
+    EXPECT_EQ(scene.walls, WallMode::approach);
+    EXPECT_TRUE(scene.outputs.energy);
+    EXPECT_FALSE(scene.outputs.positions);
+}
+
+TEST(Config, UnknownOptionsAndKeysAreNamed) {
+    EXPECT_EQ(error_of({"--case", "dam-break", "--bogus", "1"}), "command line: unknown option '--bogus'");
+    EXPECT_NE(error_of({"--case", "dam-break", "--m", "1"}).find("unknown option '--m'"), std::string::npos)
+        << "abbreviations must not be guessed";
+    CaseFile file(std::string(valid_scene) + "viscosty = 2\n");
+    EXPECT_EQ(error_of({"--case", file.path()}), file.path() + ":6: unknown key 'viscosty'");
+}
+
+TEST(Config, MalformedValuesNameTheKeyAndWhatWasExpected) {
+    CaseFile file("k = abc\npoint = 0.5 0.5\n");
+    const std::string message = error_of({"--case", file.path()});
+    EXPECT_NE(message.find(file.path() + ":1"), std::string::npos) << message;
+    EXPECT_NE(message.find("'k'"), std::string::npos) << message;
+    EXPECT_NE(message.find("expected a number"), std::string::npos) << message;
+
+    CaseFile points("point = 0.5\n");
+    EXPECT_NE(error_of({"--case", points.path()}).find("key 'point': expected groups of 2 numbers"), std::string::npos);
+    CaseFile word("point = 0.5 half\n");
+    EXPECT_NE(error_of({"--case", word.path()}).find("'half' is not a number"), std::string::npos);
+    CaseFile walls(std::string(valid_scene) + "walls = sticky\n");
+    EXPECT_NE(error_of({"--case", walls.path()}).find("'sticky' is not one of clamp, approach, none"), std::string::npos);
+    CaseFile terms(std::string(valid_scene) + "terms = pressure magic\n");
+    EXPECT_NE(error_of({"--case", terms.path()}).find("unknown term 'magic'"), std::string::npos);
+    EXPECT_NE(error_of({"--case", "dam-break", "--dt", "fast"}).find("expected a number"), std::string::npos);
+}
+
+TEST(Config, ImpossibleValuesAreRejectedWithTheirKey) {
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+        {{"--h", "0"}, "command line: --h: h = 0 is impossible"},
+        {{"--h", "-0.01"}, "command line: --h: h = -0.01 is impossible"},
+        {{"--dt", "0"}, "command line: --dt: dt = 0 is impossible"},
+        {{"--dt", "-1e-4"}, "command line: --dt: dt = -0.0001 is impossible"},
+        {{"--T", "-1"}, "command line: --T: T = -1 is impossible"},
+        {{"--e", "1.5"}, "command line: --e: e = 1.5 is impossible"},
+        {{"--e", "-0.1"}, "command line: --e: e = -0.1 is impossible"},
+        {{"--k", "nan"}, "command line: --k: k = nan is impossible (expected a finite number)"},
+        {{"--mu", "inf"}, "command line: --mu: mu = inf is impossible (expected a finite number)"},
+    };
+    for (const auto& [extra, expected] : cases) {
+        std::vector<std::string> args = {"--case", "dam-break"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        const std::string message = error_of(args);
+        EXPECT_EQ(message.substr(0, expected.size()), expected) << message;
+    }
+    CaseFile file("h = -1\npoint = 0.5 0.5\n");
+    EXPECT_EQ(error_of({"--case", file.path()}).substr(0, file.path().size() + 3), file.path() + ":1:");
+    CaseFile outside("point = 1.5 0.5\n");
+    EXPECT_NE(error_of({"--case", outside.path()}).find("lies outside the box"), std::string::npos);
+    CaseFile empty("k = 2000\n");
+    EXPECT_NE(error_of({"--case", empty.path()}).find("has no particles"), std::string::npos);
+}
+
+TEST(Config, MissingOrAmbiguousScenes) {
+    EXPECT_NE(error_of({}).find("no scene given"), std::string::npos);
+    EXPECT_NE(error_of({"--case", "no-such-scene"}).find("no scene of that name"), std::string::npos);
+    EXPECT_NE(error_of({"--case", "/nonexistent/x.ini"}).find("no such file"), std::string::npos);
+    EXPECT_NE(error_of({"--ic-droplet", "--ic-dam-break"}).find("more than one scene"), std::string::npos);
+}
+
+TEST(Config, HelpNeedsNoScene) {
+    const RunConfig config = load_run_config({"--help"});
+    EXPECT_TRUE(config.help);
+    EXPECT_NE(config.help_text.find("--case"), std::string::npos);
+    EXPECT_NE(config.help_text.find("--dt"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sph

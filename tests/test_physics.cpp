@@ -1,0 +1,185 @@
+// The facts of model.md a run must show: self density and mass rescaling, the exact discrete free
+// fall and the bounce, mirror symmetry, momentum conservation of the pair terms.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "oracle.hpp"
+#include "sph/config.hpp"
+#include "sph/simulation.hpp"
+
+namespace sph {
+namespace {
+
+Scene coursework(const std::string& name, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"--case", name};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return load_run_config(args).scene;
+}
+
+// The state of one particle, found by id (the arrays are in cell order).
+struct Body {
+    double x, y, vx, vy;
+};
+Body body(const Simulation& simulation, std::int64_t id) {
+    const Particles& p = simulation.particles();
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        if (p.id[k] == id) return {p.x[k], p.y[k], p.vx[k], p.vy[k]};
+    }
+    ADD_FAILURE() << "no particle with id " << id;
+    return {};
+}
+
+TEST(Physics, NoiseFreeGridHasTheSelfDensityAndMass) {
+    for (const std::string name : {"dam-break", "block-drop", "droplet"}) {
+        SerialComm comm;
+        Simulation simulation(coursework(name, {"--noise", "0"}), comm);
+        const double h = simulation.params().h, rho0 = simulation.params().rho0;
+        EXPECT_NEAR(simulation.mass(), std::numbers::pi * h * h * rho0 / 4, 1e-15) << name;
+        for (std::size_t i = 0; i < simulation.particles().size(); ++i) {
+            EXPECT_NEAR(simulation.particles().rho[i], rho0, 1e-10) << name;
+            EXPECT_NEAR(simulation.particles().p[i], 0.0, 1e-6) << name;
+        }
+    }
+}
+
+TEST(Physics, MassRescalingGivesTheRestDensityOnAverage) {
+    // With noise the densities vary, but m = N rho0 / sum(rho at m = 1) makes their mean rho0.
+    SerialComm comm;
+    Simulation simulation(coursework("dam-break"), comm);
+    double sum = 0.0;
+    for (const double rho : simulation.particles().rho) sum += rho;
+    EXPECT_NEAR(sum / static_cast<double>(simulation.particles().size()), simulation.params().rho0, 1e-9);
+}
+
+TEST(Physics, OneParticleFallsExactlyAsTheDiscreteSolutionUntilItBounces) {
+    SerialComm comm;
+    Simulation simulation(coursework("one-particle"), comm);
+    const double g = simulation.params().g, dt = simulation.params().dt, h = simulation.params().h;
+    const double y0 = 0.5;
+    long bounce_step = -1;
+    for (long n = 0; n < 4000; ++n) {
+        const double v_incoming = body(simulation, 0).vy - (n == 0 ? 0.5 : 1.0) * g * dt;
+        simulation.step();
+        const Body b = body(simulation, 0);
+        const double y_exact = y0 - g * dt * dt * static_cast<double>(n + 1) * static_cast<double>(n + 1) / 2;
+        if (y_exact < h) {
+            // The bounce: put back on the wall line, velocity -e times the incoming one.
+            EXPECT_EQ(b.y, h);
+            EXPECT_DOUBLE_EQ(b.vy, -simulation.params().e * v_incoming);
+            EXPECT_GT(b.vy, 0.0);
+            bounce_step = n + 1;
+            break;
+        }
+        // Exact up to the round-off of n additions.
+        const double round_off = 1e-16 * static_cast<double>(n + 1);
+        ASSERT_NEAR(b.y, y_exact, round_off) << "step " << n + 1;
+        ASSERT_NEAR(b.vy, -g * dt * (static_cast<double>(n) + 0.5), round_off * g * dt * n) << "step " << n + 1;
+        ASSERT_EQ(b.x, 0.5);
+        ASSERT_EQ(b.vx, 0.0);
+    }
+    // sqrt(2 (0.5 - 0.01) / g) / dt = 3160.6 steps
+    EXPECT_EQ(bounce_step, 3161);
+}
+
+TEST(Physics, ApproachWallsReverseWithoutMovingTheParticle) {
+    // The original report's variant: within h of the floor and moving down, the particle's velocity
+    // is reversed and damped before the position update; the position is not clamped.
+    Scene scene = coursework("one-particle", {"--walls", "approach"});
+    scene.particles.points = {{0.5, 0.009}};
+    scene.particles.velocity = {0.0, -0.1};
+    SerialComm comm;
+    Simulation simulation(scene, comm);
+    simulation.step();
+    const Body b = body(simulation, 0);
+    const double dt = scene.params.dt, g = scene.params.g;
+    const double v_reflected = -scene.params.e * (-0.1 - 0.5 * g * dt);
+    EXPECT_DOUBLE_EQ(b.vy, v_reflected);
+    EXPECT_DOUBLE_EQ(b.y, 0.009 + v_reflected * dt);  // still below h: not put back on the wall
+}
+
+TEST(Physics, TwoParticlesStayOnTheirVerticalLine) {
+    SerialComm comm;
+    Simulation simulation(coursework("two-particles", {"--T", "1"}), comm);
+    while (simulation.steps_done() < simulation.total_steps()) simulation.step();
+    for (const std::int64_t id : {0, 1}) {
+        EXPECT_EQ(body(simulation, id).x, 0.5);
+        EXPECT_EQ(body(simulation, id).vx, 0.0);
+    }
+    EXPECT_LT(body(simulation, 0).y - body(simulation, 1).y, 0.5);  // they did interact and fall
+}
+
+TEST(Physics, ThreeParticlesKeepTheirMirrorSymmetry) {
+    SerialComm comm;
+    Simulation simulation(coursework("three-particles", {"--T", "2"}), comm);
+    double largest_motion = 0.0;
+    while (simulation.steps_done() < simulation.total_steps()) {
+        simulation.step();
+        const Body left = body(simulation, 1), right = body(simulation, 2), top = body(simulation, 0);
+        // 0.495 and 0.505 are not exact mirror images in binary: that 1e-17 seed grows slowly.
+        ASSERT_NEAR(left.x - 0.5, 0.5 - right.x, 1e-10) << "step " << simulation.steps_done();
+        ASSERT_NEAR(left.y, right.y, 1e-10);
+        ASSERT_NEAR(left.vx, -right.vx, 1e-9);
+        ASSERT_NEAR(top.x, 0.5, 1e-10);
+        largest_motion = std::max(largest_motion, std::abs(left.x - 0.495));
+    }
+    EXPECT_GT(largest_motion, 1e-3);  // the pair was pushed apart: the symmetry was under load
+}
+
+TEST(Physics, PairForcesConserveMomentum) {
+    // A random cloud with walls and gravity off: sum of m a_i vanishes (Newton's third law of the
+    // pair terms), and total momentum stays constant over many steps.
+    Scene scene = coursework("dam-break", {"--walls", "none", "--terms", "pressure", "viscosity"});
+    scene.particles.blocks.clear();
+    std::mt19937_64 random(5);
+    std::uniform_real_distribution<double> u(0.45, 0.55), v(-0.5, 0.5);
+    for (int i = 0; i < 400; ++i) scene.particles.points.push_back({u(random), u(random)});
+    scene.particles.velocity = {0.3, -0.2};
+    SerialComm comm;
+    Simulation simulation(scene, comm);
+    const auto momentum = [&] {
+        std::array<double, 2> sum = {0.0, 0.0};
+        const Particles& p = simulation.particles();
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            sum[0] += simulation.mass() * p.vx[i];
+            sum[1] += simulation.mass() * p.vy[i];
+        }
+        return sum;
+    };
+    const auto before = momentum();
+    double force_scale = 0.0;
+    for (int s = 0; s < 200; ++s) {
+        simulation.step();
+        const Particles& p = simulation.particles();
+        double fx = 0.0, fy = 0.0, magnitude = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            fx += simulation.mass() * p.ax[i];
+            fy += simulation.mass() * p.ay[i];
+            magnitude += simulation.mass() * std::hypot(p.ax[i], p.ay[i]);
+        }
+        ASSERT_GT(magnitude, 0.0);
+        ASSERT_LT(std::hypot(fx, fy), 1e-12 * magnitude) << "step " << s;
+        force_scale = std::max(force_scale, magnitude);
+    }
+    const auto after = momentum();
+    EXPECT_NEAR(after[0], before[0], 1e-12 * force_scale);
+    EXPECT_NEAR(after[1], before[1], 1e-12 * force_scale);
+    EXPECT_GT(force_scale, 1.0);  // the cloud was compressed: forces were far from zero
+}
+
+TEST(Physics, EnergyIsConservedAwayFromWallsAndLostAtThem) {
+    // One particle in free fall: until the floor, total energy changes only by the half-step offset
+    // of the leap-frog velocities; the first bounce (e = 0.5) removes three quarters of E_k.
+    SerialComm comm;
+    Simulation simulation(coursework("one-particle", {"--T", "0.5"}), comm);
+    const double e0 = simulation.energies().total;
+    while (simulation.time() < 0.3) simulation.step();
+    EXPECT_NEAR(simulation.energies().total, e0, 1e-3 * e0);
+    while (simulation.steps_done() < simulation.total_steps()) simulation.step();
+    EXPECT_LT(simulation.energies().total, 0.9 * e0);
+}
+
+}  // namespace
+}  // namespace sph

@@ -1,0 +1,59 @@
+// Energies of the four validation scenes against an independent all-pairs implementation of the
+// model (tests/data/reference_validation_energies.txt), every 50 steps to T = 0.5.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "sph/config.hpp"
+#include "sph/simulation.hpp"
+
+namespace sph {
+namespace {
+
+struct Row {
+    long step;
+    double kinetic, potential, total;
+};
+
+std::map<std::string, std::vector<Row>> reference() {
+    std::ifstream in(std::string(SPH_TEST_DATA_DIR) + "/reference_validation_energies.txt");
+    EXPECT_TRUE(in) << "missing reference data";
+    std::map<std::string, std::vector<Row>> rows;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream fields(line);
+        std::string scene;
+        Row row{};
+        double t = 0;
+        fields >> scene >> row.step >> t >> row.kinetic >> row.potential >> row.total;
+        rows[scene].push_back(row);
+    }
+    return rows;
+}
+
+TEST(Regression, ValidationScenesMatchTheIndependentImplementation) {
+    const auto scenes = reference();
+    ASSERT_EQ(scenes.size(), 4u);
+    for (const auto& [name, rows] : scenes) {
+        SerialComm comm;
+        Simulation simulation(load_run_config({"--case", name, "--T", "0.5"}).scene, comm);
+        std::size_t next = 0;
+        while (simulation.steps_done() < simulation.total_steps() && next < rows.size()) {
+            simulation.step();
+            if (simulation.steps_done() != rows[next].step) continue;
+            const Row& want = rows[next++];
+            const Energies& got = simulation.energies();
+            EXPECT_NEAR(got.kinetic, want.kinetic, 1e-9 * std::abs(want.kinetic) + 1e-15) << name << " step " << want.step;
+            EXPECT_NEAR(got.potential, want.potential, 1e-9 * std::abs(want.potential)) << name << " step " << want.step;
+            EXPECT_NEAR(got.total, want.total, 1e-9 * std::abs(want.total)) << name << " step " << want.step;
+        }
+        EXPECT_EQ(next, rows.size()) << name;
+    }
+}
+
+}  // namespace
+}  // namespace sph
