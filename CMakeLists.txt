@@ -10,7 +10,6 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(SPH_WITH_VTK "Build the VTK render library (frames, .vtp, energy plot)" OFF)
 option(SPH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SPH_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
 
@@ -23,13 +22,13 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_compile_options(-fno-math-errno)
 
 add_subdirectory(src)
-if(SPH_WITH_VTK)
-  add_subdirectory(render)
-endif()
 
 if(SPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SPH_BUILD_BENCHMARKS)
+  add_subdirectory(tests/benchmarks)
 endif()
 
 install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sph-vis/cases FILES_MATCHING PATTERN "*.ini")

@@ -1,0 +1,97 @@
+// Google Benchmark for the core loops on the refined dam break (h = 0.000625: 102,400 particles,
+// dt scaled to keep c dt / h fixed). items_per_second is particles per second for one pass, and
+// particle-steps per second for BM_Step.
+#include <benchmark/benchmark.h>
+
+#include "sph/config.hpp"
+#include "sph/simulation.hpp"
+
+namespace {
+
+sph::Scene refined_dam_break() {
+    return sph::load_run_config({"--case", "dam-break", "--h", "0.000625", "--dt", "6.25e-6"}).scene;
+}
+
+// A state a little into the collapse, so that neighbours are closer than the initial lattice.
+struct Developed {
+    Developed() : simulation(refined_dam_break(), comm) {
+        for (int s = 0; s < 100; ++s) simulation.step();
+    }
+    sph::SerialComm comm;
+    sph::Simulation simulation;
+};
+
+Developed& developed() {
+    static Developed state;
+    return state;
+}
+
+void BM_GridBin(benchmark::State& state) {
+    sph::Particles particles = developed().simulation.particles();
+    sph::CellGrid grid(developed().simulation.params().h);
+    for (auto _ : state) {
+        grid.bin(particles);
+        benchmark::DoNotOptimize(particles.x.data());
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<long>(particles.size()));
+}
+
+void BM_Density(benchmark::State& state) {
+    const auto& simulation = developed().simulation;
+    sph::Particles particles = simulation.particles();
+    sph::CellGrid grid(simulation.params().h);
+    grid.bin(particles);
+    const sph::Kernels kernels(simulation.params().h);
+    for (auto _ : state) {
+        sph::compute_density(particles, grid, kernels, simulation.mass());
+        benchmark::DoNotOptimize(particles.rho.data());
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<long>(particles.size()));
+}
+
+void BM_Forces(benchmark::State& state) {
+    const auto& simulation = developed().simulation;
+    sph::Particles particles = simulation.particles();
+    sph::CellGrid grid(simulation.params().h);
+    grid.bin(particles);
+    const sph::Kernels kernels(simulation.params().h);
+    sph::compute_density(particles, grid, kernels, simulation.mass());
+    std::vector<double> volume;
+    sph::compute_pressure(particles, simulation.params().k, simulation.params().rho0, simulation.mass(), volume);
+    const sph::Accelerations accelerations(simulation.params(), simulation.scene().terms);
+    for (auto _ : state) {
+        accelerations.compute(particles, grid, kernels, volume);
+        benchmark::DoNotOptimize(particles.ax.data());
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<long>(particles.size()));
+}
+
+void BM_Step(benchmark::State& state) {
+    auto& simulation = developed().simulation;
+    for (auto _ : state) simulation.step();
+    state.SetItemsProcessed(state.iterations() * static_cast<long>(simulation.global_count()));
+    state.counters["particles"] = static_cast<double>(simulation.global_count());
+}
+
+// The whole block-drop scene, T = 2 (20,000 steps, 651 particles), without file output.
+void BM_BlockDropWholeRun(benchmark::State& state) {
+    const sph::Scene scene = sph::load_run_config({"--case", "block-drop"}).scene;
+    long particle_steps = 0;
+    for (auto _ : state) {
+        sph::SerialComm comm;
+        sph::Simulation simulation(scene, comm);
+        while (simulation.steps_done() < simulation.total_steps()) simulation.step();
+        particle_steps += static_cast<long>(simulation.global_count()) * simulation.steps_done();
+    }
+    state.SetItemsProcessed(particle_steps);
+}
+
+BENCHMARK(BM_GridBin)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Density)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Forces)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Step)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BlockDropWholeRun)->Unit(benchmark::kSecond)->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();
