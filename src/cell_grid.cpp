@@ -6,8 +6,7 @@
 namespace sph {
 
 CellGrid::CellGrid(double h, double extent)
-    : inverse_cell_size_(1.0 / (h * (1.0 + 1e-12))),
-      last_coordinate_(static_cast<int>(extent * inverse_cell_size_)) {}
+    : inverse_cell_size_(1.0 / (h * (1.0 + 1e-12))), last_coordinate_(static_cast<int>(extent * inverse_cell_size_)) {}
 
 int CellGrid::cell_coordinate(double position) const {
     const double scaled = position * inverse_cell_size_;

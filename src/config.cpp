@@ -23,9 +23,17 @@ const std::vector<std::string> coursework_cases = {
 
 // What each scene key expects, for error messages.
 const std::map<std::string, std::string> expected_value = {
-    {"k", "a number"},       {"rho0", "a number"},      {"mu", "a number"},   {"g", "a number"},
-    {"h", "a number"},       {"e", "a number"},         {"dt", "a number"},   {"T", "a number"},
-    {"spacing", "a number"}, {"noise", "a number"},     {"seed", "a non-negative integer"},
+    {"k", "a number"},
+    {"rho0", "a number"},
+    {"mu", "a number"},
+    {"g", "a number"},
+    {"h", "a number"},
+    {"e", "a number"},
+    {"dt", "a number"},
+    {"T", "a number"},
+    {"spacing", "a number"},
+    {"noise", "a number"},
+    {"seed", "a non-negative integer"},
     {"walls", "clamp, approach or none"},
     {"terms", "a list of pressure, viscosity, gravity"},
     {"outputs", "a list of energy, positions"},
@@ -197,10 +205,15 @@ void read_terms(const po::variables_map& vm, Terms& terms, const std::string& or
     if (!vm.count("terms")) return;
     terms = Terms{false, false, false};
     for (const auto& term : tokens_of(vm, "terms")) {
-        if (term == "pressure") terms.pressure = true;
-        else if (term == "viscosity") terms.viscosity = true;
-        else if (term == "gravity") terms.gravity = true;
-        else throw ConfigError(origin + ": key 'terms': unknown term '" + term + "' (expected pressure, viscosity, gravity)");
+        if (term == "pressure")
+            terms.pressure = true;
+        else if (term == "viscosity")
+            terms.viscosity = true;
+        else if (term == "gravity")
+            terms.gravity = true;
+        else
+            throw ConfigError(origin + ": key 'terms': unknown term '" + term +
+                              "' (expected pressure, viscosity, gravity)");
     }
 }
 
@@ -208,9 +221,12 @@ void read_outputs(const po::variables_map& vm, Outputs& outputs, const std::stri
     if (!vm.count("outputs")) return;
     outputs = Outputs{false, false};
     for (const auto& name : tokens_of(vm, "outputs")) {
-        if (name == "energy") outputs.energy = true;
-        else if (name == "positions") outputs.positions = true;
-        else throw ConfigError(origin + ": key 'outputs': unknown output '" + name + "' (expected energy, positions)");
+        if (name == "energy")
+            outputs.energy = true;
+        else if (name == "positions")
+            outputs.positions = true;
+        else
+            throw ConfigError(origin + ": key 'outputs': unknown output '" + name + "' (expected energy, positions)");
     }
 }
 
@@ -228,8 +244,16 @@ Scene scene_from(const po::variables_map& vm, const std::filesystem::path& file)
     scene.name = vm.count("name") ? vm["name"].as<std::string>() : file.stem().string();
     auto& p = scene.params;
     const std::pair<const char*, double*> numbers[] = {
-        {"k", &p.k}, {"rho0", &p.rho0}, {"mu", &p.mu}, {"g", &p.g}, {"h", &p.h}, {"e", &p.e}, {"dt", &p.dt},
-        {"T", &p.T}, {"spacing", &scene.particles.spacing}, {"noise", &scene.particles.noise},
+        {"k", &p.k},
+        {"rho0", &p.rho0},
+        {"mu", &p.mu},
+        {"g", &p.g},
+        {"h", &p.h},
+        {"e", &p.e},
+        {"dt", &p.dt},
+        {"T", &p.T},
+        {"spacing", &scene.particles.spacing},
+        {"noise", &scene.particles.noise},
     };
     for (const auto& [key, target] : numbers) {
         if (vm.count(key)) *target = vm[key].as<double>();
@@ -240,7 +264,8 @@ Scene scene_from(const po::variables_map& vm, const std::filesystem::path& file)
     read_outputs(vm, scene.outputs, origin);
 
     for (const auto& t : tuples_of(vm, "point", 2, p.h, origin)) scene.particles.points.push_back({t[0], t[1]});
-    for (const auto& t : tuples_of(vm, "block", 4, p.h, origin)) scene.particles.blocks.push_back({t[0], t[1], t[2], t[3]});
+    for (const auto& t : tuples_of(vm, "block", 4, p.h, origin))
+        scene.particles.blocks.push_back({t[0], t[1], t[2], t[3]});
     for (const auto& t : tuples_of(vm, "disc", 3, p.h, origin)) scene.particles.discs.push_back({t[0], t[1], t[2]});
     const auto velocity = tuples_of(vm, "velocity", 2, p.h, origin);
     if (velocity.size() > 1) throw ConfigError(origin + ": key 'velocity': expected one pair VX VY");
@@ -264,8 +289,15 @@ void validate_scene(const Scene& scene, const std::function<std::string(const st
             throw ConfigError(message.str());
         }
     };
-    for (const auto& [key, value] : {std::pair{"k", p.k}, {"rho0", p.rho0}, {"mu", p.mu}, {"g", p.g}, {"h", p.h},
-                                     {"e", p.e}, {"dt", p.dt}, {"T", p.T}, {"spacing", scene.particles.spacing},
+    for (const auto& [key, value] : {std::pair{"k", p.k},
+                                     {"rho0", p.rho0},
+                                     {"mu", p.mu},
+                                     {"g", p.g},
+                                     {"h", p.h},
+                                     {"e", p.e},
+                                     {"dt", p.dt},
+                                     {"T", p.T},
+                                     {"spacing", scene.particles.spacing},
                                      {"noise", scene.particles.noise}}) {
         require(std::isfinite(value), key, value, "a finite number");
     }
@@ -293,7 +325,8 @@ void validate_scene(const Scene& scene, const std::function<std::string(const st
         }
     }
     for (const auto& d : scene.particles.discs) {
-        if (!(std::isfinite(d.cx + d.cy + d.r) && d.r >= 0)) throw ConfigError(origin + ": disc needs a finite radius >= 0");
+        if (!(std::isfinite(d.cx + d.cy + d.r) && d.r >= 0))
+            throw ConfigError(origin + ": disc needs a finite radius >= 0");
     }
     for (const double v : scene.particles.velocity) require(std::isfinite(v), "velocity", v, "finite numbers");
     if (scene.particles.points.empty() && scene.particles.blocks.empty() && scene.particles.discs.empty()) {

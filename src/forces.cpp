@@ -5,6 +5,10 @@
 namespace sph {
 namespace {
 
+// Both passes below walk the cells with plain loops rather than through a shared visitor taking a
+// lambda: with the lambda, GCC 12 kept the array pointers in memory and the force pass ran twice
+// as slow (BM_Forces, 5.4 ms against 10.5 ms).
+
 // One pass over all pairs for the pair terms chosen at compile time, then step 6 with gravity.
 // Candidates outside the support add exact zeros, which leave a sum's bits unchanged: the result
 // is the same as visiting only the interacting pairs, in the same order.
@@ -97,9 +101,12 @@ void compute_pressure(Particles& particles, double k, double rho0, double mass, 
 
 Accelerations::Accelerations(const ModelParams& params, const Terms& terms)
     : pair_loop_(nullptr), mu_(params.mu), g_(terms.gravity ? params.g : 0.0) {
-    if (terms.pressure && terms.viscosity) pair_loop_ = pair_loop<true, true>;
-    else if (terms.pressure) pair_loop_ = pair_loop<true, false>;
-    else if (terms.viscosity) pair_loop_ = pair_loop<false, true>;
+    if (terms.pressure && terms.viscosity)
+        pair_loop_ = pair_loop<true, true>;
+    else if (terms.pressure)
+        pair_loop_ = pair_loop<true, false>;
+    else if (terms.viscosity)
+        pair_loop_ = pair_loop<false, true>;
 }
 
 void Accelerations::compute(Particles& particles, const CellGrid& grid, const Kernels& kernels,

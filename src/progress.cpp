@@ -10,7 +10,9 @@ double seconds_between(std::chrono::steady_clock::time_point a, std::chrono::ste
 }
 }  // namespace
 
-void Progress::start(const Simulation&) { started_ = last_line_ = Clock::now(); }
+void Progress::start(const Simulation&) {
+    started_ = last_line_ = Clock::now();
+}
 
 void Progress::after_step(const Simulation& simulation) {
     // Reading the clock is cheap, but not free on every step of a small scene.
@@ -31,9 +33,10 @@ void Progress::finish(const Simulation& simulation) {
     const double elapsed = seconds_between(started_, Clock::now());
     if (live_line_) std::fprintf(stderr, "\r\033[K");
     const double particle_steps = static_cast<double>(simulation.global_count()) * simulation.steps_done();
-    std::fprintf(stderr, "%s: %zu particles, %ld steps to t = %g s in %.2f s (%.3g particle-steps/s) on %d rank%s -> %s\n",
-                 simulation.scene().name.c_str(), simulation.global_count(), simulation.steps_done(),
-                 simulation.time(), elapsed, elapsed > 0 ? particle_steps / elapsed : 0.0, simulation.comm().size(),
+    std::fprintf(stderr,
+                 "%s: %zu particles, %ld steps to t = %g s in %.2f s (%.3g particle-steps/s) on %d rank%s -> %s\n",
+                 simulation.scene().name.c_str(), simulation.global_count(), simulation.steps_done(), simulation.time(),
+                 elapsed, elapsed > 0 ? particle_steps / elapsed : 0.0, simulation.comm().size(),
                  simulation.comm().size() == 1 ? "" : "s", output_dir_.c_str());
 }
 

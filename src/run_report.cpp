@@ -7,7 +7,9 @@
 
 namespace sph {
 
-void RunReport::start(const Simulation&) { started_ = std::chrono::steady_clock::now(); }
+void RunReport::start(const Simulation&) {
+    started_ = std::chrono::steady_clock::now();
+}
 
 void RunReport::finish(const Simulation& simulation) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
@@ -19,8 +21,8 @@ void RunReport::finish(const Simulation& simulation) {
     nlohmann::ordered_json report;
     report["scene"] = scene.name;
     report["case_file"] = scene.source_file;
-    report["parameters"] = {{"k", p.k},   {"rho0", p.rho0}, {"mu", p.mu}, {"g", p.g},
-                            {"h", p.h},   {"e", p.e},       {"dt", p.dt}, {"T", p.T}};
+    report["parameters"] = {{"k", p.k}, {"rho0", p.rho0}, {"mu", p.mu}, {"g", p.g},
+                            {"h", p.h}, {"e", p.e},       {"dt", p.dt}, {"T", p.T}};
     report["walls"] = to_string(scene.walls);
     auto terms = nlohmann::json::array();
     if (scene.terms.pressure) terms.push_back("pressure");

@@ -4,13 +4,18 @@
 
 namespace sph {
 
-long step_count(const ModelParams& params) { return std::lround(params.T / params.dt); }
+long step_count(const ModelParams& params) {
+    return std::lround(params.T / params.dt);
+}
 
 const char* to_string(WallMode mode) {
     switch (mode) {
-        case WallMode::clamp: return "clamp";
-        case WallMode::approach: return "approach";
-        case WallMode::none: return "none";
+        case WallMode::clamp:
+            return "clamp";
+        case WallMode::approach:
+            return "approach";
+        case WallMode::none:
+            return "none";
     }
     return "?";
 }

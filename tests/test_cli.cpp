@@ -31,9 +31,8 @@ std::string read_file(const fs::path& path) {
 class Cli : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("sph-cli-" + std::to_string(::getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        dir_ = fs::temp_directory_path() / ("sph-cli-" + std::to_string(::getpid()) + "-" +
+                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
@@ -151,7 +150,8 @@ TEST_F(Cli, EveryScenesWritesWellFormedFiles) {
         EXPECT_EQ(report["parameters"]["dt"], 1e-4);
         EXPECT_GT(report["wall_time_s"].get<double>(), 0.0);
         EXPECT_GT(report["particle_steps_per_second"].get<double>(), 0.0);
-        for (const char* stage : {"bin", "density", "pressure", "forces", "integrate", "walls", "energies", "observe"}) {
+        for (const char* stage :
+             {"bin", "density", "pressure", "forces", "integrate", "walls", "energies", "observe"}) {
             EXPECT_TRUE(report["stage_seconds"].contains(stage)) << stage;
         }
     }

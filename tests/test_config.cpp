@@ -2,8 +2,8 @@
 // names the file, line or key and what was expected.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <unistd.h>
+#include <cmath>
 
 #include <fstream>
 
@@ -86,7 +86,8 @@ TEST(Config, MalformedValuesNameTheKeyAndWhatWasExpected) {
     CaseFile word("point = 0.5 half\n");
     EXPECT_NE(error_of({"--case", word.path()}).find("'half' is not a number"), std::string::npos);
     CaseFile walls(std::string(valid_scene) + "walls = sticky\n");
-    EXPECT_NE(error_of({"--case", walls.path()}).find("'sticky' is not one of clamp, approach, none"), std::string::npos);
+    EXPECT_NE(error_of({"--case", walls.path()}).find("'sticky' is not one of clamp, approach, none"),
+              std::string::npos);
     CaseFile terms(std::string(valid_scene) + "terms = pressure magic\n");
     EXPECT_NE(error_of({"--case", terms.path()}).find("unknown term 'magic'"), std::string::npos);
     EXPECT_NE(error_of({"--case", "dam-break", "--dt", "fast"}).find("expected a number"), std::string::npos);

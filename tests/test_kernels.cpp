@@ -19,7 +19,7 @@ TEST(Kernels, DensityKernelAtChosenQ) {
     EXPECT_DOUBLE_EQ(k.density(0.0), 4.0 / (pi * h * h));
     const double r = 0.5 * h;
     EXPECT_DOUBLE_EQ(k.density(r * r), 4.0 / (pi * h * h) * 0.75 * 0.75 * 0.75);
-    EXPECT_EQ(k.density(h * h), 0.0);        // q = 1 is outside the support
+    EXPECT_EQ(k.density(h * h), 0.0);  // q = 1 is outside the support
     EXPECT_EQ(k.density(4 * h * h), 0.0);
     EXPECT_DOUBLE_EQ(k.density_shape(r * r) * k.density_coefficient, k.density(r * r));
     EXPECT_EQ(k.density_shape(1.5 * h * h), 0.0);

@@ -47,8 +47,10 @@ TEST(Regression, ValidationScenesMatchTheIndependentImplementation) {
             if (simulation.steps_done() != rows[next].step) continue;
             const Row& want = rows[next++];
             const Energies& got = simulation.energies();
-            EXPECT_NEAR(got.kinetic, want.kinetic, 1e-9 * std::abs(want.kinetic) + 1e-15) << name << " step " << want.step;
-            EXPECT_NEAR(got.potential, want.potential, 1e-9 * std::abs(want.potential)) << name << " step " << want.step;
+            EXPECT_NEAR(got.kinetic, want.kinetic, 1e-9 * std::abs(want.kinetic) + 1e-15)
+                << name << " step " << want.step;
+            EXPECT_NEAR(got.potential, want.potential, 1e-9 * std::abs(want.potential))
+                << name << " step " << want.step;
             EXPECT_NEAR(got.total, want.total, 1e-9 * std::abs(want.total)) << name << " step " << want.step;
         }
         EXPECT_EQ(next, rows.size()) << name;

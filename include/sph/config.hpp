@@ -22,7 +22,7 @@ struct RunConfig {
     Scene scene;
     std::filesystem::path output_dir;
     bool quiet = false;
-    bool help = false;        ///< --help was given; help_text holds what to print
+    bool help = false;  ///< --help was given; help_text holds what to print
     std::string help_text;
 };
 

@@ -18,7 +18,10 @@ inline double keep_if(bool keep, double value) {
 /// Kernel constants for one support radius h [m].
 struct Kernels {
     explicit Kernels(double h)
-        : h(h), h2(h * h), inverse_h(1.0 / h), inverse_h2(1.0 / (h * h)),
+        : h(h),
+          h2(h * h),
+          inverse_h(1.0 / h),
+          inverse_h2(1.0 / (h * h)),
           density_coefficient(4.0 / (std::numbers::pi * h * h)),
           pressure_coefficient(30.0 / (std::numbers::pi * h * h * h)),
           viscous_coefficient(40.0 / (std::numbers::pi * h * h * h * h)) {}
@@ -54,7 +57,9 @@ struct Kernels {
 };
 
 /// Step 2: the equation of state p = k (rho - rho0) [Pa].
-inline double pressure_of(double rho, double k, double rho0) { return k * (rho - rho0); }
+inline double pressure_of(double rho, double k, double rho0) {
+    return k * (rho - rho0);
+}
 
 /// Step 3, one pair, without the constant factor: F^p_i = -sum_j (m / rho_j) (p_i + p_j) / 2 grad phi_p
 /// with grad phi_p = -30 / (pi h^3) r_ij (1 - q)^2 / q equals pressure_scale(h) * sum_j s_ij r_ij with
@@ -66,7 +71,9 @@ inline double pressure_pair(bool interacts, double q, double volume_j, double p_
     return keep_if(interacts, volume_j * (p_i + p_j) * (one_minus_q * one_minus_q / q));
 }
 /// 1/2 * 30 / (pi h^3): the two minus signs of step 3 cancel.
-inline double pressure_scale(const Kernels& kernels) { return 0.5 * kernels.pressure_coefficient; }
+inline double pressure_scale(const Kernels& kernels) {
+    return 0.5 * kernels.pressure_coefficient;
+}
 
 /// Step 4, one pair, without the constant factor: F^v_i = -mu sum_j (m / rho_j) v_ij lap phi_v with
 /// lap phi_v = 40 / (pi h^4) (1 - q) equals viscous_scale * sum_j s_ij v_ij, s_ij = (m / rho_j) (1 - q).
@@ -75,6 +82,8 @@ inline double viscous_pair(bool in_support, double q, double volume_j) {
     return keep_if(in_support, volume_j * (1.0 - q));
 }
 /// -mu * 40 / (pi h^4).
-inline double viscous_scale(const Kernels& kernels, double mu) { return -mu * kernels.viscous_coefficient; }
+inline double viscous_scale(const Kernels& kernels, double mu) {
+    return -mu * kernels.viscous_coefficient;
+}
 
 }  // namespace sph

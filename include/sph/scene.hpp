@@ -50,9 +50,9 @@ struct ParticleSources {
     std::vector<std::array<double, 2>> points;
     std::vector<GridBlock> blocks;
     std::vector<GridDisc> discs;
-    double spacing = 0.0;         ///< grid spacing [m]; 0 means "use h"
-    double noise = 0.0;           ///< amplitude of the initial noise as a fraction of the spacing
-    std::uint64_t seed = 0;       ///< key of the counter-based noise generator
+    double spacing = 0.0;    ///< grid spacing [m]; 0 means "use h"
+    double noise = 0.0;      ///< amplitude of the initial noise as a fraction of the spacing
+    std::uint64_t seed = 0;  ///< key of the counter-based noise generator
     /// Initial velocity given to every particle [m/s].
     std::array<double, 2> velocity = {0.0, 0.0};
 };
@@ -63,8 +63,8 @@ struct Outputs {
 };
 
 struct Scene {
-    std::string name;          ///< used for the default output folder and reports
-    std::string source_file;   ///< the case file it was read from (empty if none)
+    std::string name;         ///< used for the default output folder and reports
+    std::string source_file;  ///< the case file it was read from (empty if none)
     ModelParams params;
     WallMode walls = WallMode::clamp;
     Terms terms;
