@@ -1,5 +1,7 @@
 add_library(sph_core
   cell_grid.cpp
+  comm.cpp
+  decomposition.cpp
   config.cpp
   energy_log.cpp
   exact_sum.cpp
@@ -23,7 +25,12 @@ target_compile_definitions(sph_core PRIVATE
   SPH_INSTALLED_CASES_DIR="${CMAKE_INSTALL_FULLDATADIR}/sph-vis/cases"
   SPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
+# The MPI communicator: its own library, so that the core and its tests never need MPI.
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_library(sph_mpi mpi_comm.cpp)
+target_link_libraries(sph_mpi PUBLIC sph_core PRIVATE MPI::MPI_CXX)
+
 add_executable(sph-vis main.cpp)
-target_link_libraries(sph-vis PRIVATE sph_core)
+target_link_libraries(sph-vis PRIVATE sph_core sph_mpi)
 set_target_properties(sph-vis PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS sph-vis)

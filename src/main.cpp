@@ -8,6 +8,7 @@
 
 #include "sph/config.hpp"
 #include "sph/energy_log.hpp"
+#include "sph/mpi_comm.hpp"
 #include "sph/positions_file.hpp"
 #include "sph/progress.hpp"
 #include "sph/run_report.hpp"
@@ -28,29 +29,55 @@ sph::Observers make_observers(const sph::RunConfig& config) {
     return observers;
 }
 
-}  // namespace
+void report(const sph::Comm& comm, const char* message) {
+    if (comm.size() == 1) {
+        std::fprintf(stderr, "sph-vis: %s\n", message);
+    } else {
+        std::fprintf(stderr, "sph-vis: rank %d of %d: %s\n", comm.rank(), comm.size(), message);
+    }
+}
 
-int main(int argc, char** argv) {
+int run(sph::Comm& comm, const std::vector<std::string>& args) {
     sph::RunConfig config;
     try {
-        config = sph::load_run_config(std::vector<std::string>(argv + 1, argv + argc));
+        config = sph::load_run_config(args);
     } catch (const sph::ConfigError& error) {
-        std::fprintf(stderr, "sph-vis: %s\n", error.what());
+        // Every rank reads the same input and fails the same way; one of them says so.
+        if (comm.rank() == 0) std::fprintf(stderr, "sph-vis: %s\n", error.what());
         return exit_bad_input;
     }
     if (config.help) {
-        std::fputs(config.help_text.c_str(), stdout);
+        if (comm.rank() == 0) std::fputs(config.help_text.c_str(), stdout);
         return 0;
     }
     try {
-        std::filesystem::create_directories(config.output_dir);
-        sph::SerialComm comm;
+        sph::on_all_ranks(comm, [&] {
+            if (comm.rank() == 0) std::filesystem::create_directories(config.output_dir);
+        });
         sph::Simulation simulation(config.scene, comm);
         auto observers = make_observers(config);
         sph::run_to_end(simulation, observers);
+    } catch (const sph::RankFailure& failure) {
+        if (*failure.what() != '\0') report(comm, failure.what());
+        return exit_runtime_error;
     } catch (const std::exception& error) {
-        std::fprintf(stderr, "sph-vis: %s\n", error.what());
+        // A failure the other ranks cannot know of: they may be waiting for this one.
+        report(comm, error.what());
+        if (comm.size() > 1) comm.abort(exit_runtime_error);
         return exit_runtime_error;
     }
     return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::unique_ptr<sph::Comm> comm;
+    try {
+        comm = sph::make_world_comm(argc, argv);
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "sph-vis: cannot start MPI: %s\n", error.what());
+        return exit_runtime_error;
+    }
+    return run(*comm, std::vector<std::string>(argv + 1, argv + argc));
 }

@@ -9,8 +9,8 @@ void Particles::resize(std::size_t n) {
 
 void Particles::permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch) {
     const std::size_t n = order.size();
-    scratch.resize(n);
     for (auto* field : {&x, &y, &vx, &vy, &rho, &p, &ax, &ay}) {
+        scratch.resize(n);  // after a swap, scratch holds the previous field's buffer and size
         for (std::size_t k = 0; k < n; ++k) scratch[k] = (*field)[order[k]];
         field->swap(scratch);
     }

@@ -32,6 +32,11 @@ void RunReport::finish(const Simulation& simulation) {
     report["particles"] = simulation.global_count();
     report["mass"] = simulation.mass();
     report["ranks"] = simulation.comm().size();
+    const LoadBalance& balance = simulation.load_balance();
+    report["load_imbalance"] = {{"mean", balance.mean_imbalance},
+                                {"last", balance.last_imbalance},
+                                {"rebalances", balance.rebalances},
+                                {"column_cuts", simulation.decomposition().cuts()}};
     report["steps"] = simulation.steps_done();
     report["simulated_time_s"] = simulation.time();
     report["wall_time_s"] = wall;

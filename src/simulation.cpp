@@ -1,58 +1,135 @@
 #include "sph/simulation.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
 #include "sph/initial_conditions.hpp"
 
 namespace sph {
+namespace {
+
+// What crosses between ranks for a particle that moves or is copied as halo.
+struct MovingParticle {
+    double x, y, vx, vy;
+    std::int64_t id;
+};
+
+// What rank 0 gathers for observers that need the whole set.
+struct GatheredParticle {
+    double x, y, vx, vy, rho, p;
+    std::int64_t id;
+};
+
+template <typename Record>
+void append_record(Bytes& bytes, const Record& record) {
+    const auto* raw = reinterpret_cast<const std::byte*>(&record);
+    bytes.insert(bytes.end(), raw, raw + sizeof record);
+}
+
+template <typename Record>
+std::vector<Record> records_of(const Bytes& bytes) {
+    std::vector<Record> records(bytes.size() / sizeof(Record));
+    if (!records.empty()) std::memcpy(records.data(), bytes.data(), records.size() * sizeof(Record));
+    return records;
+}
+
+MovingParticle moving(const Particles& p, std::size_t i) {
+    return {p.x[i], p.y[i], p.vx[i], p.vy[i], p.id[i]};
+}
+
+void append_particle(Particles& p, const MovingParticle& m) {
+    p.x.push_back(m.x);
+    p.y.push_back(m.y);
+    p.vx.push_back(m.vx);
+    p.vy.push_back(m.vy);
+    p.id.push_back(m.id);
+    for (auto* field : {&p.rho, &p.p, &p.ax, &p.ay}) field->push_back(0.0);
+}
+
+// The busiest rank owning more than 10 % above the mean triggers a rebalance.
+constexpr double rebalance_threshold = 1.1;
+
+}  // namespace
 
 Simulation::Simulation(const Scene& scene, Comm& comm)
     : scene_(scene),
       comm_(comm),
       kernels_(scene.params.h),
       grid_(scene.params.h),
+      decomposition_(comm.size(), grid_.domain_columns()),
       accelerations_(scene.params, scene.terms),
       walls_{scene.walls, scene.params.h, scene.params.e},
-      total_steps_(step_count(scene.params)) {
+      total_steps_(step_count(scene.params)),
+      halo_begin_(comm.size() + 1, 0),
+      halo_sent_(comm.size()),
+      send_slots_(comm.size()),
+      recv_slots_(comm.size()) {
+    stage_.migrate = timers_.add("migrate");
+    stage_.halo_positions = timers_.add("halo positions");
     stage_.bin = timers_.add("bin");
     stage_.density = timers_.add("density");
+    stage_.halo_density = timers_.add("halo density");
     stage_.pressure = timers_.add("pressure");
     stage_.forces = timers_.add("forces");
     stage_.integrate = timers_.add("integrate");
     stage_.walls = timers_.add("walls");
     stage_.energies = timers_.add("energies");
 
+    // Every rank generates the same initial set (it depends only on the scene) and starts with a
+    // round-robin share of it; the first rebalance then cuts strips at the count quantiles.
     const auto positions = initial_positions(scene_);
-    // Every rank generates the same set; this rank keeps all of it until decomposition owns a share.
-    particles_.resize(positions.size());
-    for (std::size_t i = 0; i < positions.size(); ++i) {
-        particles_.id[i] = static_cast<std::int64_t>(i);
-        particles_.x[i] = positions[i][0];
-        particles_.y[i] = positions[i][1];
-        particles_.vx[i] = scene_.particles.velocity[0];
-        particles_.vy[i] = scene_.particles.velocity[1];
-    }
     global_count_ = positions.size();
+    for (std::size_t id = 0; id < positions.size(); ++id) {
+        if (static_cast<int>(id % static_cast<std::size_t>(comm_.size())) != comm_.rank()) continue;
+        append_particle(particles_, {positions[id][0], positions[id][1], scene_.particles.velocity[0],
+                                     scene_.particles.velocity[1], static_cast<std::int64_t>(id)});
+    }
+    rebalance();
+    balance_.rebalances = 0;
 
-    // Mass rescaling: densities with m = 1, then m = N rho0 / sum rho, summed exactly so that the
-    // result does not depend on the order of the terms or the number of ranks.
-    bin_and_density(1.0);
+    // Mass rescaling: densities with m = 1, then m = N rho0 / sum rho over the owned particles,
+    // summed exactly so that the result does not depend on the order or the number of ranks.
+    prepare_neighbours(1.0);
     ExactSum density_sum;
-    for (const double rho : particles_.rho) density_sum.add(rho);
-    comm_.sum_all(density_sum);
+    for (std::size_t k = 0; k < particles_.size(); ++k) {
+        if (is_owned_[k]) density_sum.add(particles_.rho[k]);
+    }
+    sum_all(comm_, {&density_sum});
     mass_ = static_cast<double>(global_count_) * scene_.params.rho0 / density_sum.value();
-    bin_and_density(mass_);
+    drop_halos();
+    prepare_neighbours(mass_);
+    drop_halos();
     energies_ = measure_energies();
 }
 
-void Simulation::bin_and_density(double mass) {
+void Simulation::prepare_neighbours(double mass) {
+    {
+        auto timer = timers_.time(stage_.migrate);
+        rebalance_if_needed();
+        migrate();
+    }
+    {
+        auto timer = timers_.time(stage_.halo_positions);
+        send_halo_positions();
+    }
     {
         auto timer = timers_.time(stage_.bin);
         grid_.bin(particles_);
+        record_halo_slots();
     }
     {
         auto timer = timers_.time(stage_.density);
         compute_density(particles_, grid_, kernels_, mass);
     }
     {
+        auto timer = timers_.time(stage_.halo_density);
+        send_halo_densities();
+    }
+    {
+        // Pressure follows from density by the equation of state, so halo copies compute it
+        // themselves from the density their owner sent: the same bits as the owner's.
         auto timer = timers_.time(stage_.pressure);
         compute_pressure(particles_, scene_.params.k, scene_.params.rho0, mass, volume_);
     }
@@ -62,10 +139,11 @@ void Simulation::step() {
     const double dt = scene_.params.dt;
     // The first step only uses dt / 2 for the velocity, so that velocities live at half steps.
     const double kick_dt = steps_done_ == 0 ? 0.5 * dt : dt;
-    bin_and_density(mass_);
+    prepare_neighbours(mass_);
     {
         auto timer = timers_.time(stage_.forces);
         accelerations_.compute(particles_, grid_, kernels_, volume_);
+        drop_halos();
     }
     {
         auto timer = timers_.time(stage_.integrate);
@@ -88,6 +166,121 @@ void Simulation::step() {
     energies_ = measure_energies();
 }
 
+void Simulation::rebalance_if_needed() {
+    if (comm_.size() == 1) return;
+    const double most = comm_.max_all(static_cast<double>(particles_.size()));
+    const double mean = static_cast<double>(global_count_) / comm_.size();
+    balance_.last_imbalance = mean > 0 ? most / mean : 1.0;
+    imbalance_sum_ += balance_.last_imbalance;
+    balance_.mean_imbalance = imbalance_sum_ / static_cast<double>(++imbalance_samples_);
+    // No cut can do better than ceil(N / P) on the busiest rank.
+    const double ideal = std::ceil(mean);
+    if (balance_.last_imbalance > rebalance_threshold && most > ideal) rebalance();
+}
+
+void Simulation::rebalance() {
+    std::vector<std::int64_t> per_column(decomposition_.columns(), 0);
+    for (const double x : particles_.x) ++per_column[grid_.cell_coordinate(x)];
+    comm_.sum_all(per_column);
+    auto cuts = StripDecomposition::balanced_cuts(per_column, comm_.size());
+    // Every rank sees the same histogram, so every rank takes the same decision.
+    if (StripDecomposition::busiest(per_column, cuts) <
+        StripDecomposition::busiest(per_column, decomposition_.cuts())) {
+        decomposition_.set_cuts(std::move(cuts));
+        ++balance_.rebalances;
+    }
+}
+
+void Simulation::migrate() {
+    if (comm_.size() == 1) return;
+    std::vector<Bytes> leaving(comm_.size());
+    std::vector<std::uint32_t> staying;
+    staying.reserve(particles_.size());
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+        const int owner = decomposition_.owner_of_column(grid_.cell_coordinate(particles_.x[i]));
+        if (owner == comm_.rank()) {
+            staying.push_back(static_cast<std::uint32_t>(i));
+        } else {
+            append_record(leaving[owner], moving(particles_, i));
+        }
+    }
+    const auto arriving = comm_.exchange(leaving);
+    if (staying.size() != particles_.size()) particles_.permute(staying, scratch_);
+    for (const Bytes& from : arriving) {
+        for (const auto& m : records_of<MovingParticle>(from)) append_particle(particles_, m);
+    }
+}
+
+void Simulation::send_halo_positions() {
+    owned_ = particles_.size();
+    std::fill(halo_begin_.begin(), halo_begin_.end(), owned_);
+    if (comm_.size() == 1) return;
+    std::vector<Bytes> copies(comm_.size());
+    for (auto& sent : halo_sent_) sent.clear();
+    for (std::size_t i = 0; i < owned_; ++i) {
+        for (const int r : decomposition_.halo_ranks(grid_.cell_coordinate(particles_.x[i]))) {
+            append_record(copies[r], moving(particles_, i));
+            halo_sent_[r].push_back(static_cast<std::uint32_t>(i));
+        }
+    }
+    const auto received = comm_.exchange(copies);
+    for (int s = 0; s < comm_.size(); ++s) {
+        halo_begin_[s] = particles_.size();
+        for (const auto& m : records_of<MovingParticle>(received[s])) append_particle(particles_, m);
+    }
+    halo_begin_[comm_.size()] = particles_.size();
+}
+
+void Simulation::record_halo_slots() {
+    const auto& order = grid_.order();
+    is_owned_.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) is_owned_[k] = order[k] < owned_;
+    if (comm_.size() == 1) return;
+    // Both sides list the halo particles in the same global (cell, id) order, so the k-th density
+    // a rank sends is the k-th halo slot its neighbour fills.
+    std::vector<std::uint32_t> new_slot(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) new_slot[order[k]] = static_cast<std::uint32_t>(k);
+    for (int r = 0; r < comm_.size(); ++r) {
+        send_slots_[r].clear();
+        for (const std::uint32_t old : halo_sent_[r]) send_slots_[r].push_back(new_slot[old]);
+        std::sort(send_slots_[r].begin(), send_slots_[r].end());
+        recv_slots_[r].clear();
+    }
+    for (std::size_t k = 0; k < order.size(); ++k) {
+        if (order[k] < owned_) continue;
+        const auto source =
+            std::upper_bound(halo_begin_.begin(), halo_begin_.end() - 1, order[k]) - halo_begin_.begin() - 1;
+        recv_slots_[source].push_back(static_cast<std::uint32_t>(k));
+    }
+}
+
+void Simulation::send_halo_densities() {
+    if (comm_.size() == 1) return;
+    std::vector<Bytes> densities(comm_.size());
+    for (int r = 0; r < comm_.size(); ++r) {
+        for (const std::uint32_t k : send_slots_[r]) append_record(densities[r], particles_.rho[k]);
+    }
+    const auto received = comm_.exchange(densities);
+    for (int s = 0; s < comm_.size(); ++s) {
+        const auto values = records_of<double>(received[s]);
+        if (values.size() != recv_slots_[s].size()) {
+            throw std::logic_error("halo densities from rank " + std::to_string(s) + " do not match its halo");
+        }
+        for (std::size_t n = 0; n < values.size(); ++n) particles_.rho[recv_slots_[s][n]] = values[n];
+    }
+}
+
+void Simulation::drop_halos() {
+    if (owned_ == particles_.size()) return;
+    std::vector<std::uint32_t> kept;
+    kept.reserve(owned_);
+    for (std::size_t k = 0; k < particles_.size(); ++k) {
+        if (is_owned_[k]) kept.push_back(static_cast<std::uint32_t>(k));
+    }
+    particles_.permute(kept, scratch_);
+    is_owned_.assign(particles_.size(), 1);
+}
+
 Energies Simulation::measure_energies() {
     ExactSum speed_squared, height;
     const std::size_t n = particles_.size();
@@ -95,14 +288,43 @@ Energies Simulation::measure_energies() {
         speed_squared.add(particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i]);
         height.add(particles_.y[i]);
     }
-    comm_.sum_all(speed_squared);
-    comm_.sum_all(height);
+    sum_all(comm_, {&speed_squared, &height});
     const double g = scene_.terms.gravity ? scene_.params.g : 0.0;
     Energies energies;
     energies.kinetic = 0.5 * mass_ * speed_squared.value();
     energies.potential = mass_ * g * height.value();
     energies.total = energies.kinetic + energies.potential;
     return energies;
+}
+
+Particles Simulation::gather() const {
+    Bytes mine;
+    mine.reserve(particles_.size() * sizeof(GatheredParticle));
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+        append_record(mine, GatheredParticle{particles_.x[i], particles_.y[i], particles_.vx[i], particles_.vy[i],
+                                             particles_.rho[i], particles_.p[i], particles_.id[i]});
+    }
+    const auto all = comm_.gather_to_root(mine);
+    Particles gathered;
+    if (comm_.rank() != 0) return gathered;
+    gathered.resize(global_count_);
+    std::size_t count = 0;
+    for (const Bytes& from : all) {
+        for (const auto& g : records_of<GatheredParticle>(from)) {
+            const auto slot = static_cast<std::size_t>(g.id);
+            gathered.x[slot] = g.x;
+            gathered.y[slot] = g.y;
+            gathered.vx[slot] = g.vx;
+            gathered.vy[slot] = g.vy;
+            gathered.rho[slot] = g.rho;
+            gathered.p[slot] = g.p;
+            gathered.id[slot] = g.id;
+            ++count;
+        }
+    }
+    if (count != global_count_)
+        throw std::logic_error("gathered " + std::to_string(count) + " particles of " + std::to_string(global_count_));
+    return gathered;
 }
 
 }  // namespace sph

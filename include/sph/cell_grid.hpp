@@ -58,6 +58,11 @@ public:
         return around;
     }
 
+    /// The permutation of the last `bin`: new position k holds what was at position order()[k].
+    const std::vector<std::uint32_t>& order() const { return order_; }
+    /// Cell columns (and rows) of the whole domain.
+    int domain_columns() const { return last_coordinate_ + 1; }
+
     /// Global cell coordinate of a position [m], clamped to the domain's cells.
     int cell_coordinate(double position) const;
 
