@@ -16,9 +16,14 @@ int CellGrid::cell_coordinate(double position) const {
     return scaled < last_coordinate_ ? static_cast<int>(scaled) : last_coordinate_;
 }
 
-void CellGrid::bin(Particles& particles) {
+void CellGrid::bin(Particles& particles, const std::vector<std::uint8_t>* keep) {
     const std::size_t n = particles.size();
-    if (n == 0) {
+    const auto kept = [keep](std::size_t i) { return keep == nullptr || (*keep)[i] != 0; };
+    std::size_t kept_count = n;
+    if (keep != nullptr) kept_count = static_cast<std::size_t>(std::count(keep->begin(), keep->begin() + n, 1));
+    if (kept_count == 0) {
+        particles.permute({}, scratch_);
+        order_.clear();
         columns_ = rows_ = 0;
         cell_start_.assign(1, 0);
         return;
@@ -28,6 +33,7 @@ void CellGrid::bin(Particles& particles) {
     cell_of_.resize(n);
     row_of_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
+        if (!kept(i)) continue;
         const int column = cell_coordinate(particles.x[i]);
         const int row = cell_coordinate(particles.y[i]);
         cell_of_[i] = static_cast<std::uint32_t>(column);
@@ -43,6 +49,7 @@ void CellGrid::bin(Particles& particles) {
     rows_ = row_max - row_min + 1;
     const std::size_t cells = static_cast<std::size_t>(columns_) * rows_;
     for (std::size_t i = 0; i < n; ++i) {
+        if (!kept(i)) continue;
         const std::size_t column = cell_of_[i] - column0_;
         const std::size_t row = row_of_[i] - row0_;
         cell_of_[i] = static_cast<std::uint32_t>(row * columns_ + column);
@@ -50,13 +57,17 @@ void CellGrid::bin(Particles& particles) {
 
     // Counting sort: histogram, exclusive prefix sum, stable scatter.
     cell_start_.assign(cells + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
+    for (std::size_t i = 0; i < n; ++i) {
+        if (kept(i)) ++cell_start_[cell_of_[i] + 1];
+    }
     for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-    order_.resize(n);
+    order_.resize(kept_count);
     {
         std::vector<std::uint32_t>& next = scratch_cursor_;
         next.assign(cell_start_.begin(), cell_start_.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) order_[next[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (kept(i)) order_[next[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+        }
     }
     // Within a cell, order by id. Cells hold a handful of particles, mostly already in order from
     // the previous step, so insertion sort is the cheap choice.

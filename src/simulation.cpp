@@ -50,6 +50,7 @@ void append_particle(Particles& p, const MovingParticle& m) {
 
 // The busiest rank owning more than 10 % above the mean triggers a rebalance.
 constexpr double rebalance_threshold = 1.1;
+constexpr long balance_check_interval = 8;
 
 }  // namespace
 
@@ -62,15 +63,12 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
       accelerations_(scene.params, scene.terms),
       walls_{scene.walls, scene.params.h, scene.params.e},
       total_steps_(step_count(scene.params)),
-      halo_begin_(comm.size() + 1, 0),
-      halo_sent_(comm.size()),
       send_slots_(comm.size()),
       recv_slots_(comm.size()) {
-    stage_.migrate = timers_.add("migrate");
-    stage_.halo_positions = timers_.add("halo positions");
+    stage_.exchange_particles = timers_.add("migrate and halo");
     stage_.bin = timers_.add("bin");
     stage_.density = timers_.add("density");
-    stage_.halo_density = timers_.add("halo density");
+    stage_.exchange_densities = timers_.add("halo densities");
     stage_.pressure = timers_.add("pressure");
     stage_.forces = timers_.add("forces");
     stage_.integrate = timers_.add("integrate");
@@ -86,6 +84,8 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
         append_particle(particles_, {positions[id][0], positions[id][1], scene_.particles.velocity[0],
                                      scene_.particles.velocity[1], static_cast<std::int64_t>(id)});
     }
+    is_owned_.assign(particles_.size(), 1);
+    owned_count_ = particles_.size();
     rebalance();
     balance_.rebalances = 0;
 
@@ -98,34 +98,31 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
     }
     sum_all(comm_, {&density_sum});
     mass_ = static_cast<double>(global_count_) * scene_.params.rho0 / density_sum.value();
-    drop_halos();
-    prepare_neighbours(mass_);
-    drop_halos();
+    // The positions (and the halo) are those of the first pass: only the densities change.
+    compute_density(particles_, grid_, kernels_, mass_);
+    exchange_densities();
+    compute_pressure(particles_, scene_.params.k, scene_.params.rho0, mass_, volume_);
     energies_ = measure_energies();
 }
 
 void Simulation::prepare_neighbours(double mass) {
     {
-        auto timer = timers_.time(stage_.migrate);
+        auto timer = timers_.time(stage_.exchange_particles);
         rebalance_if_needed();
-        migrate();
-    }
-    {
-        auto timer = timers_.time(stage_.halo_positions);
-        send_halo_positions();
+        exchange_particles();
     }
     {
         auto timer = timers_.time(stage_.bin);
-        grid_.bin(particles_);
-        record_halo_slots();
+        grid_.bin(particles_, comm_.size() == 1 ? nullptr : &keep_);
+        classify_slots();
     }
     {
         auto timer = timers_.time(stage_.density);
         compute_density(particles_, grid_, kernels_, mass);
     }
     {
-        auto timer = timers_.time(stage_.halo_density);
-        send_halo_densities();
+        auto timer = timers_.time(stage_.exchange_densities);
+        exchange_densities();
     }
     {
         // Pressure follows from density by the equation of state, so halo copies compute it
@@ -143,7 +140,6 @@ void Simulation::step() {
     {
         auto timer = timers_.time(stage_.forces);
         accelerations_.compute(particles_, grid_, kernels_, volume_);
-        drop_halos();
     }
     {
         auto timer = timers_.time(stage_.integrate);
@@ -167,8 +163,10 @@ void Simulation::step() {
 }
 
 void Simulation::rebalance_if_needed() {
-    if (comm_.size() == 1) return;
-    const double most = comm_.max_all(static_cast<double>(particles_.size()));
+    // Particles cross less than a cell per step: a look every few steps keeps the balance while
+    // saving a reduction on the others.
+    if (comm_.size() == 1 || steps_done_ % balance_check_interval != 0) return;
+    const double most = comm_.max_all(static_cast<double>(owned_count_));
     const double mean = static_cast<double>(global_count_) / comm_.size();
     balance_.last_imbalance = mean > 0 ? most / mean : 1.0;
     imbalance_sum_ += balance_.last_imbalance;
@@ -180,7 +178,9 @@ void Simulation::rebalance_if_needed() {
 
 void Simulation::rebalance() {
     std::vector<std::int64_t> per_column(decomposition_.columns(), 0);
-    for (const double x : particles_.x) ++per_column[grid_.cell_coordinate(x)];
+    for (std::size_t k = 0; k < particles_.size(); ++k) {
+        if (is_owned_[k]) ++per_column[grid_.cell_coordinate(particles_.x[k])];
+    }
     comm_.sum_all(per_column);
     auto cuts = StripDecomposition::balanced_cuts(per_column, comm_.size());
     // Every rank sees the same histogram, so every rank takes the same decision.
@@ -191,70 +191,72 @@ void Simulation::rebalance() {
     }
 }
 
-void Simulation::migrate() {
+void Simulation::exchange_particles() {
     if (comm_.size() == 1) return;
-    std::vector<Bytes> leaving(comm_.size());
-    std::vector<std::uint32_t> staying;
-    staying.reserve(particles_.size());
-    for (std::size_t i = 0; i < particles_.size(); ++i) {
-        const int owner = decomposition_.owner_of_column(grid_.cell_coordinate(particles_.x[i]));
-        if (owner == comm_.rank()) {
-            staying.push_back(static_cast<std::uint32_t>(i));
+    // One pass and one exchange for both migration and halo: each owned particle goes to the
+    // rank that owns its column now, and a copy to every rank that needs that column as halo.
+    // Receivers tell owned from halo by the column, with the same cuts as everyone.
+    const int self = comm_.rank();
+    std::vector<Bytes> outgoing(comm_.size());
+    keep_.assign(particles_.size(), 0);
+    for (std::size_t k = 0; k < particles_.size(); ++k) {
+        if (!is_owned_[k]) continue;  // last step's halo copy: its owner sends a fresh one
+        const int column = grid_.cell_coordinate(particles_.x[k]);
+        const int owner = decomposition_.owner_of_column(column);
+        if (owner == self) {
+            keep_[k] = 1;
         } else {
-            append_record(leaving[owner], moving(particles_, i));
+            append_record(outgoing[owner], moving(particles_, k));
+        }
+        for (const int r : decomposition_.halo_ranks(column)) {
+            if (r == self) {
+                keep_[k] = 1;  // leaving, but this rank still needs it as halo
+            } else {
+                append_record(outgoing[r], moving(particles_, k));
+            }
         }
     }
-    const auto arriving = comm_.exchange(leaving);
-    if (staying.size() != particles_.size()) particles_.permute(staying, scratch_);
-    for (const Bytes& from : arriving) {
-        for (const auto& m : records_of<MovingParticle>(from)) append_particle(particles_, m);
+    const auto incoming = comm_.exchange(outgoing);
+    for (const Bytes& from : incoming) {
+        for (const auto& m : records_of<MovingParticle>(from)) {
+            append_particle(particles_, m);
+            keep_.push_back(1);
+        }
     }
 }
 
-void Simulation::send_halo_positions() {
-    owned_ = particles_.size();
-    std::fill(halo_begin_.begin(), halo_begin_.end(), owned_);
+void Simulation::classify_slots() {
+    const int self = comm_.rank();
+    is_owned_.assign(particles_.size(), 1);
+    owned_count_ = particles_.size();
     if (comm_.size() == 1) return;
-    std::vector<Bytes> copies(comm_.size());
-    for (auto& sent : halo_sent_) sent.clear();
-    for (std::size_t i = 0; i < owned_; ++i) {
-        for (const int r : decomposition_.halo_ranks(grid_.cell_coordinate(particles_.x[i]))) {
-            append_record(copies[r], moving(particles_, i));
-            halo_sent_[r].push_back(static_cast<std::uint32_t>(i));
-        }
-    }
-    const auto received = comm_.exchange(copies);
-    for (int s = 0; s < comm_.size(); ++s) {
-        halo_begin_[s] = particles_.size();
-        for (const auto& m : records_of<MovingParticle>(received[s])) append_particle(particles_, m);
-    }
-    halo_begin_[comm_.size()] = particles_.size();
-}
-
-void Simulation::record_halo_slots() {
-    const auto& order = grid_.order();
-    is_owned_.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) is_owned_[k] = order[k] < owned_;
-    if (comm_.size() == 1) return;
-    // Both sides list the halo particles in the same global (cell, id) order, so the k-th density
-    // a rank sends is the k-th halo slot its neighbour fills.
-    std::vector<std::uint32_t> new_slot(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) new_slot[order[k]] = static_cast<std::uint32_t>(k);
+    // Both sides walk the same global (cell, id) order, so the k-th density a rank sends to a
+    // neighbour is the k-th halo slot that neighbour fills with densities from it.
     for (int r = 0; r < comm_.size(); ++r) {
         send_slots_[r].clear();
-        for (const std::uint32_t old : halo_sent_[r]) send_slots_[r].push_back(new_slot[old]);
-        std::sort(send_slots_[r].begin(), send_slots_[r].end());
         recv_slots_[r].clear();
     }
-    for (std::size_t k = 0; k < order.size(); ++k) {
-        if (order[k] < owned_) continue;
-        const auto source =
-            std::upper_bound(halo_begin_.begin(), halo_begin_.end() - 1, order[k]) - halo_begin_.begin() - 1;
-        recv_slots_[source].push_back(static_cast<std::uint32_t>(k));
+    owned_count_ = 0;
+    for (int row = 0; row < grid_.rows(); ++row) {
+        for (int column = 0; column < grid_.columns(); ++column) {
+            const IndexRange cell = grid_.cell(column, row);
+            if (cell.begin == cell.end) continue;
+            const int global_column = grid_.first_column() + column;
+            const int owner = decomposition_.owner_of_column(global_column);
+            for (std::uint32_t k = cell.begin; k < cell.end; ++k) {
+                if (owner == self) {
+                    for (const int r : decomposition_.halo_ranks(global_column)) send_slots_[r].push_back(k);
+                } else {
+                    recv_slots_[owner].push_back(k);
+                    is_owned_[k] = 0;
+                }
+            }
+            if (owner == self) owned_count_ += cell.end - cell.begin;
+        }
     }
 }
 
-void Simulation::send_halo_densities() {
+void Simulation::exchange_densities() {
     if (comm_.size() == 1) return;
     std::vector<Bytes> densities(comm_.size());
     for (int r = 0; r < comm_.size(); ++r) {
@@ -270,21 +272,11 @@ void Simulation::send_halo_densities() {
     }
 }
 
-void Simulation::drop_halos() {
-    if (owned_ == particles_.size()) return;
-    std::vector<std::uint32_t> kept;
-    kept.reserve(owned_);
-    for (std::size_t k = 0; k < particles_.size(); ++k) {
-        if (is_owned_[k]) kept.push_back(static_cast<std::uint32_t>(k));
-    }
-    particles_.permute(kept, scratch_);
-    is_owned_.assign(particles_.size(), 1);
-}
-
 Energies Simulation::measure_energies() {
     ExactSum speed_squared, height;
     const std::size_t n = particles_.size();
     for (std::size_t i = 0; i < n; ++i) {
+        if (!is_owned_[i]) continue;
         speed_squared.add(particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i]);
         height.add(particles_.y[i]);
     }
@@ -299,8 +291,9 @@ Energies Simulation::measure_energies() {
 
 Particles Simulation::gather() const {
     Bytes mine;
-    mine.reserve(particles_.size() * sizeof(GatheredParticle));
+    mine.reserve(owned_count_ * sizeof(GatheredParticle));
     for (std::size_t i = 0; i < particles_.size(); ++i) {
+        if (!is_owned_[i]) continue;
         append_record(mine, GatheredParticle{particles_.x[i], particles_.y[i], particles_.vx[i], particles_.vy[i],
                                              particles_.rho[i], particles_.p[i], particles_.id[i]});
     }

@@ -33,7 +33,8 @@ public:
 
     /// Sorts `particles` into cell order and records where each cell starts. Only the bounding box
     /// of occupied cells is stored, so a fluid resting in a corner costs cells only where it is.
-    void bin(Particles& particles);
+    /// With `keep`, particles whose entry is 0 are dropped in the same pass.
+    void bin(Particles& particles, const std::vector<std::uint8_t>* keep = nullptr);
 
     int columns() const { return columns_; }
     int rows() const { return rows_; }
@@ -60,6 +61,8 @@ public:
 
     /// The permutation of the last `bin`: new position k holds what was at position order()[k].
     const std::vector<std::uint32_t>& order() const { return order_; }
+    /// Global column of the grid's column 0.
+    int first_column() const { return column0_; }
     /// Cell columns (and rows) of the whole domain.
     int domain_columns() const { return last_coordinate_ + 1; }
 

@@ -47,8 +47,12 @@ public:
     const Scene& scene() const { return scene_; }
     const ModelParams& params() const { return scene_.params; }
     Comm& comm() const { return comm_; }
-    /// This rank's particles, in cell order; rho and p belong to the start of the last step.
+    /// This rank's particles, in cell order; rho and p belong to the start of the last step. On
+    /// more than one rank they include the halo copies of the last step: see owned().
     const Particles& particles() const { return particles_; }
+    /// Whether particles()[k] is owned by this rank (always, on one rank).
+    bool owned(std::size_t k) const { return is_owned_[k] != 0; }
+    std::size_t owned_count() const { return owned_count_; }
     /// Particles over all ranks.
     std::size_t global_count() const { return global_count_; }
     double mass() const { return mass_; }  ///< [kg per m of depth]
@@ -67,11 +71,9 @@ private:
     void prepare_neighbours(double mass);
     void rebalance_if_needed();
     void rebalance();
-    void migrate();
-    void send_halo_positions();
-    void record_halo_slots();
-    void send_halo_densities();
-    void drop_halos();
+    void exchange_particles();
+    void classify_slots();
+    void exchange_densities();
     Energies measure_energies();
 
     Scene scene_;
@@ -92,17 +94,15 @@ private:
     double imbalance_sum_ = 0.0;
     long imbalance_samples_ = 0;
 
-    // Halo bookkeeping of the current step: the store holds `owned_` owned particles, then halo
-    // copies received from each rank in rank order (halo_begin_[s] is where rank s's start).
-    std::size_t owned_ = 0;
-    std::vector<std::size_t> halo_begin_;
-    std::vector<std::vector<std::uint32_t>> halo_sent_;                // per rank, owned slots sent as halo
-    std::vector<std::vector<std::uint32_t>> send_slots_, recv_slots_;  // the same, after binning
-    std::vector<std::uint8_t> is_owned_;
+    // Which slots of the store this rank owns (the others are halo copies), which it keeps at
+    // the next exchange, and, per rank, the slots whose densities it sends or receives.
+    std::vector<std::uint8_t> is_owned_, keep_;
+    std::size_t owned_count_ = 0;
+    std::vector<std::vector<std::uint32_t>> send_slots_, recv_slots_;
 
     StageTimers timers_;
     struct {
-        int migrate, halo_positions, bin, density, halo_density, pressure, forces, integrate, walls, energies;
+        int exchange_particles, bin, density, exchange_densities, pressure, forces, integrate, walls, energies;
     } stage_{};
 };
 
