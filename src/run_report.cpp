@@ -1,5 +1,6 @@
 #include "sph/run_report.hpp"
 
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -13,6 +14,10 @@ void RunReport::start(const Simulation&) {
 
 void RunReport::finish(const Simulation& simulation) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    // Every rank's stage times (collective), to see where ranks wait for each other.
+    const auto& mine = simulation.timers().seconds();
+    const auto* raw = reinterpret_cast<const std::byte*>(mine.data());
+    const auto per_rank = simulation.comm().gather_to_root(Bytes(raw, raw + mine.size() * sizeof(double)));
     if (simulation.comm().rank() != 0) return;
     const Scene& scene = simulation.scene();
     const ModelParams& p = scene.params;
@@ -45,6 +50,17 @@ void RunReport::finish(const Simulation& simulation) {
     const auto& names = simulation.timers().names();
     for (std::size_t s = 0; s < names.size(); ++s) stages[names[s]] = simulation.timers().seconds()[s];
     report["stage_seconds"] = stages;
+    if (per_rank.size() > 1) {
+        auto ranks = nlohmann::ordered_json::array();
+        for (const Bytes& bytes : per_rank) {
+            std::vector<double> seconds(bytes.size() / sizeof(double));
+            std::memcpy(seconds.data(), bytes.data(), seconds.size() * sizeof(double));
+            auto row = nlohmann::ordered_json::object();
+            for (std::size_t s = 0; s < names.size() && s < seconds.size(); ++s) row[names[s]] = seconds[s];
+            ranks.push_back(row);
+        }
+        report["stage_seconds_per_rank"] = ranks;
+    }
     const Energies& e = simulation.energies();
     report["final_energies"] = {{"kinetic", e.kinetic}, {"potential", e.potential}, {"total", e.total}};
     report["build_type"] = SPH_BUILD_TYPE;

@@ -199,9 +199,15 @@ void Simulation::exchange_particles() {
     const int self = comm_.rank();
     std::vector<Bytes> outgoing(comm_.size());
     keep_.assign(particles_.size(), 0);
+    // Columns strictly inside this rank's strip: their particles stay and nobody needs them.
+    const int inner_begin = decomposition_.cut(self) + 1, inner_end = decomposition_.cut(self + 1) - 1;
     for (std::size_t k = 0; k < particles_.size(); ++k) {
         if (!is_owned_[k]) continue;  // last step's halo copy: its owner sends a fresh one
         const int column = grid_.cell_coordinate(particles_.x[k]);
+        if (column >= inner_begin && column < inner_end) {
+            keep_[k] = 1;
+            continue;
+        }
         const int owner = decomposition_.owner_of_column(column);
         if (owner == self) {
             keep_[k] = 1;
@@ -236,22 +242,29 @@ void Simulation::classify_slots() {
         send_slots_[r].clear();
         recv_slots_[r].clear();
     }
-    owned_count_ = 0;
+    // Only columns that another rank owns or needs as halo have slots to list: the strip's edges.
+    std::vector<int> edge_columns;
+    for (int column = 0; column < grid_.columns(); ++column) {
+        const int global = grid_.first_column() + column;
+        if (decomposition_.owner_of_column(global) != self || !decomposition_.halo_ranks(global).empty()) {
+            edge_columns.push_back(column);
+        }
+    }
+    // Rows outer, columns inner: slots come out in ascending (cell, id) order.
     for (int row = 0; row < grid_.rows(); ++row) {
-        for (int column = 0; column < grid_.columns(); ++column) {
+        for (const int column : edge_columns) {
             const IndexRange cell = grid_.cell(column, row);
-            if (cell.begin == cell.end) continue;
-            const int global_column = grid_.first_column() + column;
-            const int owner = decomposition_.owner_of_column(global_column);
-            for (std::uint32_t k = cell.begin; k < cell.end; ++k) {
-                if (owner == self) {
-                    for (const int r : decomposition_.halo_ranks(global_column)) send_slots_[r].push_back(k);
-                } else {
-                    recv_slots_[owner].push_back(k);
-                    is_owned_[k] = 0;
+            const int global = grid_.first_column() + column;
+            const int owner = decomposition_.owner_of_column(global);
+            if (owner == self) {
+                for (const int r : decomposition_.halo_ranks(global)) {
+                    for (std::uint32_t k = cell.begin; k < cell.end; ++k) send_slots_[r].push_back(k);
                 }
+            } else {
+                for (std::uint32_t k = cell.begin; k < cell.end; ++k) recv_slots_[owner].push_back(k);
+                std::fill(is_owned_.begin() + cell.begin, is_owned_.begin() + cell.end, 0);
+                owned_count_ -= cell.end - cell.begin;
             }
-            if (owner == self) owned_count_ += cell.end - cell.begin;
         }
     }
 }
