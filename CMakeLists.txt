@@ -29,6 +29,12 @@ if(SPH_BUILD_TESTS)
 endif()
 if(SPH_BUILD_BENCHMARKS)
   add_subdirectory(tests/benchmarks)
+  # `cmake --build --preset release --target benchmarks` regenerates docs/benchmarks.md.
+  add_custom_target(benchmarks
+    COMMAND ${PROJECT_SOURCE_DIR}/scripts/benchmarks.sh
+    DEPENDS sph-bench sph-vis
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    USES_TERMINAL)
 endif()
 
 install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sph-vis/cases FILES_MATCHING PATTERN "*.ini")

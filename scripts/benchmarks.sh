@@ -19,8 +19,17 @@ hyperfine --warmup 1 --runs 5 --export-json "$work/runs.json" \
   "$build/sph-vis --case dam-break --h 0.000625 --dt 6.25e-6 --T 0.00125 --quiet --output $work/dam-break" \
   >/dev/null
 
+# Scaling: 1 and 2 ranks alternated, particle-steps per second from run.json (start-up excluded).
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+for trial in 1 2 3 4 5; do
+  for ranks in 1 2; do
+    mpirun --oversubscribe --bind-to core -np $ranks "$build/sph-vis" --case dam-break --h 0.000625 --dt 6.25e-6 \
+      --T 0.0025 --quiet --output "$work/scaling-$ranks-$trial"
+  done
+done
+
 python3 - "$work" "$out" <<'PY'
-import json, platform, subprocess, sys
+import json, platform, statistics, subprocess, sys
 work, out = sys.argv[1], sys.argv[2]
 bench = json.load(open(f"{work}/bench.json"))
 runs = json.load(open(f"{work}/runs.json"))
@@ -41,6 +50,16 @@ lines += ["", "items are particles for one pass (grid build, density, forces), p
           "| run | median wall time | particle-steps per second |", "| --- | --- | --- |"]
 for r, particle_steps in zip(runs["results"], [651 * 20000, 102400 * 200]):
     lines.append(f"| {r['command']} | {r['median']:.3f} s | {particle_steps / r['median']:.3g} |")
+lines += ["", "## Scaling on ranks (`mpirun -np P sph-vis`, dam break refined to 102,400 particles, 400 steps)", "",
+          "Five runs of each, alternated; particle-steps per second as `run.json` reports it (MPI start-up excluded).", "",
+          "| ranks | median particle-steps per second | speed-up | mean load imbalance (max / mean owned) |",
+          "| --- | --- | --- | --- |"]
+median = {}
+for ranks in (1, 2):
+    reports = [json.load(open(f"{work}/scaling-{ranks}-{t}/run.json")) for t in range(1, 6)]
+    median[ranks] = statistics.median(r["particle_steps_per_second"] for r in reports)
+    imbalance = statistics.median(r["load_imbalance"]["mean"] for r in reports)
+    lines.append(f"| {ranks} | {median[ranks]:.3g} | {median[ranks] / median[1]:.2f} | {imbalance:.4f} |")
 open(out, "w").write("\n".join(lines) + "\n")
 PY
 echo "wrote $out" >&2

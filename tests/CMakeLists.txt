@@ -21,3 +21,22 @@ target_link_libraries(sph_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlo
 target_compile_definitions(sph_cli_tests PRIVATE SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>")
 add_dependencies(sph_cli_tests sph-vis)
 gtest_discover_tests(sph_cli_tests PROPERTIES LABELS cli)
+
+# MPI: the in-process checks on 1 to 4 ranks, and sph-vis under mpirun.
+find_package(MPI REQUIRED COMPONENTS CXX)
+add_executable(sph_mpi_tests test_mpi.cpp)
+target_link_libraries(sph_mpi_tests PRIVATE sph_core sph_mpi GTest::gtest)
+foreach(ranks 1 2 3 4)
+  add_test(NAME mpi_ranks_${ranks}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe $<TARGET_FILE:sph_mpi_tests>)
+  set_tests_properties(mpi_ranks_${ranks} PROPERTIES
+    LABELS mpi TIMEOUT 300
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()
+
+add_executable(sph_mpi_cli_tests test_mpi_cli.cpp)
+target_link_libraries(sph_mpi_cli_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(sph_mpi_cli_tests PRIVATE
+  SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>" SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(sph_mpi_cli_tests sph-vis)
+gtest_discover_tests(sph_mpi_cli_tests PROPERTIES LABELS mpi TIMEOUT 300)

@@ -2,51 +2,24 @@
 // every scene writes well-formed files; the same run twice writes the same bytes.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "command.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-    int exit_code;
-    std::string out, err;
-};
+using sph::testing::read_file;
+using sph::testing::Result;
 
-std::string read_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-class Cli : public ::testing::Test {
+class Cli : public sph::testing::CommandTest {
 protected:
-    void SetUp() override {
-        dir_ = fs::temp_directory_path() / ("sph-cli-" + std::to_string(::getpid()) + "-" +
-                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
-    }
-    void TearDown() override { fs::remove_all(dir_); }
-
-    Result run(const std::vector<std::string>& args) const {
-        std::string command = SPH_VIS_EXECUTABLE;
-        for (const auto& a : args) command += " '" + a + "'";
-        command += " >'" + (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() + "' </dev/null";
-        const int status = std::system(command.c_str());
-        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir_ / "stdout"), read_file(dir_ / "stderr")};
-    }
-
-    fs::path dir_;
+    Result run(const std::vector<std::string>& args) const { return CommandTest::run(SPH_VIS_EXECUTABLE, args); }
 };
 
 TEST_F(Cli, BadInputGivesOneLineExitCode2AndNoOutput) {

@@ -1,0 +1,51 @@
+#pragma once
+// Runs a command line as a user would type it, capturing stdout, stderr and the exit code, in a
+// temporary folder that each test gets for itself. Test code only.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace sph::testing {
+
+struct Result {
+    int exit_code;
+    std::string out, err;
+};
+
+inline std::string read_file(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// A fixture with a fresh folder `dir_` and `run(args)` for commands.
+class CommandTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = std::filesystem::temp_directory_path() /
+               ("sph-test-" + std::to_string(::getpid()) + "-" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        std::filesystem::remove_all(dir_);
+        std::filesystem::create_directories(dir_);
+    }
+    void TearDown() override { std::filesystem::remove_all(dir_); }
+
+    /// Runs `program args...` with no standard input.
+    Result run(const std::string& program, const std::vector<std::string>& args) const {
+        std::string command = program;
+        for (const auto& a : args) command += " '" + a + "'";
+        command += " >'" + (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() + "' </dev/null";
+        const int status = std::system(command.c_str());
+        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir_ / "stdout"), read_file(dir_ / "stderr")};
+    }
+
+    std::filesystem::path dir_;
+};
+
+}  // namespace sph::testing

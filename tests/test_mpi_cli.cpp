@@ -1,0 +1,90 @@
+// sph-vis under mpirun: the same files on 1 to 4 ranks for every scene, and failures on one rank
+// that end the whole job with one message naming the rank.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using sph::testing::read_file;
+using sph::testing::Result;
+
+class MpiCli : public sph::testing::CommandTest {
+protected:
+    Result run_on(int ranks, const std::vector<std::string>& args) const {
+        // As root, Open MPI wants both variables; on two cores, more than two ranks need oversubscribing.
+        const std::string launcher = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " SPH_MPIEXEC
+                                     " --oversubscribe -np " +
+                                     std::to_string(ranks) + " " SPH_VIS_EXECUTABLE;
+        return run(launcher, args);
+    }
+};
+
+class IdenticalOnAnyNumberOfRanks : public MpiCli, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(IdenticalOnAnyNumberOfRanks, EnergyAndPositionFiles) {
+    const std::string scene = GetParam();
+    const bool large = scene == "dam-break" || scene == "block-drop" || scene == "droplet";
+    const std::string T = large ? "0.3" : "0.5";
+    for (int ranks = 1; ranks <= 4; ++ranks) {
+        const fs::path out = dir_ / std::to_string(ranks);
+        const Result result = run_on(ranks, {"--case", scene, "--T", T, "--output", out.string(), "--quiet"});
+        ASSERT_EQ(result.exit_code, 0) << result.err;
+    }
+    for (const char* file : {"energy.txt", "output.txt"}) {
+        const std::string one = read_file(dir_ / "1" / file);
+        EXPECT_GT(one.size(), 0u);
+        for (int ranks = 2; ranks <= 4; ++ranks) {
+            EXPECT_TRUE(one == read_file(dir_ / std::to_string(ranks) / file))
+                << scene << ": " << file << " on " << ranks << " ranks differs from 1 rank";
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, IdenticalOnAnyNumberOfRanks,
+                         ::testing::Values("one-particle", "two-particles", "three-particles", "four-particles",
+                                           "dam-break", "block-drop", "droplet"),
+                         [](const auto& info) {
+                             std::string name = info.param;
+                             std::replace(name.begin(), name.end(), '-', '_');
+                             return name;
+                         });
+
+std::size_t lines_with(const std::string& text, const std::string& needle) {
+    std::size_t count = 0;
+    for (std::size_t at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1)) ++count;
+    return count;
+}
+
+TEST_F(MpiCli, AnOutputFolderThatCannotBeMadeStopsEveryRank) {
+    std::ofstream(dir_ / "blocker") << "a file where a folder should go\n";
+    const Result result = run_on(2, {"--case", "dam-break", "--T", "0.01", "--output", (dir_ / "blocker" / "out").string()});
+    EXPECT_EQ(result.exit_code, 1) << result.err;
+    EXPECT_EQ(lines_with(result.err, "sph-vis: "), 1u) << result.err;
+    EXPECT_EQ(lines_with(result.err, "sph-vis: rank 0 of 2: "), 1u) << result.err;
+}
+
+TEST_F(MpiCli, AWriteFailureMidRunStopsEveryRankWithOneMessage) {
+    // energy.txt on a full device: the write fails at the first flush, in the middle of the run,
+    // on rank 0 only. The other rank must not be left waiting.
+    fs::create_directories(dir_ / "out");
+    fs::create_symlink("/dev/full", dir_ / "out" / "energy.txt");
+    const Result result = run_on(2, {"--case", "block-drop", "--T", "0.5", "--output", (dir_ / "out").string()});
+    EXPECT_EQ(result.exit_code, 1) << result.err;
+    EXPECT_EQ(lines_with(result.err, "sph-vis: "), 1u) << result.err;
+    EXPECT_EQ(lines_with(result.err, "sph-vis: rank 0 of 2: "), 1u) << result.err;
+    EXPECT_NE(result.err.find("energy.txt: write failed"), std::string::npos) << result.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out" / "output.txt"));
+}
+
+TEST_F(MpiCli, BadInputIsOneLineFromOneRank) {
+    const Result result = run_on(3, {"--case", "dam-break", "--h", "-1", "--output", (dir_ / "out").string()});
+    EXPECT_EQ(result.exit_code, 2) << result.err;
+    EXPECT_EQ(lines_with(result.err, "sph-vis: "), 1u) << result.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+}  // namespace
