@@ -10,18 +10,25 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+option(SPH_WITH_VTK "Build the VTK outputs (frames, .vtp series, energy plot) in render/" ON)
 option(SPH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SPH_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
 
 include(GNUInstallDirs)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+# Before VTK: VTK's package looks for MPI itself and fails unless it was found first.
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt need not set errno: lets the compiler drop a branch from the pair loop. Results are unchanged.
 add_compile_options(-fno-math-errno)
 
 add_subdirectory(src)
+if(SPH_WITH_VTK)
+  add_subdirectory(render)
+endif()
 
 if(SPH_BUILD_TESTS)
   enable_testing()

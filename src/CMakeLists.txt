@@ -26,11 +26,15 @@ target_compile_definitions(sph_core PRIVATE
   SPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 # The MPI communicator: its own library, so that the core and its tests never need MPI.
-find_package(MPI REQUIRED COMPONENTS CXX)
 add_library(sph_mpi mpi_comm.cpp)
 target_link_libraries(sph_mpi PUBLIC sph_core PRIVATE MPI::MPI_CXX)
 
 add_executable(sph-vis main.cpp)
 target_link_libraries(sph-vis PRIVATE sph_core sph_mpi)
+if(SPH_WITH_VTK)
+  target_link_libraries(sph-vis PRIVATE sph_render)
+else()
+  target_sources(sph-vis PRIVATE no_visual_outputs.cpp)
+endif()
 set_target_properties(sph-vis PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS sph-vis)

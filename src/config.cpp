@@ -36,7 +36,11 @@ const std::map<std::string, std::string> expected_value = {
     {"seed", "a non-negative integer"},
     {"walls", "clamp, approach or none"},
     {"terms", "a list of pressure, viscosity, gravity"},
-    {"outputs", "a list of energy, positions"},
+    {"outputs", "a list of energy, positions, energy-plot, vtp, frames"},
+    {"frame-every", "a whole number of steps"},
+    {"color-by", "speed, density or pressure"},
+    {"frame-size", "WIDTHxHEIGHT in pixels, like 1024x1024"},
+    {"refresh-energy-plot", "true or false"},
 };
 
 std::string format_default(double value) {
@@ -73,7 +77,13 @@ po::options_description scene_options() {
         ("seed", po::value<std::uint64_t>(), "seed of the initial noise (0)")
         ("velocity", po::value<std::vector<std::string>>()->multitoken(), "initial velocity VX VY [m/s] (0 0)")
         ("outputs", po::value<std::vector<std::string>>()->multitoken(),
-            "files to write: energy positions (default: both)");
+            "files to write: energy positions energy-plot vtp frames (default: all)")
+        ("frame-every", po::value<long>(), "steps between frames and .vtp files; 0: none (0)")
+        ("color-by", po::value<std::string>(), "frame colours: speed, density or pressure (speed)")
+        ("color-range", po::value<std::vector<std::string>>()->multitoken(),
+            "colour range LO HI in the field's units (default: from the scene)")
+        ("frame-size", po::value<std::string>(), "frame size WIDTHxHEIGHT in pixels (1024x1024)")
+        ("refresh-energy-plot", po::value<bool>(), "redraw energy.png at every frame (false)");
     // clang-format on
     return scene;
 }
@@ -85,7 +95,8 @@ po::options_description command_line_options() {
         ("help", "print this help and exit")
         ("case", po::value<std::string>(), "scene: a name from cases/ or a path to an .ini file")
         ("output", po::value<std::string>(), "output folder (default: output/<scene name>)")
-        ("quiet", po::bool_switch(), "no progress line and no summary");
+        ("quiet", po::bool_switch(), "no progress line and no summary")
+        ("movie", po::bool_switch(), "assemble the frames into movie.mp4 with ffmpeg at the end");
     // clang-format on
     for (const auto& name : coursework_cases) {
         cli.add_options()(("ic-" + name).c_str(), po::bool_switch(), ("same as --case " + name).c_str());
@@ -219,15 +230,52 @@ void read_terms(const po::variables_map& vm, Terms& terms, const std::string& or
 
 void read_outputs(const po::variables_map& vm, Outputs& outputs, const std::string& origin) {
     if (!vm.count("outputs")) return;
-    outputs = Outputs{false, false};
-    for (const auto& name : tokens_of(vm, "outputs")) {
-        if (name == "energy")
-            outputs.energy = true;
-        else if (name == "positions")
-            outputs.positions = true;
-        else
-            throw ConfigError(origin + ": key 'outputs': unknown output '" + name + "' (expected energy, positions)");
+    outputs = Outputs{false, false, false, false, false};
+    const std::pair<const char*, bool*> names[] = {{"energy", &outputs.energy},
+                                                   {"positions", &outputs.positions},
+                                                   {"energy-plot", &outputs.energy_plot},
+                                                   {"vtp", &outputs.vtp},
+                                                   {"frames", &outputs.frames}};
+    for (const auto& word : tokens_of(vm, "outputs")) {
+        bool known = false;
+        for (const auto& [name, flag] : names) {
+            if (word == name) known = *flag = true;
+        }
+        if (!known) {
+            throw ConfigError(origin + ": key 'outputs': unknown output '" + word +
+                              "' (expected energy, positions, energy-plot, vtp, frames)");
+        }
     }
+}
+
+void read_visuals(const po::variables_map& vm, Visuals& visuals, double h, const std::string& origin) {
+    if (vm.count("frame-every")) visuals.frame_every = vm["frame-every"].as<long>();
+    if (vm.count("color-by")) {
+        const std::string field = vm["color-by"].as<std::string>();
+        if (field == "speed")
+            visuals.color_by = ColorField::speed;
+        else if (field == "density")
+            visuals.color_by = ColorField::density;
+        else if (field == "pressure")
+            visuals.color_by = ColorField::pressure;
+        else
+            throw ConfigError(origin + ": key 'color-by': '" + field + "' is not one of speed, density, pressure");
+    }
+    const auto range = tuples_of(vm, "color-range", 2, h, origin);
+    if (range.size() > 1) throw ConfigError(origin + ": key 'color-range': expected one pair LO HI");
+    if (range.size() == 1) visuals.color_range = {range[0][0], range[0][1]};
+    if (vm.count("frame-size")) {
+        const std::string text = vm["frame-size"].as<std::string>();
+        int width = 0, height = 0;
+        char separator = 0, extra = 0;
+        std::istringstream in(text);
+        if (!(in >> width >> separator >> height) || separator != 'x' || (in >> extra)) {
+            throw ConfigError(origin + ": key 'frame-size': '" + text + "' is not WIDTHxHEIGHT (like 1024x1024)");
+        }
+        visuals.width = width;
+        visuals.height = height;
+    }
+    if (vm.count("refresh-energy-plot")) visuals.refresh_energy_plot = vm["refresh-energy-plot"].as<bool>();
 }
 
 WallMode parse_walls(const std::string& text, const std::string& origin) {
@@ -262,6 +310,7 @@ Scene scene_from(const po::variables_map& vm, const std::filesystem::path& file)
     if (vm.count("walls")) scene.walls = parse_walls(vm["walls"].as<std::string>(), origin);
     read_terms(vm, scene.terms, origin);
     read_outputs(vm, scene.outputs, origin);
+    read_visuals(vm, scene.visuals, p.h, origin);
 
     for (const auto& t : tuples_of(vm, "point", 2, p.h, origin)) scene.particles.points.push_back({t[0], t[1]});
     for (const auto& t : tuples_of(vm, "block", 4, p.h, origin))
@@ -329,6 +378,14 @@ void validate_scene(const Scene& scene, const std::function<std::string(const st
             throw ConfigError(origin + ": disc needs a finite radius >= 0");
     }
     for (const double v : scene.particles.velocity) require(std::isfinite(v), "velocity", v, "finite numbers");
+    const Visuals& v = scene.visuals;
+    require(v.frame_every >= 0, "frame-every", static_cast<double>(v.frame_every), "0 (none) or more steps");
+    require(v.width >= 16 && v.width <= 8192, "frame-size", v.width, "a width of 16 to 8192 pixels");
+    require(v.height >= 16 && v.height <= 8192, "frame-size", v.height, "a height of 16 to 8192 pixels");
+    for (const double c : v.color_range) require(std::isfinite(c), "color-range", c, "finite numbers");
+    if (v.color_range[0] > v.color_range[1]) {
+        throw ConfigError(where("color-range") + ": color-range needs LO <= HI");
+    }
     if (scene.particles.points.empty() && scene.particles.blocks.empty() && scene.particles.discs.empty()) {
         throw ConfigError(origin + ": the scene has no particles (give point, block or disc)");
     }
@@ -380,6 +437,7 @@ RunConfig load_run_config(const std::vector<std::string>& args) {
     config.output_dir = vm.count("output") ? std::filesystem::path(vm["output"].as<std::string>())
                                            : std::filesystem::path("output") / config.scene.name;
     config.quiet = vm["quiet"].as<bool>();
+    config.movie = vm["movie"].as<bool>();
     return config;
 }
 

@@ -12,19 +12,23 @@
 #include "sph/positions_file.hpp"
 #include "sph/progress.hpp"
 #include "sph/run_report.hpp"
+#include "sph/visual_outputs.hpp"
 
 namespace {
 
 // Exit codes, documented in the README.
 constexpr int exit_runtime_error = 1;
 constexpr int exit_bad_input = 2;
+constexpr int exit_cannot_render = 3;
 
-sph::Observers make_observers(const sph::RunConfig& config) {
+sph::Observers make_observers(const sph::RunConfig& config, sph::Simulation& simulation, sph::VisualOutputs& visuals) {
     sph::Observers observers;
     const auto& dir = config.output_dir;
     if (config.scene.outputs.energy) observers.push_back(std::make_unique<sph::EnergyLog>(dir / "energy.txt"));
     if (config.scene.outputs.positions) observers.push_back(std::make_unique<sph::PositionsFile>(dir / "output.txt"));
-    observers.push_back(std::make_unique<sph::RunReport>(dir / "run.json"));
+    visuals.add_observers(simulation, observers);
+    // After the others: it reports what they did.
+    observers.push_back(std::make_unique<sph::RunReport>(dir / "run.json", visuals));
     if (!config.quiet) observers.push_back(std::make_unique<sph::Progress>(isatty(STDERR_FILENO), dir.string()));
     return observers;
 }
@@ -50,12 +54,22 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
         if (comm.rank() == 0) std::fputs(config.help_text.c_str(), stdout);
         return 0;
     }
+    std::unique_ptr<sph::VisualOutputs> visuals;
+    try {
+        visuals = sph::prepare_visual_outputs(config, comm);
+    } catch (const sph::ConfigError& error) {
+        if (comm.rank() == 0) std::fprintf(stderr, "sph-vis: %s\n", error.what());
+        return exit_bad_input;
+    } catch (const sph::CannotRender& error) {
+        if (comm.rank() == 0) std::fprintf(stderr, "sph-vis: %s\n", error.what());
+        return exit_cannot_render;
+    }
     try {
         sph::on_all_ranks(comm, [&] {
             if (comm.rank() == 0) std::filesystem::create_directories(config.output_dir);
         });
         sph::Simulation simulation(config.scene, comm);
-        auto observers = make_observers(config);
+        auto observers = make_observers(config, simulation, *visuals);
         sph::run_to_end(simulation, observers);
     } catch (const sph::RankFailure& failure) {
         if (*failure.what() != '\0') report(comm, failure.what());

@@ -63,6 +63,10 @@ void RunReport::finish(const Simulation& simulation) {
     }
     const Energies& e = simulation.energies();
     report["final_energies"] = {{"kinetic", e.kinetic}, {"potential", e.potential}, {"total", e.total}};
+    auto rendering = nlohmann::ordered_json::object();
+    rendering["mode"] = visuals_.render_mode();
+    for (const auto& [name, value] : visuals_.statistics()) rendering[name] = value;
+    report["rendering"] = rendering;
     report["build_type"] = SPH_BUILD_TYPE;
 
     std::ofstream file(path_, std::ios::out | std::ios::trunc);

@@ -20,4 +20,28 @@ const char* to_string(WallMode mode) {
     return "?";
 }
 
+const char* to_string(ColorField field) {
+    switch (field) {
+        case ColorField::speed:
+            return "speed";
+        case ColorField::density:
+            return "density";
+        case ColorField::pressure:
+            return "pressure";
+    }
+    return "?";
+}
+
+const char* unit_of(ColorField field) {
+    switch (field) {
+        case ColorField::speed:
+            return "m/s";
+        case ColorField::density:
+            return "kg/m^3";
+        case ColorField::pressure:
+            return "Pa";
+    }
+    return "?";
+}
+
 }  // namespace sph

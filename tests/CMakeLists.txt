@@ -23,7 +23,6 @@ add_dependencies(sph_cli_tests sph-vis)
 gtest_discover_tests(sph_cli_tests PROPERTIES LABELS cli)
 
 # MPI: the in-process checks on 1 to 4 ranks, and sph-vis under mpirun.
-find_package(MPI REQUIRED COMPONENTS CXX)
 add_executable(sph_mpi_tests test_mpi.cpp)
 target_link_libraries(sph_mpi_tests PRIVATE sph_core sph_mpi GTest::gtest)
 foreach(ranks 1 2 3 4)

@@ -22,7 +22,8 @@ struct RunConfig {
     Scene scene;
     std::filesystem::path output_dir;
     bool quiet = false;
-    bool help = false;  ///< --help was given; help_text holds what to print
+    bool movie = false;  ///< --movie: run ffmpeg on the frames at the end
+    bool help = false;   ///< --help was given; help_text holds what to print
     std::string help_text;
 };
 

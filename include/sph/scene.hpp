@@ -58,8 +58,26 @@ struct ParticleSources {
 };
 
 struct Outputs {
-    bool energy = true;     ///< energy.txt
-    bool positions = true;  ///< output.txt
+    bool energy = true;       ///< energy.txt
+    bool positions = true;    ///< output.txt
+    bool energy_plot = true;  ///< energy.png at the end (needs VTK; skipped with a warning without)
+    bool vtp = true;          ///< vtp/particles_NNNNNN.vtp and particles.pvd, every frame_every steps
+    bool frames = true;       ///< frames/frame_NNNNNN.png, every frame_every steps
+};
+
+/// The field that colours the particles of the frames.
+enum class ColorField { speed, density, pressure };
+
+/// How frames look and how often they come. Frames and .vtp files exist only when frame_every > 0.
+struct Visuals {
+    long frame_every = 0;  ///< steps between snapshots (frames and .vtp); 0 means none
+    ColorField color_by = ColorField::speed;
+    /// Colour range [lo, hi] in the field's units, fixed for the run; lo == hi means "from the scene".
+    std::array<double, 2> color_range = {0.0, 0.0};
+    int width = 1024, height = 1024;   ///< frame size [pixels]
+    bool refresh_energy_plot = false;  ///< redraw energy.png at every frame, not only at the end
+
+    bool snapshots() const { return frame_every > 0; }
 };
 
 struct Scene {
@@ -70,8 +88,12 @@ struct Scene {
     Terms terms;
     ParticleSources particles;
     Outputs outputs;
+    Visuals visuals;
 };
 
 const char* to_string(WallMode mode);
+const char* to_string(ColorField field);
+/// The unit of a colour field, for colour bars: "m/s", "kg/m^3", "Pa".
+const char* unit_of(ColorField field);
 
 }  // namespace sph

@@ -1,0 +1,21 @@
+#pragma once
+// energy.png: kinetic, potential and total energy against time, drawn with VTK's charts.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sph::render {
+
+struct EnergySample {
+    double time, kinetic, potential, total;  ///< [s], [J per m of depth]
+};
+
+/// The colours of the three curves, RGB 0-255: kinetic, potential, total.
+constexpr unsigned char energy_curve_colours[3][3] = {{214, 39, 40}, {31, 119, 180}, {20, 20, 20}};
+
+/// Draws `samples` with `title` above the chart into a width x height PNG.
+void draw_energy_plot(const std::vector<EnergySample>& samples, const std::string& title, int width, int height,
+                      const std::filesystem::path& file);
+
+}  // namespace sph::render

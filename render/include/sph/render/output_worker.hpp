@@ -1,0 +1,43 @@
+#pragma once
+// A thread of its own for rendering and file writing on rank 0, so that the ranks keep stepping.
+// At most `capacity` jobs are in flight: a snapshot taken while the worker is that far behind
+// waits, and that wait is what the solver loses to output.
+
+#include <condition_variable>
+#include <deque>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+
+namespace sph::render {
+
+class OutputWorker {
+public:
+    using Job = std::function<void()>;
+    explicit OutputWorker(std::size_t capacity = 2);
+    /// Stops after the queued jobs; a failure not yet reported is dropped (finish reports it).
+    ~OutputWorker();
+    OutputWorker(const OutputWorker&) = delete;
+    OutputWorker& operator=(const OutputWorker&) = delete;
+
+    /// Queues `job`, waiting while `capacity` jobs are in flight. Rethrows a failure of an earlier
+    /// job, after which no more jobs run.
+    void submit(Job job);
+    /// Waits until every queued job has run; rethrows the first failure.
+    void finish();
+
+private:
+    void run();
+
+    std::size_t capacity_;
+    std::mutex mutex_;
+    std::condition_variable changed_;
+    std::deque<Job> queue_;
+    std::size_t in_flight_ = 0;  // queued plus running
+    bool stopping_ = false;
+    std::exception_ptr failure_;
+    std::thread thread_;  // last: starts once everything it uses exists
+};
+
+}  // namespace sph::render

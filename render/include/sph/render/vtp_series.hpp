@@ -1,0 +1,30 @@
+#pragma once
+// The ParaView-ready series: one .vtp file per snapshot (binary, appended, zlib-compressed) with the
+// points and arrays velocity, speed, density, pressure and id, and a .pvd collection that lists
+// every file with its simulated time, so ParaView opens the series as one time-dependent dataset.
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sph/particles.hpp"
+
+namespace sph::render {
+
+/// Writes one snapshot as a .vtp file.
+void write_vtp(const Particles& particles, const std::filesystem::path& file);
+
+class PvdCollection {
+public:
+    explicit PvdCollection(std::filesystem::path file) : file_(std::move(file)) {}
+    /// Adds a dataset (a path relative to the .pvd's folder) at simulated time `time` [s] and
+    /// rewrites the collection, so that it lists every file written so far even if the run stops.
+    void add(double time, const std::string& relative_path);
+
+private:
+    std::filesystem::path file_;
+    std::vector<std::pair<double, std::string>> entries_;
+};
+
+}  // namespace sph::render

@@ -1,0 +1,238 @@
+#include "sph/render/frame_renderer.hpp"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkOutlineSource.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkPointGaussianMapper.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace sph::render {
+namespace {
+
+// Viridis at five points (van der Walt and Smith, matplotlib's default colour map): perceptually
+// uniform and readable in grey, so that a speed field looks like what it is.
+constexpr double viridis[5][3] = {
+    {0.267, 0.005, 0.329}, {0.229, 0.322, 0.546}, {0.128, 0.567, 0.551}, {0.369, 0.789, 0.383}, {0.993, 0.906, 0.144},
+};
+
+// A flat disc of radius 1 (in units of the splat's scale): everything outside is discarded.
+constexpr const char* disc_shader =
+    "//VTK::Color::Impl\n"
+    "if (dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy) > 1.0) { discard; }\n";
+
+// The box's walls drawn just outside [0, 1]^2; a margin keeps them off the frame's edge.
+constexpr double margin = 0.03;
+// Fractions of the frame: the box on the left, the colour bar on the right, text on top.
+constexpr double box_width_fraction = 0.80, box_height_fraction = 0.90;
+
+}  // namespace
+
+vtkLookupTable* make_lookup_table(const std::array<double, 2>& range) {
+    auto* table = vtkLookupTable::New();
+    const int entries = 256;
+    table->SetNumberOfTableValues(entries);
+    for (int i = 0; i < entries; ++i) {
+        const double at = 4.0 * i / (entries - 1);
+        const int k = std::min(static_cast<int>(at), 3);
+        const double f = at - k;
+        double rgb[3];
+        for (int c = 0; c < 3; ++c) rgb[c] = viridis[k][c] + f * (viridis[k + 1][c] - viridis[k][c]);
+        table->SetTableValue(i, rgb[0], rgb[1], rgb[2], 1.0);
+    }
+    table->SetRange(range[0], range[1] > range[0] ? range[1] : range[0] + 1e-12);
+    table->SetNanColor(1.0, 0.0, 1.0, 1.0);
+    table->UseBelowRangeColorOff();
+    table->UseAboveRangeColorOff();
+    return table;
+}
+
+double field_value(const Particles& particles, std::size_t i, ColorField field) {
+    switch (field) {
+        case ColorField::speed:
+            return std::hypot(particles.vx[i], particles.vy[i]);
+        case ColorField::density:
+            return particles.rho[i];
+        case ColorField::pressure:
+            return particles.p[i];
+    }
+    return 0.0;
+}
+
+struct FrameRenderer::Pipeline {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> vertices;
+    vtkNew<vtkDoubleArray> values;
+    vtkNew<vtkPolyData> cloud;
+    vtkNew<vtkPointGaussianMapper> discs;
+    vtkNew<vtkActor> particles;
+    vtkNew<vtkOutlineSource> outline;
+    vtkNew<vtkPolyDataMapper> outline_mapper;
+    vtkNew<vtkActor> walls;
+    vtkNew<vtkScalarBarActor> colour_bar;
+    vtkNew<vtkTextActor> caption;
+    vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkRenderWindow> window;
+    vtkNew<vtkWindowToImageFilter> grab;
+    vtkNew<vtkPNGWriter> png;
+    vtkLookupTable* table = nullptr;
+    ~Pipeline() {
+        if (table != nullptr) table->Delete();
+    }
+};
+
+FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_unique<Pipeline>()), style_(style) {
+    Pipeline& p = *pipeline_;
+    p.table = make_lookup_table(style.range);
+
+    p.cloud->SetPoints(p.points);
+    p.cloud->SetVerts(p.vertices);
+    p.values->SetName(to_string(style.field));
+    p.cloud->GetPointData()->SetScalars(p.values);
+
+    // Camera: parallel projection fitting [-margin, 1 + margin]^2 into the box's part of the frame.
+    const double aspect = static_cast<double>(style.width) / style.height;
+    const double extent = 1.0 + 2 * margin;
+    const double half_height = std::max(extent / (2 * box_height_fraction), extent / (2 * box_width_fraction * aspect));
+    const double world_per_pixel = 2 * half_height / style.height;
+    vtkCamera* camera = p.renderer->GetActiveCamera();
+    camera->ParallelProjectionOn();
+    camera->SetParallelScale(half_height);
+    // The box's left edge a little inside the frame's, and its middle at 45 % of the frame's
+    // height, leaving the top tenth for the caption.
+    const double visible_width = 2 * half_height * aspect, visible_height = 2 * half_height;
+    const double centre_x = -margin - 0.02 * visible_width + 0.5 * visible_width;
+    const double centre_y = 0.5 + 0.05 * visible_height;
+    camera->SetFocalPoint(centre_x, centre_y, 0.0);
+    camera->SetPosition(centre_x, centre_y, 10.0);
+    camera->SetViewUp(0.0, 1.0, 0.0);
+    camera->SetClippingRange(1.0, 20.0);
+
+    p.discs->SetInputData(p.cloud);
+    p.discs->SetLookupTable(p.table);
+    p.discs->SetScalarRange(p.table->GetRange());
+    p.discs->SetScalarModeToUsePointData();
+    p.discs->SetColorModeToMapScalars();
+    p.discs->SetSplatShaderCode(disc_shader);
+    p.discs->SetTriangleScale(1.0f);
+    p.discs->EmissiveOff();
+    // Radius h / 2, so that particles at rest spacing h touch; never below one pixel.
+    p.discs->SetScaleFactor(std::max(0.5 * style.h, world_per_pixel));
+    p.particles->SetMapper(p.discs);
+    p.particles->GetProperty()->SetAmbient(1.0);
+    p.particles->GetProperty()->SetDiffuse(0.0);
+    p.particles->GetProperty()->SetSpecular(0.0);
+
+    p.outline->SetBounds(0.0, 1.0, 0.0, 1.0, 0.0, 0.0);
+    p.outline_mapper->SetInputConnection(p.outline->GetOutputPort());
+    p.walls->SetMapper(p.outline_mapper);
+    p.walls->GetProperty()->SetColor(wall_colour[0], wall_colour[1], wall_colour[2]);
+    p.walls->GetProperty()->SetLineWidth(std::max(2.0, style.height / 400.0));
+    p.walls->GetProperty()->LightingOff();
+
+    p.colour_bar->SetLookupTable(p.table);
+    p.colour_bar->SetTitle((std::string(to_string(style.field)) + " [" + unit_of(style.field) + "]").c_str());
+    p.colour_bar->SetNumberOfLabels(5);
+    p.colour_bar->SetLabelFormat("%-#6.3g");
+    p.colour_bar->SetPosition(0.84, 0.12);
+    p.colour_bar->SetWidth(0.12);
+    p.colour_bar->SetHeight(0.76);
+    p.colour_bar->UnconstrainedFontSizeOn();
+    for (vtkTextProperty* text : {p.colour_bar->GetTitleTextProperty(), p.colour_bar->GetLabelTextProperty()}) {
+        text->SetColor(0.1, 0.1, 0.1);
+        text->SetFontSize(std::max(10, style.height / 48));
+        text->BoldOff();
+        text->ItalicOff();
+        text->ShadowOff();
+    }
+
+    p.caption->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+    p.caption->GetTextProperty()->SetFontSize(std::max(10, style.height / 36));
+    p.caption->SetPosition(std::max(4, style.width / 60), style.height - std::max(16, style.height / 22));
+
+    p.renderer->SetBackground(background[0], background[1], background[2]);
+    p.renderer->AddActor(p.walls);
+    p.renderer->AddActor(p.particles);
+    p.renderer->AddViewProp(p.colour_bar);
+    p.renderer->AddViewProp(p.caption);
+
+    p.window->SetOffScreenRendering(1);
+    p.window->SetMultiSamples(0);  // exact colours: the render tests read them back
+    p.window->SetSize(style.width, style.height);
+    p.window->AddRenderer(p.renderer);
+
+    // The window was just rendered: read it back without rendering it again.
+    p.grab->SetInput(p.window);
+    p.grab->ShouldRerenderOff();
+    p.grab->ReadFrontBufferOff();
+    p.grab->SetInputBufferTypeToRGB();
+    p.png->SetInputConnection(p.grab->GetOutputPort());
+}
+
+FrameRenderer::~FrameRenderer() = default;
+
+void FrameRenderer::render(const Particles& particles, double time) {
+    Pipeline& p = *pipeline_;
+    const auto n = static_cast<vtkIdType>(particles.size());
+    p.points->SetNumberOfPoints(n);
+    p.values->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i) {
+        p.points->SetPoint(i, particles.x[i], particles.y[i], 0.0);
+        p.values->SetValue(i, field_value(particles, static_cast<std::size_t>(i), style_.field));
+    }
+    if (p.vertices->GetNumberOfCells() != n) {
+        p.vertices->Reset();
+        for (vtkIdType i = 0; i < n; ++i) p.vertices->InsertNextCell(1, &i);
+        p.vertices->Modified();
+    }
+    p.points->Modified();
+    p.values->Modified();
+    p.cloud->Modified();
+    char caption[160];
+    std::snprintf(caption, sizeof caption, "%s    t = %.4f s", style_.title.c_str(), time);
+    p.caption->SetInput(caption);
+    p.window->Render();
+}
+
+void FrameRenderer::write_png(const std::filesystem::path& file) {
+    Pipeline& p = *pipeline_;
+    p.grab->Modified();
+    p.png->SetFileName(file.c_str());
+    p.png->Write();
+    if (p.png->GetErrorCode() != 0) throw std::runtime_error(file.string() + ": write failed");
+}
+
+std::array<int, 2> FrameRenderer::pixel_of(double x, double y) const {
+    vtkRenderer* renderer = pipeline_->renderer;
+    renderer->SetWorldPoint(x, y, 0.0, 1.0);
+    renderer->WorldToDisplay();
+    double display[3];
+    renderer->GetDisplayPoint(display);
+    // Display coordinates count rows from the bottom; images from the top.
+    return {static_cast<int>(std::lround(display[0])), style_.height - 1 - static_cast<int>(std::lround(display[1]))};
+}
+
+vtkLookupTable* FrameRenderer::lookup_table() const {
+    return pipeline_->table;
+}
+
+}  // namespace sph::render

@@ -1,0 +1,54 @@
+#include "sph/render/output_worker.hpp"
+
+namespace sph::render {
+
+OutputWorker::OutputWorker(std::size_t capacity) : capacity_(capacity), thread_([this] { run(); }) {}
+
+OutputWorker::~OutputWorker() {
+    {
+        std::lock_guard lock(mutex_);
+        stopping_ = true;
+    }
+    changed_.notify_all();
+    thread_.join();
+}
+
+void OutputWorker::submit(Job job) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return in_flight_ < capacity_ || failure_; });
+    if (failure_) std::rethrow_exception(failure_);
+    queue_.push_back(std::move(job));
+    ++in_flight_;
+    changed_.notify_all();
+}
+
+void OutputWorker::finish() {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return in_flight_ == 0 || failure_; });
+    if (failure_) std::rethrow_exception(failure_);
+}
+
+void OutputWorker::run() {
+    std::unique_lock lock(mutex_);
+    for (;;) {
+        changed_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+        if (queue_.empty()) return;  // stopping, nothing left
+        Job job = std::move(queue_.front());
+        queue_.pop_front();
+        if (!failure_) {
+            lock.unlock();
+            std::exception_ptr failed;
+            try {
+                job();
+            } catch (...) {
+                failed = std::current_exception();
+            }
+            lock.lock();
+            if (failed && !failure_) failure_ = failed;
+        }
+        --in_flight_;
+        changed_.notify_all();
+    }
+}
+
+}  // namespace sph::render
