@@ -38,8 +38,11 @@ if [ ! -f "$prefix/glew/lib64/libGLEW.so" ] && [ ! -f "$prefix/glew/lib/libGLEW.
 fi
 glew_lib=$(ls "$prefix"/glew/lib*/libGLEW.so | head -n 1)
 
-rm -rf vtk-src vtk-build && mkdir vtk-src
-tar -xf vtk9_*.orig.tar.* -C vtk-src --strip-components=1
+# An interrupted build resumes where it stopped: ninja keeps track in vtk-build.
+if [ ! -f vtk-src/CMakeLists.txt ]; then
+  rm -rf vtk-src && mkdir vtk-src
+  tar -xf vtk9_*.orig.tar.* -C vtk-src --strip-components=1
+fi
 externals=(doubleconversion eigen expat freetype jpeg jsoncpp lz4 lzma png tiff utf8 zlib gl2ps)
 external_flags=()
 for name in "${externals[@]}"; do external_flags+=("-DVTK_MODULE_USE_EXTERNAL_VTK_${name}=ON"); done

@@ -8,6 +8,7 @@ packages=(
   libboost-program-options-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev
+  libvtk9-dev xvfb ffmpeg
 )
 
 missing=()

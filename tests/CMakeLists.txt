@@ -18,7 +18,8 @@ gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit)
 # End-to-end tests: they run the sph-vis executable as a user would.
 add_executable(sph_cli_tests test_cli.cpp)
 target_link_libraries(sph_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(sph_cli_tests PRIVATE SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>")
+target_compile_definitions(sph_cli_tests PRIVATE SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>"
+  SPH_BUILT_WITH_VTK=$<BOOL:${SPH_WITH_VTK}>)
 add_dependencies(sph_cli_tests sph-vis)
 gtest_discover_tests(sph_cli_tests PROPERTIES LABELS cli)
 
@@ -39,3 +40,18 @@ target_compile_definitions(sph_mpi_cli_tests PRIVATE
   SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>" SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(sph_mpi_cli_tests sph-vis)
 gtest_discover_tests(sph_mpi_cli_tests PROPERTIES LABELS mpi TIMEOUT 300)
+
+# Headless render checks (build with VTK only).
+if(SPH_WITH_VTK)
+  add_executable(sph_render_tests render/test_render.cpp)
+  target_link_libraries(sph_render_tests PRIVATE sph_render GTest::gtest)
+  target_compile_definitions(sph_render_tests PRIVATE SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(sph_render_tests PROPERTIES LABELS render TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+  add_executable(sph_render_cli_tests render/test_render_cli.cpp)
+  target_link_libraries(sph_render_cli_tests PRIVATE sph_render GTest::gtest_main)
+  target_compile_definitions(sph_render_cli_tests PRIVATE
+    SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>" SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(sph_render_cli_tests sph-vis)
+  gtest_discover_tests(sph_render_cli_tests PROPERTIES LABELS render TIMEOUT 300)
+endif()

@@ -154,4 +154,18 @@ TEST_F(Cli, OutputsTheSceneDoesNotAskForAreNotWritten) {
     EXPECT_FALSE(fs::exists(dir_ / "o" / "output.txt"));
 }
 
+TEST_F(Cli, FramesInABuildWithoutVtkAreRefusedAtStartUp) {
+    if (SPH_BUILT_WITH_VTK) GTEST_SKIP() << "this build has VTK: the render tests cover frames";
+    const fs::path out = dir_ / "out";
+    const Result result = run({"--case", "block-drop", "--frame-every", "50", "--output", out.string()});
+    EXPECT_EQ(result.exit_code, 2) << result.err;
+    EXPECT_NE(result.err.find("need a build with VTK"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("--frame-every 0"), std::string::npos) << result.err;
+    EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << result.err;
+    EXPECT_FALSE(fs::exists(out));
+    // Without frames, the same build runs, and skips the energy plot with a word.
+    const Result plain = run({"--case", "one-particle", "--T", "0.01", "--output", out.string()});
+    EXPECT_EQ(plain.exit_code, 0) << plain.err;
+    EXPECT_NE(plain.err.find("energy.png skipped"), std::string::npos) << plain.err;
+}
 }  // namespace

@@ -61,7 +61,7 @@ std::size_t lines_with(const std::string& text, const std::string& needle) {
 
 TEST_F(MpiCli, AnOutputFolderThatCannotBeMadeStopsEveryRank) {
     std::ofstream(dir_ / "blocker") << "a file where a folder should go\n";
-    const Result result = run_on(2, {"--case", "dam-break", "--T", "0.01", "--output", (dir_ / "blocker" / "out").string()});
+    const Result result = run_on(2, {"--case", "dam-break", "--T", "0.01", "--quiet", "--output", (dir_ / "blocker" / "out").string()});
     EXPECT_EQ(result.exit_code, 1) << result.err;
     EXPECT_EQ(lines_with(result.err, "sph-vis: "), 1u) << result.err;
     EXPECT_EQ(lines_with(result.err, "sph-vis: rank 0 of 2: "), 1u) << result.err;
@@ -72,7 +72,7 @@ TEST_F(MpiCli, AWriteFailureMidRunStopsEveryRankWithOneMessage) {
     // on rank 0 only. The other rank must not be left waiting.
     fs::create_directories(dir_ / "out");
     fs::create_symlink("/dev/full", dir_ / "out" / "energy.txt");
-    const Result result = run_on(2, {"--case", "block-drop", "--T", "0.5", "--output", (dir_ / "out").string()});
+    const Result result = run_on(2, {"--case", "block-drop", "--T", "0.5", "--quiet", "--output", (dir_ / "out").string()});
     EXPECT_EQ(result.exit_code, 1) << result.err;
     EXPECT_EQ(lines_with(result.err, "sph-vis: "), 1u) << result.err;
     EXPECT_EQ(lines_with(result.err, "sph-vis: rank 0 of 2: "), 1u) << result.err;

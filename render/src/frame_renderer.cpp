@@ -153,9 +153,10 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     p.colour_bar->SetTitle((std::string(to_string(style.field)) + " [" + unit_of(style.field) + "]").c_str());
     p.colour_bar->SetNumberOfLabels(5);
     p.colour_bar->SetLabelFormat("%-#6.3g");
-    p.colour_bar->SetPosition(0.84, 0.12);
-    p.colour_bar->SetWidth(0.12);
-    p.colour_bar->SetHeight(0.76);
+    p.colour_bar->SetPosition(0.84, 0.08);
+    p.colour_bar->SetWidth(0.14);
+    p.colour_bar->SetHeight(0.72);
+    p.colour_bar->SetVerticalTitleSeparation(std::max(4, style.height / 80));
     p.colour_bar->UnconstrainedFontSizeOn();
     for (vtkTextProperty* text : {p.colour_bar->GetTitleTextProperty(), p.colour_bar->GetLabelTextProperty()}) {
         text->SetColor(0.1, 0.1, 0.1);

@@ -1,0 +1,251 @@
+// Headless render checks: the frame against a baseline image and against its own colour map, the
+// energy plot's curves, the .vtp series read back through VTK.
+#include <gtest/gtest.h>
+
+#include <vtkDataArray.h>
+#include <vtkImageData.h>
+#include <vtkImageDifference.h>
+#include <vtkLookupTable.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+
+#include "sph/render/energy_plot.hpp"
+#include "sph/render/frame_renderer.hpp"
+#include "sph/render/headless_display.hpp"
+#include "sph/render/vtp_series.hpp"
+
+namespace sph::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("sph-render-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    return dir / name;
+}
+
+// A PNG as RGB rows from the top.
+struct Image {
+    int width = 0, height = 0;
+    std::vector<unsigned char> rgb;
+    std::array<int, 3> at(int column, int row) const {
+        const auto* p = &rgb[3 * (static_cast<std::size_t>(row) * width + column)];
+        return {p[0], p[1], p[2]};
+    }
+};
+
+Image read_png(const fs::path& file) {
+    vtkNew<vtkPNGReader> reader;
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    vtkImageData* data = reader->GetOutput();
+    int dims[3];
+    data->GetDimensions(dims);
+    Image image{dims[0], dims[1], {}};
+    const int components = data->GetNumberOfScalarComponents();
+    image.rgb.resize(3 * static_cast<std::size_t>(dims[0]) * dims[1]);
+    for (int row = 0; row < dims[1]; ++row) {
+        for (int column = 0; column < dims[0]; ++column) {
+            // VTK images count rows from the bottom.
+            const auto* p = static_cast<unsigned char*>(data->GetScalarPointer(column, dims[1] - 1 - row, 0));
+            for (int c = 0; c < 3; ++c) image.rgb[3 * (static_cast<std::size_t>(row) * dims[0] + column) + c] = p[c];
+        }
+    }
+    EXPECT_GE(components, 3);
+    return image;
+}
+
+std::array<int, 3> to_bytes(const double rgb[3]) {
+    return {static_cast<int>(std::lround(255 * rgb[0])), static_cast<int>(std::lround(255 * rgb[1])),
+            static_cast<int>(std::lround(255 * rgb[2]))};
+}
+
+int distance(const std::array<int, 3>& a, const std::array<int, 3>& b) {
+    return std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
+}
+
+// Four particles at speeds 0, 1, 2 and 3 m/s over a fixed range [0, 3], h = 0.05.
+Particles four_particles() {
+    Particles p;
+    p.resize(4);
+    const double x[] = {0.25, 0.5, 0.75, 0.4}, y[] = {0.3, 0.55, 0.2, 0.85}, speed[] = {0.0, 1.0, 2.0, 3.0};
+    for (std::size_t i = 0; i < 4; ++i) {
+        p.x[i] = x[i];
+        p.y[i] = y[i];
+        p.vx[i] = speed[i];
+        p.vy[i] = 0.0;
+        p.rho[i] = 1000.0;
+        p.id[i] = static_cast<std::int64_t>(i);
+    }
+    return p;
+}
+
+const FrameStyle four_style{ColorField::speed, {0.0, 3.0}, 400, 400, 0.05, "four particles"};
+
+fs::path render_four(FrameRenderer& renderer) {
+    renderer.render(four_particles(), 0.25);
+    const fs::path file = scratch("four.png");
+    renderer.write_png(file);
+    return file;
+}
+
+TEST(Render, FrameMatchesItsBaseline) {
+    // The baseline, inspected by eye: a white frame, the caption "four particles    t = 0.2500 s"
+    // top left, a dark square outline (the walls) filling most of the left, four filled discs of
+    // radius 0.025 m: dark purple at (0.25, 0.3), blue-teal at (0.5, 0.55), green at (0.75, 0.2),
+    // yellow at (0.4, 0.85), and on the right a viridis colour bar titled "speed [m/s]" from 0 to 3.
+    FrameRenderer renderer(four_style);
+    const fs::path file = render_four(renderer);
+    const fs::path baseline = fs::path(SPH_TEST_DATA_DIR) / "frame_four_particles.png";
+    if (std::getenv("SPH_UPDATE_BASELINES") != nullptr) fs::copy_file(file, baseline, fs::copy_options::overwrite_existing);
+    ASSERT_TRUE(fs::exists(baseline)) << "no baseline; SPH_UPDATE_BASELINES=1 writes one from " << file;
+    vtkNew<vtkPNGReader> test_image, valid_image;
+    test_image->SetFileName(file.c_str());
+    valid_image->SetFileName(baseline.c_str());
+    vtkNew<vtkImageDifference> difference;
+    difference->SetInputConnection(test_image->GetOutputPort());
+    difference->SetImageConnection(valid_image->GetOutputPort());
+    difference->Update();
+    // VTK's own regression tests accept a thresholded error up to 10 (vtkTesting's default).
+    EXPECT_LE(difference->GetThresholdedError(), 10.0) << "compare " << file << " with " << baseline;
+}
+
+TEST(Render, ParticlesHaveTheirColourMapColourAndWallsAndBackgroundAreInPlace) {
+    FrameRenderer renderer(four_style);
+    const Image image = read_png(render_four(renderer));
+    ASSERT_EQ(image.width, 400);
+    ASSERT_EQ(image.height, 400);
+    const Particles p = four_particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        double rgb[3];
+        renderer.lookup_table()->GetColor(field_value(p, i, ColorField::speed), rgb);
+        const auto [column, row] = renderer.pixel_of(p.x[i], p.y[i]);
+        EXPECT_LE(distance(image.at(column, row), to_bytes(rgb)), 3) << "particle " << i;
+    }
+    const auto background = to_bytes(FrameRenderer::background.data());
+    const auto wall = to_bytes(FrameRenderer::wall_colour.data());
+    for (const auto& [x, y] : {std::pair{0.5, 0.05}, {0.9, 0.9}, {0.1, 0.6}}) {
+        const auto [column, row] = renderer.pixel_of(x, y);
+        EXPECT_LE(distance(image.at(column, row), background), 3) << "empty box at " << x << ", " << y;
+    }
+    for (const auto& [x, y] : {std::pair{0.0, 0.5}, {1.0, 0.5}, {0.5, 0.0}, {0.5, 1.0}}) {
+        const auto [column, row] = renderer.pixel_of(x, y);
+        EXPECT_LE(distance(image.at(column, row), wall), 40) << "wall at " << x << ", " << y;
+    }
+    const auto [outside_column, outside_row] = renderer.pixel_of(-0.02, 0.5);
+    EXPECT_LE(distance(image.at(outside_column, outside_row), background), 3) << "outside the box";
+}
+
+TEST(Render, EnergyPlotHasItsSizeAndThreeCurves) {
+    std::vector<EnergySample> samples;
+    for (int i = 0; i <= 500; ++i) {
+        const double t = i * 0.002;
+        const double kinetic = 50 * (1 - std::cos(6 * t)), potential = 120 - kinetic * 0.8;
+        samples.push_back({t, kinetic, potential, kinetic + potential});
+    }
+    const fs::path file = scratch("energy.png");
+    draw_energy_plot(samples, "test scene", 640, 480, file);
+    const Image image = read_png(file);
+    ASSERT_EQ(image.width, 640);
+    ASSERT_EQ(image.height, 480);
+    std::size_t not_white = 0;
+    std::array<std::size_t, 3> curve_pixels{};
+    for (int row = 0; row < image.height; ++row) {
+        for (int column = 0; column < image.width; ++column) {
+            const auto pixel = image.at(column, row);
+            if (distance(pixel, {255, 255, 255}) > 10) ++not_white;
+            for (int c = 0; c < 3; ++c) {
+                const std::array<int, 3> want = {energy_curve_colours[c][0], energy_curve_colours[c][1],
+                                                 energy_curve_colours[c][2]};
+                if (distance(pixel, want) <= 25) ++curve_pixels[c];
+            }
+        }
+    }
+    EXPECT_GT(not_white, image.rgb.size() / 3 / 100) << "the plot is blank";
+    for (int c = 0; c < 3; ++c) EXPECT_GT(curve_pixels[c], 300u) << "curve " << c << " missing";
+}
+
+TEST(Render, VtpReadsBackWithEveryArray) {
+    std::mt19937_64 random(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    Particles p;
+    p.resize(500);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p.x[i] = u(random);
+        p.y[i] = u(random);
+        p.vx[i] = u(random) - 0.5;
+        p.vy[i] = u(random) - 0.5;
+        p.rho[i] = 1000 + u(random);
+        p.p[i] = 2000 * (p.rho[i] - 1000);
+        p.id[i] = static_cast<std::int64_t>(i * 3);
+    }
+    const fs::path file = scratch("particles.vtp");
+    write_vtp(p, file);
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    vtkPolyData* cloud = reader->GetOutput();
+    ASSERT_EQ(cloud->GetNumberOfPoints(), 500);
+    vtkPointData* data = cloud->GetPointData();
+    for (const char* name : {"velocity", "speed", "density", "pressure", "id"}) ASSERT_NE(data->GetArray(name), nullptr) << name;
+    for (vtkIdType i = 0; i < 500; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        double point[3];
+        cloud->GetPoint(i, point);
+        EXPECT_EQ(point[0], p.x[k]);
+        EXPECT_EQ(point[1], p.y[k]);
+        EXPECT_EQ(data->GetArray("velocity")->GetComponent(i, 0), p.vx[k]);
+        EXPECT_EQ(data->GetArray("velocity")->GetComponent(i, 1), p.vy[k]);
+        EXPECT_EQ(data->GetArray("speed")->GetComponent(i, 0), std::hypot(p.vx[k], p.vy[k]));
+        EXPECT_EQ(data->GetArray("density")->GetComponent(i, 0), p.rho[k]);
+        EXPECT_EQ(data->GetArray("pressure")->GetComponent(i, 0), p.p[k]);
+        EXPECT_EQ(data->GetArray("id")->GetComponent(i, 0), static_cast<double>(p.id[k]));
+    }
+    // The file really is appended, raw and compressed, as asked.
+    std::ifstream in(file);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("format=\"appended\""), std::string::npos);
+    EXPECT_NE(text.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+    EXPECT_NE(text.find("encoding=\"raw\""), std::string::npos);
+}
+
+TEST(Render, PvdListsEveryDatasetWithItsTime) {
+    const fs::path file = scratch("series.pvd");
+    PvdCollection pvd(file);
+    for (int i = 0; i < 4; ++i) pvd.add(0.005 * i, "vtp/particles_00000" + std::to_string(i) + ".vtp");
+    std::ifstream in(file);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::regex dataset(R"rx(<DataSet timestep="([^"]+)" group="" part="0" file="([^"]+)"/>)rx");
+    std::vector<double> times;
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), dataset); it != std::sregex_iterator(); ++it) {
+        times.push_back(std::stod((*it)[1]));
+        EXPECT_EQ((*it)[2], "vtp/particles_00000" + std::to_string(times.size() - 1) + ".vtp");
+    }
+    ASSERT_EQ(times.size(), 4u);
+    EXPECT_TRUE(std::is_sorted(times.begin(), times.end()));
+    EXPECT_EQ(times[3], 0.015);
+}
+
+}  // namespace
+}  // namespace sph::render
+
+int main(int argc, char** argv) {
+    ::testing::InitGoogleTest(&argc, argv);
+    if (::testing::GTEST_FLAG(list_tests)) return RUN_ALL_TESTS();
+    // The same headless set-up as sph-vis: OSMesa, the display there is, or a private Xvfb.
+    const auto display = sph::render::HeadlessDisplay::prepare(1024, 1024);
+    std::printf("rendering with %s\n", display->mode().c_str());
+    return RUN_ALL_TESTS();
+}

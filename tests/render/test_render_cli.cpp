@@ -1,0 +1,90 @@
+// sph-vis with frames, as a user runs it: the expected files from a 2-rank run, a movie through
+// ffmpeg, no X server left behind, and a clear refusal when there is no way to render.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "../command.hpp"
+#include "sph/render/headless_display.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using sph::testing::read_file;
+using sph::testing::Result;
+
+std::size_t count_files(const fs::path& dir, const std::regex& pattern) {
+    std::size_t n = 0;
+    if (!fs::is_directory(dir)) return 0;
+    for (const auto& entry : fs::directory_iterator(dir)) n += std::regex_match(entry.path().filename().string(), pattern);
+    return n;
+}
+
+// Xvfb servers running now, to see that a run leaves none behind.
+std::size_t xvfb_servers() {
+    std::size_t n = 0;
+    for (const auto& entry : fs::directory_iterator("/proc")) {
+        const std::string comm = read_file(entry.path() / "comm");
+        n += comm == "Xvfb\n";
+    }
+    return n;
+}
+
+class RenderCli : public sph::testing::CommandTest {};
+
+TEST_F(RenderCli, TwoRanksWriteFramesSeriesAndPlot) {
+    const std::size_t servers_before = xvfb_servers();
+    const fs::path out = dir_ / "block-drop";
+    const Result result = run("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " SPH_MPIEXEC
+                              " --oversubscribe -np 2 " SPH_VIS_EXECUTABLE,
+                              {"--case", "block-drop", "--frame-every", "50", "--T", "0.05", "--output", out.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    // Steps 0, 50, ..., 500: eleven snapshots.
+    EXPECT_EQ(count_files(out / "frames", std::regex(R"(frame_\d{6}\.png)")), 11u);
+    EXPECT_TRUE(fs::exists(out / "frames" / "frame_000010.png"));
+    EXPECT_EQ(count_files(out / "vtp", std::regex(R"(particles_\d{6}\.vtp)")), 11u);
+    EXPECT_TRUE(fs::exists(out / "energy.png"));
+    const std::string pvd = read_file(out / "particles.pvd");
+    const std::regex dataset(R"rx(timestep="([^"]+)")rx");
+    std::vector<double> times;
+    for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), dataset); it != std::sregex_iterator(); ++it) {
+        times.push_back(std::stod((*it)[1]));
+    }
+    ASSERT_EQ(times.size(), 11u);
+    for (std::size_t i = 1; i < times.size(); ++i) EXPECT_GT(times[i], times[i - 1]);
+    EXPECT_NEAR(times.back(), 0.05, 1e-12);
+    // The command to assemble the frames is printed, and ffmpeg accepts the pattern as it is.
+    EXPECT_NE(result.err.find("ffmpeg -framerate 30 -i '" + (out / "frames" / "frame_%06d.png").string() + "'"),
+              std::string::npos)
+        << result.err;
+    if (!sph::render::find_program("ffmpeg").empty()) {
+        const Result probe = run("ffmpeg", {"-v", "error", "-framerate", "30", "-i",
+                                            (out / "frames" / "frame_%06d.png").string(), "-f", "null", "-"});
+        EXPECT_EQ(probe.exit_code, 0) << probe.err;
+    }
+    EXPECT_EQ(xvfb_servers(), servers_before) << "a virtual X server was left running";
+}
+
+TEST_F(RenderCli, MovieIsMadeWithFfmpeg) {
+    if (sph::render::find_program("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg is not installed";
+    const fs::path out = dir_ / "droplet";
+    const Result result = run(SPH_VIS_EXECUTABLE, {"--case", "droplet", "--frame-every", "100", "--T", "0.1",
+                                                   "--frame-size", "320x240", "--movie", "--output", out.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_GT(fs::file_size(out / "movie.mp4"), 1000u);
+}
+
+TEST_F(RenderCli, NoWayToRenderIsRefusedBeforeTheFirstStep) {
+    if (sph::render::HeadlessDisplay::prepare(64, 64)->mode() == "osmesa") GTEST_SKIP() << "OSMesa needs no display";
+    // No DISPLAY and no Xvfb on the PATH.
+    const fs::path out = dir_ / "out";
+    const Result result = run("env -u DISPLAY PATH=/nonexistent " SPH_VIS_EXECUTABLE,
+                              {"--case", "dam-break", "--frame-every", "10", "--output", out.string()});
+    EXPECT_EQ(result.exit_code, 3) << result.err;
+    EXPECT_NE(result.err.find("xvfb"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("--frame-every 0"), std::string::npos) << result.err;
+    EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << result.err;
+    EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
