@@ -217,7 +217,7 @@ TEST(Render, VtpReadsBackWithEveryArray) {
     std::ifstream in(file);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("format=\"appended\""), std::string::npos);
-    EXPECT_NE(text.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+    EXPECT_NE(text.find("compressor=\"vtkLZ4DataCompressor\""), std::string::npos);
     EXPECT_NE(text.find("encoding=\"raw\""), std::string::npos);
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// The ParaView-ready series: one .vtp file per snapshot (binary, appended, zlib-compressed) with the
+// The ParaView-ready series: one .vtp file per snapshot (binary, appended, LZ4-compressed) with the
 // points and arrays velocity, speed, density, pressure and id, and a .pvd collection that lists
 // every file with its simulated time, so ParaView opens the series as one time-dependent dataset.
 
