@@ -198,6 +198,7 @@ private:
     }
 
     void plot(const std::vector<render::EnergySample>& samples) {
+        if (samples.size() < 2) return;  // a curve needs two points (a run of T = 0 has one)
         const auto start = Clock::now();
         render::draw_energy_plot(samples, config_.scene.name, config_.scene.visuals.width, config_.scene.visuals.height,
                                  config_.output_dir / "energy.png");
