@@ -2,7 +2,8 @@
 # Builds, once, a VTK 9.1 that renders with OSMesa (no X server at all) from Debian 12's own
 # source packages, into PREFIX (default: .cache/osmesa-vtk, ignored by git). About 45 minutes on
 # two cores. sph-vis then finds it with -DVTK_DIR=PREFIX/lib/cmake/vtk-9.1 (the release-osmesa
-# preset does that), and CI uses it when it is there.
+# preset does that), and scripts/test-all.sh (so CI) tests that build too when it is there, in
+# this clone or linked from the user's cache folder.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 prefix=${1:-$root/.cache/osmesa-vtk}
@@ -10,7 +11,15 @@ jobs=${JOBS:-$(nproc)}
 mkdir -p "$prefix/src"
 cd "$prefix/src"
 
+# Other clones on this machine (a CI run's among them) find the build through this link.
+link_in_user_cache() {
+  local cache=${XDG_CACHE_HOME:-$HOME/.cache}/sph-vis
+  mkdir -p "$cache"
+  ln -sfn "$(cd "$prefix" && pwd -P)" "$cache/osmesa-vtk"
+}
+
 if [ -f "$prefix/lib/cmake/vtk-9.1/vtk-config.cmake" ]; then
+  link_in_user_cache
   echo "osmesa-vtk: already built in $prefix" >&2
   exit 0
 fi
@@ -63,4 +72,5 @@ cmake -S vtk-src -B vtk-build -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_SHARED
   >/dev/null
 cmake --build vtk-build -j"$jobs"
 cmake --install vtk-build >/dev/null
+link_in_user_cache
 echo "osmesa-vtk: installed in $prefix" >&2

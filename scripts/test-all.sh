@@ -5,14 +5,22 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 presets=(release release-novtk)
-if [ -f .cache/osmesa-vtk/lib/cmake/vtk-9.1/vtk-config.cmake ]; then
-  presets+=(release-osmesa)
-else
-  echo "test-all: no OSMesa VTK in .cache/osmesa-vtk (scripts/build-osmesa-vtk.sh builds it): skipping that configuration" >&2
-fi
+# This clone's own build of it, or the one another clone on this machine made (the build script
+# leaves a link in the user's cache folder).
+osmesa_vtk=""
+for prefix in .cache/osmesa-vtk "${XDG_CACHE_HOME:-$HOME/.cache}/sph-vis/osmesa-vtk"; do
+  if [ -f "$prefix/lib/cmake/vtk-9.1/vtk-config.cmake" ]; then
+    osmesa_vtk=$(cd "$prefix" && pwd -P)
+    presets+=(release-osmesa)
+    break
+  fi
+done
+[ -n "$osmesa_vtk" ] || echo "test-all: no OSMesa VTK (scripts/build-osmesa-vtk.sh builds one): skipping that configuration" >&2
 for preset in "${presets[@]}"; do
   echo "== $preset" >&2
-  cmake --preset "$preset" >/dev/null
+  extra=()
+  [ "$preset" != release-osmesa ] || extra=(-DVTK_DIR="$osmesa_vtk/lib/cmake/vtk-9.1")
+  cmake --preset "$preset" "${extra[@]}" >/dev/null
   cmake --build --preset "$preset"
   ctest --preset "$preset"
 done
