@@ -30,7 +30,7 @@ done
 
 # In-situ output: the same run with frames, .vtp and the energy plot against the run with no output
 # but energy.txt and output.txt, alternated; times from run.json.
-for trial in 1 2 3; do
+for trial in 1 2 3 4 5; do
   "$build/sph-vis" --case dam-break --h 0.000625 --dt 6.25e-6 --T 0.0025 --quiet \
     --outputs energy positions --output "$work/insitu-off-$trial"
   "$build/sph-vis" --case dam-break --h 0.000625 --dt 6.25e-6 --T 0.0025 --quiet \
@@ -69,19 +69,22 @@ for ranks in (1, 2):
     median[ranks] = statistics.median(r["particle_steps_per_second"] for r in reports)
     imbalance = statistics.median(r["load_imbalance"]["mean"] for r in reports)
     lines.append(f"| {ranks} | {median[ranks]:.3g} | {median[ranks] / median[1]:.2f} | {imbalance:.4f} |")
-off = [json.load(open(f"{work}/insitu-off-{t}/run.json")) for t in range(1, 4)]
-on = [json.load(open(f"{work}/insitu-on-{t}/run.json")) for t in range(1, 4)]
+off = [json.load(open(f"{work}/insitu-off-{t}/run.json")) for t in range(1, 6)]
+on = [json.load(open(f"{work}/insitu-on-{t}/run.json")) for t in range(1, 6)]
 wall_off = statistics.median(r["wall_time_s"] for r in off)
 wall_on = statistics.median(r["wall_time_s"] for r in on)
+best_off = min(r["wall_time_s"] for r in off)
+best_on = min(r["wall_time_s"] for r in on)
 rendering = lambda key: statistics.median(r["rendering"][key] for r in on)
 lines += ["", "## In-situ output (1 rank, dam break refined to 102,400 particles, 400 steps, 1024 x 1024)", "",
           "`--frame-every 50` (9 snapshots: frame, `.vtp`, and `energy.png` at the end) against the same run writing only",
-          "`energy.txt` and `output.txt`; three runs each, alternated, medians of `run.json` figures.", "",
+          "`energy.txt` and `output.txt`; five runs each, alternated, `run.json` figures. This machine swings between",
+          "two speeds about 1.5x apart, so the best runs are given beside the medians.", "",
           f"Rendering mode: {on[0]['rendering']['mode']}.", "",
           "| figure | value |", "| --- | --- |",
-          f"| run without frames | {wall_off:.3f} s |",
-          f"| run with frames every 50 steps | {wall_on:.3f} s |",
-          f"| in-situ overhead | {100 * (wall_on / wall_off - 1):.1f} % |",
+          f"| run without frames (median, best) | {wall_off:.3f} s, {best_off:.3f} s |",
+          f"| run with frames every 50 steps (median, best) | {wall_on:.3f} s, {best_on:.3f} s |",
+          f"| in-situ overhead (of medians, of best runs) | {100 * (wall_on / wall_off - 1):.1f} %, {100 * (best_on / best_off - 1):.1f} % |",
           f"| solver's wait for output (stage) | {statistics.median(r['stage_seconds']['wait for output'] for r in on):.3f} s |",
           f"| one frame: render | {1000 * rendering('seconds_per_frame_render'):.1f} ms |",
           f"| one frame: PNG write | {1000 * rendering('seconds_per_frame_png'):.1f} ms |",

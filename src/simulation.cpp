@@ -303,33 +303,44 @@ Energies Simulation::measure_energies() {
 }
 
 Particles Simulation::gather() const {
+    Particles gathered;
+    const auto place = [&gathered](const GatheredParticle& g) {
+        const auto slot = static_cast<std::size_t>(g.id);
+        gathered.x[slot] = g.x;
+        gathered.y[slot] = g.y;
+        gathered.vx[slot] = g.vx;
+        gathered.vy[slot] = g.vy;
+        gathered.rho[slot] = g.rho;
+        gathered.p[slot] = g.p;
+        gathered.id[slot] = g.id;
+    };
+    const auto record = [this](std::size_t i) {
+        return GatheredParticle{particles_.x[i],   particles_.y[i], particles_.vx[i], particles_.vy[i],
+                                particles_.rho[i], particles_.p[i], particles_.id[i]};
+    };
+    if (comm_.size() == 1) {  // no bytes to pack for a rank that gathers from itself
+        gathered.resize(global_count_);
+        for (std::size_t i = 0; i < particles_.size(); ++i) place(record(i));
+        return gathered;
+    }
     Bytes mine;
     mine.reserve(owned_count_ * sizeof(GatheredParticle));
     for (std::size_t i = 0; i < particles_.size(); ++i) {
-        if (!is_owned_[i]) continue;
-        append_record(mine, GatheredParticle{particles_.x[i], particles_.y[i], particles_.vx[i], particles_.vy[i],
-                                             particles_.rho[i], particles_.p[i], particles_.id[i]});
+        if (is_owned_[i]) append_record(mine, record(i));
     }
     const auto all = comm_.gather_to_root(mine);
-    Particles gathered;
     if (comm_.rank() != 0) return gathered;
     gathered.resize(global_count_);
     std::size_t count = 0;
     for (const Bytes& from : all) {
         for (const auto& g : records_of<GatheredParticle>(from)) {
-            const auto slot = static_cast<std::size_t>(g.id);
-            gathered.x[slot] = g.x;
-            gathered.y[slot] = g.y;
-            gathered.vx[slot] = g.vx;
-            gathered.vy[slot] = g.vy;
-            gathered.rho[slot] = g.rho;
-            gathered.p[slot] = g.p;
-            gathered.id[slot] = g.id;
+            place(g);
             ++count;
         }
     }
-    if (count != global_count_)
+    if (count != global_count_) {
         throw std::logic_error("gathered " + std::to_string(count) + " particles of " + std::to_string(global_count_));
+    }
     return gathered;
 }
 
