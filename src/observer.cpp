@@ -3,42 +3,52 @@
 #include <string>
 
 namespace sph {
+namespace {
+
+// Calls `call` on every observer, each on its own: one that throws must not keep the others
+// from their collectives (gathers), or the ranks would wait for each other forever. The first
+// failure on this rank is kept in `failure`.
+template <typename Call>
+void notify_all(Observers& observers, std::string& failure, Call&& call) {
+    for (auto& observer : observers) {
+        try {
+            call(*observer);
+        } catch (const std::exception& error) {
+            if (failure.empty()) failure = *error.what() != '\0' ? error.what() : "an output failed";
+        }
+    }
+}
+
+void agree(Comm& comm, const std::string& failure) {
+    on_all_ranks(comm, [&] {
+        if (!failure.empty()) throw std::runtime_error(failure);
+    });
+}
+
+}  // namespace
 
 void run_to_end(Simulation& simulation, Observers& observers) {
     const int observe = simulation.timers().add("observe");
     Comm& comm = simulation.comm();
+    std::string failure;
     {
         auto timer = simulation.timers().time(observe);
-        on_all_ranks(comm, [&] {
-            for (auto& observer : observers) observer->start(simulation);
-        });
+        notify_all(observers, failure, [&](Observer& o) { o.start(simulation); });
+        agree(comm, failure);
     }
-    // A failure is held on its rank and the ranks agree every few steps: all of them keep taking
-    // part in the same collectives meanwhile, and the agreement costs one reduction per interval.
+    // A failure is held on its rank and the ranks agree every few steps: meanwhile every rank
+    // keeps calling every observer, so all take part in the same collectives, and the agreement
+    // costs one reduction per interval instead of one per step.
     constexpr long agreement_interval = 64;
-    std::string failure;
     while (simulation.steps_done() < simulation.total_steps()) {
         simulation.step();
         auto timer = simulation.timers().time(observe);
-        if (failure.empty()) {
-            try {
-                for (auto& observer : observers) observer->after_step(simulation);
-            } catch (const std::exception& error) {
-                failure = error.what();
-                if (failure.empty()) failure = "observer failed";
-            }
-        }
-        const bool last = simulation.steps_done() == simulation.total_steps();
-        if (last || simulation.steps_done() % agreement_interval == 0) {
-            on_all_ranks(comm, [&] {
-                if (!failure.empty()) throw std::runtime_error(failure);
-            });
-        }
+        notify_all(observers, failure, [&](Observer& o) { o.after_step(simulation); });
+        if (simulation.steps_done() % agreement_interval == 0) agree(comm, failure);
     }
     auto timer = simulation.timers().time(observe);
-    on_all_ranks(comm, [&] {
-        for (auto& observer : observers) observer->finish(simulation);
-    });
+    notify_all(observers, failure, [&](Observer& o) { o.finish(simulation); });
+    agree(comm, failure);
 }
 
 }  // namespace sph

@@ -3,6 +3,8 @@
 // every step and at the end on every rank; each decides for itself when it acts (every k steps,
 // at the end) and gets read-only access to the simulation. Observers that need the whole set call
 // the collective Simulation::gather at the same steps on every rank; only rank 0 writes files.
+// The one rule: an observer makes its collective calls before anything that can fail on one rank
+// only (a write), so that a failure never leaves the ranks in different collectives.
 // A scene that asks for no output constructs no observer.
 
 #include <memory>

@@ -65,6 +65,20 @@ TEST_F(RenderCli, TwoRanksWriteFramesSeriesAndPlot) {
     EXPECT_EQ(xvfb_servers(), servers_before) << "a virtual X server was left running";
 }
 
+TEST_F(RenderCli, AFailedWriteOnRankZeroDoesNotLeaveTheOthersInAGather) {
+    // energy.txt fails on rank 0 mid-run while snapshots keep gathering from every rank: the
+    // ranks must still meet in the same collectives and stop together (a hang would hit timeout).
+    fs::create_directories(dir_ / "out");
+    fs::create_symlink("/dev/full", dir_ / "out" / "energy.txt");
+    const Result result = run("timeout 120 env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " SPH_MPIEXEC
+                              " --oversubscribe -np 2 " SPH_VIS_EXECUTABLE,
+                              {"--case", "block-drop", "--T", "0.3", "--frame-every", "7", "--quiet", "--output",
+                               (dir_ / "out").string()});
+    EXPECT_EQ(result.exit_code, 1) << result.err;
+    EXPECT_NE(result.err.find("sph-vis: rank 0 of 2: "), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("energy.txt: write failed"), std::string::npos) << result.err;
+}
+
 TEST_F(RenderCli, MovieIsMadeWithFfmpeg) {
     if (sph::render::find_program("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg is not installed";
     const fs::path out = dir_ / "droplet";
