@@ -10,7 +10,8 @@ void sum_all(Comm& comm, std::initializer_list<ExactSum*> sums) {
     std::vector<std::int64_t> packed;
     packed.reserve(sums.size() * (ExactSum::limb_count + 1));
     for (const ExactSum* sum : sums) {
-        packed.insert(packed.end(), sum->limbs().begin(), sum->limbs().end());
+        const auto limbs = sum->limbs();
+        packed.insert(packed.end(), limbs.begin(), limbs.end());
         packed.push_back(sum->saw_non_finite() ? 1 : 0);
     }
     comm.sum_all(packed);

@@ -3,8 +3,11 @@
 
 #include "sph/config.hpp"
 
+#include "sph/initial_conditions.hpp"
+
 #include <boost/program_options.hpp>
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -74,7 +77,7 @@ po::options_description scene_options() {
             "grid disc CX CY R [m] (repeatable)")
         ("spacing", po::value<double>(), "grid spacing [m] (default: h)")
         ("noise", po::value<double>(), "initial noise amplitude, fraction of the spacing (0)")
-        ("seed", po::value<std::uint64_t>(), "seed of the initial noise (0)")
+        ("seed", po::value<std::string>(), "seed of the initial noise, a whole number >= 0 (0)")
         ("velocity", po::value<std::vector<std::string>>()->multitoken(), "initial velocity VX VY [m/s] (0 0)")
         ("outputs", po::value<std::vector<std::string>>()->multitoken(),
             "files to write: energy positions energy-plot vtp frames (default: all)")
@@ -306,7 +309,21 @@ Scene scene_from(const po::variables_map& vm, const std::filesystem::path& file)
     for (const auto& [key, target] : numbers) {
         if (vm.count(key)) *target = vm[key].as<double>();
     }
-    if (vm.count("seed")) scene.particles.seed = vm["seed"].as<std::uint64_t>();
+    if (vm.count("seed")) {
+        // Read by hand: a plain unsigned conversion would take "-1" and wrap it to 2^64 - 1.
+        const std::string text = vm["seed"].as<std::string>();
+        std::size_t used = 0;
+        std::uint64_t seed = 0;
+        try {
+            if (!text.empty() && std::isdigit(static_cast<unsigned char>(text[0]))) seed = std::stoull(text, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != text.size()) {
+            throw ConfigError(origin + ": key 'seed': '" + text + "' is not a whole number >= 0");
+        }
+        scene.particles.seed = seed;
+    }
     if (vm.count("walls")) scene.walls = parse_walls(vm["walls"].as<std::string>(), origin);
     read_terms(vm, scene.terms, origin);
     read_outputs(vm, scene.outputs, origin);
@@ -350,7 +367,8 @@ void validate_scene(const Scene& scene, const std::function<std::string(const st
                                      {"noise", scene.particles.noise}}) {
         require(std::isfinite(value), key, value, "a finite number");
     }
-    require(p.h > 0 && p.h < 0.5, "h", p.h, "0 < h < 0.5, the box is 1 m wide");
+    // Below 1e-5 m the box would have more than 10^5 cells a side: beyond what a run here can hold.
+    require(p.h >= 1e-5 && p.h < 0.5, "h", p.h, "1e-5 <= h < 0.5 [m], the box is 1 m wide");
     require(p.dt > 0, "dt", p.dt, "dt > 0");
     require(p.T >= 0, "T", p.T, "T >= 0");
     require(p.T / p.dt < 1e12, "T", p.T, "T / dt below 1e12 steps");
@@ -358,7 +376,8 @@ void validate_scene(const Scene& scene, const std::function<std::string(const st
     require(p.k >= 0, "k", p.k, "k >= 0");
     require(p.rho0 > 0, "rho0", p.rho0, "rho0 > 0");
     require(p.mu >= 0, "mu", p.mu, "mu >= 0");
-    require(scene.particles.spacing >= 0, "spacing", scene.particles.spacing, "spacing > 0, or 0 for h");
+    require(scene.particles.spacing == 0 || scene.particles.spacing >= 1e-6, "spacing", scene.particles.spacing,
+            "spacing >= 1e-6 [m], or 0 for h");
     require(scene.particles.noise >= 0 && scene.particles.noise < 0.5, "noise", scene.particles.noise,
             "0 <= noise < 0.5");
     for (const auto& [x, y] : scene.particles.points) {
@@ -374,8 +393,27 @@ void validate_scene(const Scene& scene, const std::function<std::string(const st
         }
     }
     for (const auto& d : scene.particles.discs) {
-        if (!(std::isfinite(d.cx + d.cy + d.r) && d.r >= 0))
-            throw ConfigError(origin + ": disc needs a finite radius >= 0");
+        if (!(std::isfinite(d.cx + d.cy + d.r) && d.r >= 0 && d.r <= 1)) {
+            throw ConfigError(where("disc") + ": disc needs a finite radius 0 <= R <= 1 [m]");
+        }
+        if (!(d.cx >= 0 && d.cx <= 1 && d.cy >= 0 && d.cy <= 1)) {
+            throw ConfigError(where("disc") + ": disc centre lies outside the box [0, 1] x [0, 1]");
+        }
+    }
+    // A bound on the particles the grids would make, checked before any is made.
+    const double spacing = scene.particles.spacing > 0 ? scene.particles.spacing : p.h;
+    double estimate = static_cast<double>(scene.particles.points.size());
+    for (const auto& b : scene.particles.blocks) {
+        const double width = std::max(0.0, std::min(b.x1, 1.0) - std::max(b.x0, 0.0));
+        const double height = std::max(0.0, std::min(b.y1, 1.0) - std::max(b.y0, 0.0));
+        estimate += (width / spacing + 1) * (height / spacing + 1);
+    }
+    for (const auto& d : scene.particles.discs) estimate += 3.2 * (d.r / spacing + 1) * (d.r / spacing + 1);
+    if (estimate > 5e7) {
+        std::ostringstream message;
+        message << where("") << ": the scene would hold about " << estimate
+                << " particles (at most 5e7): use a larger spacing or h";
+        throw ConfigError(message.str());
     }
     for (const double v : scene.particles.velocity) require(std::isfinite(v), "velocity", v, "finite numbers");
     const Visuals& v = scene.visuals;
@@ -434,6 +472,10 @@ RunConfig load_run_config(const std::vector<std::string>& args) {
         if (set_on_command_line.count(key)) return "command line: --" + key;
         return key.empty() ? file.string() : locate_key(file, key);
     });
+    // Blocks are clipped to the walls: a valid-looking block can still hold no particle.
+    if (initial_positions(config.scene).empty()) {
+        throw ConfigError(file.string() + ": the scene's particles all fall outside the walls: nothing to simulate");
+    }
     config.output_dir = vm.count("output") ? std::filesystem::path(vm["output"].as<std::string>())
                                            : std::filesystem::path("output") / config.scene.name;
     config.quiet = vm["quiet"].as<bool>();

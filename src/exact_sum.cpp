@@ -28,6 +28,12 @@ void ExactSum::merge(const ExactSum& other) {
     non_finite_ = non_finite_ || other.non_finite_;
 }
 
+ExactSum::Limbs ExactSum::limbs() const {
+    ExactSum carried = *this;
+    carried.carry();
+    return carried.limbs_;
+}
+
 ExactSum ExactSum::from_raw(const Limbs& limbs, bool non_finite) {
     ExactSum sum;
     sum.limbs_ = limbs;

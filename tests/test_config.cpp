@@ -119,6 +119,20 @@ TEST(Config, ImpossibleValuesAreRejectedWithTheirKey) {
     EXPECT_NE(error_of({"--case", empty.path()}).find("has no particles"), std::string::npos);
 }
 
+TEST(Config, ScenesThatCannotBeMadeAreRejected) {
+    // Clipped to the walls, this block holds nothing.
+    EXPECT_NE(error_of({"--case", "dam-break", "--block", "0", "0.005", "0", "1"}).find("fall outside the walls"),
+              std::string::npos);
+    EXPECT_NE(error_of({"--case", "droplet", "--disc", "0.5", "0.5", "5"}).find("radius 0 <= R <= 1"),
+              std::string::npos);
+    EXPECT_NE(error_of({"--case", "droplet", "--disc", "3", "0.5", "0.1"}).find("outside the box"), std::string::npos);
+    EXPECT_NE(error_of({"--case", "dam-break", "--spacing", "1e-6"}).find("at most 5e7"), std::string::npos);
+    EXPECT_NE(error_of({"--case", "dam-break", "--h", "1e-10"}).find("1e-5 <= h"), std::string::npos);
+    EXPECT_NE(error_of({"--case", "dam-break", "--seed", "-1"}).find("'-1' is not a whole number"), std::string::npos);
+    EXPECT_EQ(load_run_config({"--case", "dam-break", "--seed", "18446744073709551615"}).scene.particles.seed,
+              18446744073709551615ull);
+}
+
 TEST(Config, MissingOrAmbiguousScenes) {
     EXPECT_NE(error_of({}).find("no scene given"), std::string::npos);
     EXPECT_NE(error_of({"--case", "no-such-scene"}).find("no scene of that name"), std::string::npos);

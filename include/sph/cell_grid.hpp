@@ -59,8 +59,6 @@ public:
         return around;
     }
 
-    /// The permutation of the last `bin`: new position k holds what was at position order()[k].
-    const std::vector<std::uint32_t>& order() const { return order_; }
     /// Global column of the grid's column 0.
     int first_column() const { return column0_; }
     /// Cell columns (and rows) of the whole domain.

@@ -23,7 +23,8 @@ public:
     double value() const;
 
     /// Raw state, for reductions through Comm: limbs are summed element-wise, the flag is or-ed.
-    const Limbs& limbs() const { return limbs_; }
+    /// Carried, so that every limb but the last is below 2^32 and sums over ranks cannot overflow.
+    Limbs limbs() const;
     bool saw_non_finite() const { return non_finite_; }
     static ExactSum from_raw(const Limbs& limbs, bool non_finite);
 

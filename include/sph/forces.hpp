@@ -27,8 +27,6 @@ public:
     void compute(Particles& particles, const CellGrid& grid, const Kernels& kernels,
                  const std::vector<double>& volume) const;
 
-    bool has_pair_loop() const { return pair_loop_ != nullptr; }
-
 private:
     using PairLoop = void (*)(Particles&, const CellGrid&, const Kernels&, const std::vector<double>&, double mu,
                               double g);

@@ -84,7 +84,7 @@ private:
     Accelerations accelerations_;
     Walls walls_;
     Particles particles_;
-    std::vector<double> volume_, scratch_;
+    std::vector<double> volume_;
     std::size_t global_count_ = 0;
     double mass_ = 1.0;
     long steps_done_ = 0;

@@ -44,13 +44,16 @@ void remove_old_series(const fs::path& dir, const std::regex& pattern) {
 // fall from the highest particle, and the compression that speed causes at sound speed sqrt(k).
 std::array<double, 2> default_range(const Scene& scene, const Particles& initial) {
     const ModelParams& p = scene.params;
-    double top = p.h, fastest = 0.0;
+    double top = p.h, bottom = 1.0 - p.h, fastest = 0.0;
     for (std::size_t i = 0; i < initial.size(); ++i) {
         top = std::max(top, initial.y[i]);
+        bottom = std::min(bottom, initial.y[i]);
         fastest = std::max(fastest, std::hypot(initial.vx[i], initial.vy[i]));
     }
+    // Gravity may point up (g < 0): then the fall is towards the top wall.
     const double g = scene.terms.gravity ? p.g : 0.0;
-    const double speed = std::sqrt(2 * g * (top - p.h)) + fastest;
+    const double fall = g >= 0 ? top - p.h : (1.0 - p.h) - bottom;
+    const double speed = std::sqrt(2 * std::abs(g) * std::max(fall, 0.0)) + fastest;
     const double compression = p.k > 0 ? std::clamp(speed / std::sqrt(p.k), 0.01, 0.5) : 0.05;
     switch (scene.visuals.color_by) {
         case ColorField::speed:
@@ -108,6 +111,15 @@ public:
             remove_old_series(config_.output_dir / "vtp", std::regex(R"(particles_\d{6}\.vtp)"));
         }
         worker_ = std::make_unique<render::OutputWorker>(2);
+    }
+
+    ~SnapshotObserver() override {
+        // The frame pipeline holds a GL context made on the worker: release it there too.
+        if (!worker_) return;
+        try {
+            worker_->submit([this] { renderer_.reset(); });
+        } catch (...) {  // the worker failed earlier; the renderer then goes with this object
+        }
     }
 
     void start(const Simulation& simulation) override {

@@ -58,7 +58,7 @@ void write_vtp(const Particles& particles, const std::filesystem::path& file) {
     writer->SetInputData(cloud);
     writer->SetFileName(file.c_str());
     writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();  // raw binary, not base64
+    writer->EncodeAppendedDataOff();   // raw binary, not base64
     writer->SetCompressorTypeToLZ4();  // a quarter of zlib's time at 10^5 particles; ParaView reads both
     if (writer->Write() != 1 || writer->GetErrorCode() != 0) throw std::runtime_error(file.string() + ": write failed");
 }
