@@ -22,7 +22,7 @@ void CellGrid::bin(Particles& particles, const std::vector<std::uint8_t>* keep) 
     std::size_t kept_count = n;
     if (keep != nullptr) kept_count = static_cast<std::size_t>(std::count(keep->begin(), keep->begin() + n, 1));
     if (kept_count == 0) {
-        particles.permute({}, scratch_);
+        particles.permute({}, scratch_, id_scratch_);
         order_.clear();
         columns_ = rows_ = 0;
         cell_start_.assign(1, 0);
@@ -84,7 +84,7 @@ void CellGrid::bin(Particles& particles, const std::vector<std::uint8_t>* keep) 
             order_[slot] = moving;
         }
     }
-    particles.permute(order_, scratch_);
+    particles.permute(order_, scratch_, id_scratch_);
 }
 
 }  // namespace sph

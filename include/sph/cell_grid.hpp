@@ -78,6 +78,7 @@ private:
     std::vector<std::uint32_t> order_;
     std::vector<std::uint32_t> scratch_cursor_;
     std::vector<double> scratch_;
+    std::vector<std::int64_t> id_scratch_;
 };
 
 }  // namespace sph

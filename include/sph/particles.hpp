@@ -20,8 +20,9 @@ struct Particles {
     void resize(std::size_t n);
 
     /// Reorders every field so that new position k holds what was at position order[k].
-    /// `scratch` is reused between calls to avoid allocating each step.
-    void permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch);
+    /// The scratch vectors are reused between calls, so that binning allocates nothing each step.
+    void permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
+                 std::vector<std::int64_t>& id_scratch);
 };
 
 }  // namespace sph
