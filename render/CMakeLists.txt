@@ -6,6 +6,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 find_package(X11)
 
 add_library(sph_render
+  src/chart.cpp
   src/energy_plot.cpp
   src/frame_renderer.cpp
   src/headless_display.cpp
@@ -19,3 +20,9 @@ if(X11_FOUND)
   target_link_libraries(sph_render PRIVATE X11::X11)
 endif()
 vtk_module_autoinit(TARGETS sph_render MODULES ${VTK_LIBRARIES})
+
+# sph-study: the stability map and the error-against-run-time study (docs/stability.md, docs/accuracy.md).
+add_executable(sph-study study/main.cpp study/stability_map.cpp study/accuracy.cpp)
+target_link_libraries(sph-study PRIVATE sph_render Boost::program_options)
+target_compile_definitions(sph-study PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(sph-study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

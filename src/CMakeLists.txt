@@ -17,6 +17,8 @@ add_library(sph_core
   scene.cpp
   simulation.cpp
   stage_timers.cpp
+  study.cpp
+  time_step.cpp
 )
 target_include_directories(sph_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(sph_core PRIVATE Boost::program_options nlohmann_json::nlohmann_json)

@@ -38,6 +38,11 @@ const std::map<std::string, std::string> expected_value = {
     {"noise", "a number"},
     {"seed", "a non-negative integer"},
     {"walls", "clamp, approach or none"},
+    {"dt-mode", "fixed or adaptive"},
+    {"dt-max", "a number"},
+    {"scheme", "coursework or second-order"},
+    {"blow-up-speed", "a number"},
+    {"blow-up-density", "a number"},
     {"terms", "a list of pressure, viscosity, gravity"},
     {"outputs", "a list of energy, positions, energy-plot, vtp, frames"},
     {"frame-every", "a whole number of steps"},
@@ -66,6 +71,17 @@ po::options_description scene_options() {
         ("e", po::value<double>(), ("coefficient of restitution (" + format_default(defaults.e) + ")").c_str())
         ("dt", po::value<double>(), ("time step [s] (" + format_default(defaults.dt) + ")").c_str())
         ("T", po::value<double>(), ("total time [s] (" + format_default(defaults.T) + ")").c_str())
+        ("dt-mode", po::value<std::string>(),
+            "fixed (default): dt as given; adaptive: from the stability limits, dt is then the output interval")
+        ("dt-max", po::value<double>(), "adaptive mode: largest step [s] (default: dt)")
+        ("scheme", po::value<std::string>(),
+            "coursework (default, model.md) or second-order (predicted viscous velocities, reflecting walls)")
+        ("blow-up-speed", po::value<double>(),
+            ("stop when a speed exceeds this many times the sound speed (" +
+             format_default(Stepping{}.blow_up_speed) + "; inf: never)").c_str())
+        ("blow-up-density", po::value<double>(),
+            ("stop when a density exceeds this many times rho0 (" + format_default(Stepping{}.blow_up_density) +
+             "; inf: never)").c_str())
         ("walls", po::value<std::string>(), "clamp (default), approach or none")
         ("terms", po::value<std::vector<std::string>>()->multitoken(),
             "force terms: pressure viscosity gravity (default: all three)")
@@ -147,8 +163,10 @@ std::string strip_dashes(std::string name) {
 }
 
 std::filesystem::path find_case(const std::string& name) {
+    // A name with an extension is a file; others (also "stiff/stiff-fluid") are looked up in
+    // the case folders first.
     const std::filesystem::path given(name);
-    if (given.has_extension() || name.find('/') != std::string::npos) {
+    if (given.has_extension()) {
         if (std::filesystem::is_regular_file(given)) return given;
         throw ConfigError("--case " + name + ": no such file");
     }
@@ -305,6 +323,9 @@ Scene scene_from(const po::variables_map& vm, const std::filesystem::path& file)
         {"T", &p.T},
         {"spacing", &scene.particles.spacing},
         {"noise", &scene.particles.noise},
+        {"dt-max", &scene.stepping.dt_max},
+        {"blow-up-speed", &scene.stepping.blow_up_speed},
+        {"blow-up-density", &scene.stepping.blow_up_density},
     };
     for (const auto& [key, target] : numbers) {
         if (vm.count(key)) *target = vm[key].as<double>();
@@ -325,6 +346,20 @@ Scene scene_from(const po::variables_map& vm, const std::filesystem::path& file)
         scene.particles.seed = seed;
     }
     if (vm.count("walls")) scene.walls = parse_walls(vm["walls"].as<std::string>(), origin);
+    if (vm.count("dt-mode")) {
+        const std::string text = vm["dt-mode"].as<std::string>();
+        if (text != "fixed" && text != "adaptive") {
+            throw ConfigError(origin + ": key 'dt-mode': '" + text + "' is not one of fixed, adaptive");
+        }
+        scene.stepping.mode = text == "fixed" ? DtMode::fixed : DtMode::adaptive;
+    }
+    if (vm.count("scheme")) {
+        const std::string text = vm["scheme"].as<std::string>();
+        if (text != "coursework" && text != "second-order") {
+            throw ConfigError(origin + ": key 'scheme': '" + text + "' is not one of coursework, second-order");
+        }
+        scene.stepping.scheme = text == "coursework" ? Scheme::coursework : Scheme::second_order;
+    }
     read_terms(vm, scene.terms, origin);
     read_outputs(vm, scene.outputs, origin);
     read_visuals(vm, scene.visuals, p.h, origin);
@@ -364,13 +399,18 @@ void validate_scene(const Scene& scene, const std::function<std::string(const st
                                      {"dt", p.dt},
                                      {"T", p.T},
                                      {"spacing", scene.particles.spacing},
-                                     {"noise", scene.particles.noise}}) {
+                                     {"noise", scene.particles.noise},
+                                     {"dt-max", scene.stepping.dt_max}}) {
         require(std::isfinite(value), key, value, "a finite number");
     }
     // Below 1e-5 m the box would have more than 10^5 cells a side: beyond what a run here can hold.
     require(p.h >= 1e-5 && p.h < 0.5, "h", p.h, "1e-5 <= h < 0.5 [m], the box is 1 m wide");
     require(p.dt > 0, "dt", p.dt, "dt > 0");
     require(p.T >= 0, "T", p.T, "T >= 0");
+    require(scene.stepping.blow_up_speed > 0, "blow-up-speed", scene.stepping.blow_up_speed, "a factor > 0, or inf");
+    require(scene.stepping.blow_up_density > 1, "blow-up-density", scene.stepping.blow_up_density,
+            "a factor > 1, or inf");
+    require(scene.stepping.dt_max >= 0, "dt-max", scene.stepping.dt_max, "dt-max > 0 [s], or 0 for dt");
     require(p.T / p.dt < 1e12, "T", p.T, "T / dt below 1e12 steps");
     require(p.e >= 0 && p.e <= 1, "e", p.e, "0 <= e <= 1");
     require(p.k >= 0, "k", p.k, "k >= 0");

@@ -16,7 +16,8 @@ void EnergyLog::start(const Simulation& simulation) {
 }
 
 void EnergyLog::after_step(const Simulation& simulation) {
-    if (simulation.comm().rank() != 0) return;
+    // One line per output time: every step in fixed mode, every dt of simulated time in adaptive.
+    if (simulation.comm().rank() != 0 || !simulation.at_sample()) return;
     append(simulation);
     if (pending_.size() > (1u << 16)) flush();
 }

@@ -14,11 +14,9 @@ namespace {
 // is the same as visiting only the interacting pairs, in the same order.
 template <bool with_pressure, bool with_viscosity>
 void pair_loop(Particles& particles, const CellGrid& grid, const Kernels& kernels, const std::vector<double>& volume,
-               double mu, double g) {
+               const double* __restrict vx, const double* __restrict vy, double mu, double g) {
     const double* __restrict x = particles.x.data();
     const double* __restrict y = particles.y.data();
-    const double* __restrict vx = particles.vx.data();
-    const double* __restrict vy = particles.vy.data();
     const double* __restrict p = particles.p.data();
     const double* __restrict rho = particles.rho.data();
     const double* __restrict vol = volume.data();
@@ -110,9 +108,10 @@ Accelerations::Accelerations(const ModelParams& params, const Terms& terms)
 }
 
 void Accelerations::compute(Particles& particles, const CellGrid& grid, const Kernels& kernels,
-                            const std::vector<double>& volume) const {
+                            const std::vector<double>& volume, const double* viscous_vx,
+                            const double* viscous_vy) const {
     if (pair_loop_) {
-        pair_loop_(particles, grid, kernels, volume, mu_, g_);
+        pair_loop_(particles, grid, kernels, volume, viscous_vx, viscous_vy, mu_, g_);
         return;
     }
     // No pair term: only gravity, (0, -rho g) / rho.

@@ -1,5 +1,8 @@
 #include "sph/integrator.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace sph {
 
 void kick(Particles& particles, double dt) {
@@ -20,41 +23,105 @@ void drift(Particles& particles, double dt) {
 
 namespace {
 
-void clamp_axis(std::vector<double>& position, std::vector<double>& velocity, double low, double high, double e) {
+// The hits are rare: their energy is added in a second branch that costs nothing otherwise.
+double clamp_axis(std::vector<double>& position, std::vector<double>& velocity, double low, double high, double e,
+                  const std::uint8_t* counted) {
     const std::size_t n = position.size();
+    double removed = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
-        if (position[i] < low) {
-            position[i] = low;
-            velocity[i] = -e * velocity[i];
-        } else if (position[i] > high) {
-            position[i] = high;
-            velocity[i] = -e * velocity[i];
-        }
+        const double x = position[i];
+        if (!(x < low) && !(x > high)) continue;
+        const double u = velocity[i];
+        position[i] = x < low ? low : high;
+        velocity[i] = -e * u;
+        if (!counted || counted[i]) removed += (1.0 - e * e) * u * u;
     }
+    return removed;
 }
 
-void reflect_approaching_axis(const std::vector<double>& position, std::vector<double>& velocity, double low,
-                              double high, double e) {
-    const std::size_t n = position.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        if ((position[i] < low && velocity[i] < 0.0) || (position[i] > high && velocity[i] > 0.0)) {
-            velocity[i] = -e * velocity[i];
+// One bounce in the frame where the wall line is at 0 and the fluid side positive: `depth` is
+// how far beyond the line the drift ended (> 0), `v` the half-step velocity and `a` the step's
+// acceleration, both towards the fluid side. Returns the distance from the line at the step's
+// end and sets v to the new half-step velocity; `impact` gets the speed at the wall.
+double bounce(double depth, double& v, double a, double e, double dt, double& impact) {
+    const double v_start = v - 0.5 * a * dt;  // the velocity at the start of the step
+    const double start = -depth - v * dt;     // the distance from the line then
+    // start + v_start s + a s^2 / 2 = 0, the first root in (0, dt], in the form that keeps its
+    // precision when a is small.
+    double s = -1.0;
+    const double discriminant = v_start * v_start - 2.0 * a * start;
+    if (start >= 0 && discriminant >= 0) {
+        if (v_start < 0) {
+            s = start / (0.5 * (std::sqrt(discriminant) - v_start));
+        } else if (a < 0) {  // moving away at the start, pulled back across by the acceleration
+            s = -(v_start + std::sqrt(discriminant)) / a;
         }
     }
+    if (!(s >= 0 && s <= dt)) {
+        // Started beyond the line or met it in no way the quadratic sees: mirror and damp.
+        impact = std::abs(v);
+        v = -e * v;
+        return std::min(e * depth, 1.0);
+    }
+    const double v_wall = v_start + a * s;
+    impact = std::abs(v_wall);
+    const double u = -e * v_wall, rest = dt - s;
+    v = u + a * rest - 0.5 * a * dt;
+    return std::max(u * rest + 0.5 * a * rest * rest, 0.0);
+}
+
+double reflect_axis(std::vector<double>& position, std::vector<double>& velocity, const std::vector<double>& acceleration,
+                    double low, double high, double e, double dt, const std::uint8_t* counted) {
+    const std::size_t n = position.size();
+    double removed = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double x = position[i];
+        if (!(x < low) && !(x > high)) continue;
+        double impact = 0.0;
+        if (x < low) {
+            position[i] = std::min(low + bounce(low - x, velocity[i], acceleration[i], e, dt, impact), high);
+        } else {
+            double v = -velocity[i];
+            position[i] = std::max(high - bounce(x - high, v, -acceleration[i], e, dt, impact), low);
+            velocity[i] = -v;
+        }
+        if (!counted || counted[i]) removed += (1.0 - e * e) * impact * impact;
+    }
+    return removed;
+}
+
+double reflect_approaching_axis(const std::vector<double>& position, std::vector<double>& velocity, double low,
+                                double high, double e, const std::uint8_t* counted) {
+    const std::size_t n = position.size();
+    double removed = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double u = velocity[i];
+        if ((position[i] < low && u < 0.0) || (position[i] > high && u > 0.0)) {
+            velocity[i] = -e * u;
+            if (!counted || counted[i]) removed += (1.0 - e * e) * u * u;
+        }
+    }
+    return removed;
 }
 
 }  // namespace
 
-void Walls::before_drift(Particles& particles) const {
-    if (mode != WallMode::approach) return;
-    reflect_approaching_axis(particles.x, particles.vx, h, 1.0 - h, e);
-    reflect_approaching_axis(particles.y, particles.vy, h, 1.0 - h, e);
+double Walls::before_drift(Particles& particles, const std::vector<std::uint8_t>* counted) const {
+    if (mode != WallMode::approach) return 0.0;
+    const std::uint8_t* mask = counted ? counted->data() : nullptr;
+    return reflect_approaching_axis(particles.x, particles.vx, h, 1.0 - h, e, mask) +
+           reflect_approaching_axis(particles.y, particles.vy, h, 1.0 - h, e, mask);
 }
 
-void Walls::after_drift(Particles& particles) const {
-    if (mode != WallMode::clamp) return;
-    clamp_axis(particles.x, particles.vx, h, 1.0 - h, e);
-    clamp_axis(particles.y, particles.vy, h, 1.0 - h, e);
+double Walls::after_drift(Particles& particles, double dt, const std::vector<std::uint8_t>* counted) const {
+    if (mode != WallMode::clamp) return 0.0;
+    const std::uint8_t* mask = counted ? counted->data() : nullptr;
+    if (reflect_at_crossing) {
+        return reflect_axis(particles.x, particles.vx, particles.ax, h, 1.0 - h, e, dt, mask) +
+               reflect_axis(particles.y, particles.vy, particles.ay, h, 1.0 - h, e, dt, mask);
+    }
+    return clamp_axis(particles.x, particles.vx, h, 1.0 - h, e, mask) +
+           clamp_axis(particles.y, particles.vy, h, 1.0 - h, e, mask);
 }
 
 }  // namespace sph

@@ -20,6 +20,7 @@ namespace {
 constexpr int exit_runtime_error = 1;
 constexpr int exit_bad_input = 2;
 constexpr int exit_cannot_render = 3;
+constexpr int exit_unstable = 4;
 
 sph::Observers make_observers(const sph::RunConfig& config, sph::Simulation& simulation, sph::VisualOutputs& visuals) {
     sph::Observers observers;
@@ -29,6 +30,7 @@ sph::Observers make_observers(const sph::RunConfig& config, sph::Simulation& sim
     visuals.add_observers(simulation, observers);
     // After the others: it reports what they did.
     observers.push_back(std::make_unique<sph::RunReport>(dir / "run.json", visuals));
+    observers.push_back(std::make_unique<sph::LimitWarning>());
     if (!config.quiet) observers.push_back(std::make_unique<sph::Progress>(isatty(STDERR_FILENO), dir.string()));
     return observers;
 }
@@ -71,6 +73,9 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
         sph::Simulation simulation(config.scene, comm);
         auto observers = make_observers(config, simulation, *visuals);
         sph::run_to_end(simulation, observers);
+    } catch (const sph::Unstable& unstable) {
+        if (*unstable.what() != '\0') std::fprintf(stderr, "sph-vis: %s\n", unstable.what());
+        return exit_unstable;
     } catch (const sph::RankFailure& failure) {
         if (*failure.what() != '\0') report(comm, failure.what());
         return exit_runtime_error;

@@ -38,10 +38,10 @@ public:
         MPI_Allreduce(MPI_IN_PLACE, values.data(), as_count(values.size()), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
     }
 
-    double max_all(double value) override {
-        MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-        return value;
+    void max_all(std::span<double> values) override {
+        MPI_Allreduce(MPI_IN_PLACE, values.data(), as_count(values.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     }
+    using Comm::max_all;
 
     bool any(bool flag) override {
         int value = flag ? 1 : 0;

@@ -1,5 +1,6 @@
 #include "sph/observer.hpp"
 
+#include <optional>
 #include <string>
 
 namespace sph {
@@ -40,8 +41,16 @@ void run_to_end(Simulation& simulation, Observers& observers) {
     // keeps calling every observer, so all take part in the same collectives, and the agreement
     // costs one reduction per interval instead of one per step.
     constexpr long agreement_interval = 64;
-    while (simulation.steps_done() < simulation.total_steps()) {
-        simulation.step();
+    std::optional<Unstable> unstable;
+    while (!simulation.finished()) {
+        try {
+            simulation.step();
+        } catch (const Unstable& stop) {
+            // Every rank stops at the same step: the simulation is back at its last good state,
+            // which the observers' finish writes (output.txt, run.json, a .vtp).
+            unstable = stop;
+            break;
+        }
         auto timer = simulation.timers().time(observe);
         notify_all(observers, failure, [&](Observer& o) { o.after_step(simulation); });
         if (simulation.steps_done() % agreement_interval == 0) agree(comm, failure);
@@ -49,6 +58,7 @@ void run_to_end(Simulation& simulation, Observers& observers) {
     auto timer = simulation.timers().time(observe);
     notify_all(observers, failure, [&](Observer& o) { o.finish(simulation); });
     agree(comm, failure);
+    if (unstable) throw *unstable;
 }
 
 }  // namespace sph

@@ -22,13 +22,16 @@ void Progress::after_step(const Simulation& simulation) {
     last_line_ = now;
     const double elapsed = seconds_between(started_, now);
     const double done = static_cast<double>(simulation.steps_done());
-    const double remaining = elapsed * (simulation.total_steps() - done) / done;
-    std::fprintf(stderr, "\rstep %ld/%ld  t = %.4g of %.4g s  elapsed %.1f s  remaining %.1f s  %.3g particle-steps/s ",
-                 simulation.steps_done(), simulation.total_steps(), simulation.time(), simulation.params().T, elapsed,
+    // In adaptive mode the number of steps is not known ahead: estimate from simulated time.
+    const double fraction = simulation.time() / simulation.params().T;
+    const double remaining = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+    std::fprintf(stderr, "\rstep %ld  t = %.4g of %.4g s  dt = %.3g s  elapsed %.1f s  remaining %.1f s  %.3g particle-steps/s ",
+                 simulation.steps_done(), simulation.time(), simulation.params().T, simulation.last_dt(), elapsed,
                  remaining, done * static_cast<double>(simulation.global_count()) / elapsed);
 }
 
 void Progress::finish(const Simulation& simulation) {
+    const ErrorProxies proxies = simulation.error_proxies();  // collective
     if (simulation.comm().rank() != 0) return;
     const double elapsed = seconds_between(started_, Clock::now());
     if (live_line_) std::fprintf(stderr, "\r\033[K");
@@ -38,6 +41,19 @@ void Progress::finish(const Simulation& simulation) {
                  simulation.scene().name.c_str(), simulation.global_count(), simulation.steps_done(), simulation.time(),
                  elapsed, elapsed > 0 ? particle_steps / elapsed : 0.0, simulation.comm().size(),
                  simulation.comm().size() == 1 ? "" : "s", output_dir_.c_str());
+    const StepRecord& record = simulation.step_record();
+    std::fprintf(stderr,
+                 "  accuracy: |rho - rho0| / rho0 max %.3g mean %.3g; dt / limit max: acoustic %.3g viscous %.3g "
+                 "force %.3g; walls took %.3g J/m%s\n",
+                 proxies.max_density_deviation, proxies.mean_density_deviation, record.largest_number(0),
+                 record.largest_number(1), record.largest_number(2), proxies.wall_energy_removed,
+                 simulation.went_unstable() ? "; STOPPED: the run went unstable" : "");
+}
+
+void LimitWarning::after_step(const Simulation& simulation) {
+    if (said_ || simulation.first_excess().step < 0) return;
+    said_ = true;
+    if (simulation.comm().rank() == 0) std::fprintf(stderr, "sph-vis: %s\n", simulation.first_excess().message().c_str());
 }
 
 }  // namespace sph

@@ -1,5 +1,6 @@
 #include "sph/run_report.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
@@ -13,6 +14,7 @@ void RunReport::start(const Simulation&) {
 }
 
 void RunReport::finish(const Simulation& simulation) {
+    const ErrorProxies proxies = simulation.error_proxies();  // collective
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     // Every rank's stage times (collective), to see where ranks wait for each other.
     const auto& mine = simulation.timers().seconds();
@@ -29,6 +31,9 @@ void RunReport::finish(const Simulation& simulation) {
     report["parameters"] = {{"k", p.k}, {"rho0", p.rho0}, {"mu", p.mu}, {"g", p.g},
                             {"h", p.h}, {"e", p.e},       {"dt", p.dt}, {"T", p.T}};
     report["walls"] = to_string(scene.walls);
+    report["dt_mode"] = to_string(scene.stepping.mode);
+    report["dt_max"] = scene.stepping.dt_max;
+    report["scheme"] = to_string(scene.stepping.scheme);
     auto terms = nlohmann::json::array();
     if (scene.terms.pressure) terms.push_back("pressure");
     if (scene.terms.viscosity) terms.push_back("viscosity");
@@ -42,6 +47,8 @@ void RunReport::finish(const Simulation& simulation) {
                                 {"last", balance.last_imbalance},
                                 {"rebalances", balance.rebalances},
                                 {"column_cuts", simulation.decomposition().cuts()}};
+    report["outcome"] = simulation.went_unstable() ? "unstable" : "completed";
+    if (simulation.went_unstable()) report["instability"] = simulation.instability();
     report["steps"] = simulation.steps_done();
     report["simulated_time_s"] = simulation.time();
     report["wall_time_s"] = wall;
@@ -61,7 +68,36 @@ void RunReport::finish(const Simulation& simulation) {
         }
         report["stage_seconds_per_rank"] = ranks;
     }
+    const StepRecord& record = simulation.step_record();
+    const auto range = [&](const StepRecord::Range& r) {
+        nlohmann::ordered_json out;
+        if (r.min == no_limit) return nlohmann::ordered_json(nullptr);
+        out["min"] = r.min;
+        out["max"] = r.max;
+        out["mean"] = record.steps() > 0 ? r.sum / static_cast<double>(record.steps()) : 0.0;
+        return out;
+    };
+    auto limits = nlohmann::ordered_json::object();
+    for (int which = 0; which < 3; ++which) {
+        limits[limit_names[which]] = {{"coefficient", stability_coefficients.of(which)},
+                                      {"limit_s", range(record.limit_range(which))},
+                                      {"largest_dt_over_limit", record.largest_number(which)},
+                                      {"steps_it_set_dt", record.binding_steps(which)}};
+    }
+    limits["dt_s"] = range(record.dt_range());
+    if (simulation.first_excess().step >= 0) limits["first_excess"] = simulation.first_excess().message();
+    report["time_step_limits"] = limits;
+    report["error_proxies"] = {{"max_density_deviation", proxies.max_density_deviation},
+                               {"mean_density_deviation", proxies.mean_density_deviation},
+                               {"wall_energy_removed", proxies.wall_energy_removed},
+                               {"max_speed", proxies.max_speed},
+                               {"max_mach_number", p.k > 0 ? proxies.max_speed / std::sqrt(p.k) : 0.0}};
     const Energies& e = simulation.energies();
+    report["initial_elastic_energy"] = simulation.initial_elastic_energy();
+    report["energy_check"] = {{"baseline_total", simulation.energy_baseline().total},
+                              {"baseline_elastic", simulation.energy_baseline().elastic},
+                              {"energy_scale", simulation.energy_scale()},
+                              {"tolerance", energy_growth_tolerance}};
     report["final_energies"] = {{"kinetic", e.kinetic}, {"potential", e.potential}, {"total", e.total}};
     auto rendering = nlohmann::ordered_json::object();
     rendering["mode"] = visuals_.render_mode();

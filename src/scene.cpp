@@ -32,6 +32,14 @@ const char* to_string(ColorField field) {
     return "?";
 }
 
+const char* to_string(DtMode mode) {
+    return mode == DtMode::fixed ? "fixed" : "adaptive";
+}
+
+const char* to_string(Scheme scheme) {
+    return scheme == Scheme::coursework ? "coursework" : "second-order";
+}
+
 const char* unit_of(ColorField field) {
     switch (field) {
         case ColorField::speed:

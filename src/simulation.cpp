@@ -11,8 +11,9 @@ namespace sph {
 namespace {
 
 // What crosses between ranks for a particle that moves or is copied as halo.
+// The acceleration of the last step comes along for the second-order scheme's prediction.
 struct MovingParticle {
-    double x, y, vx, vy;
+    double x, y, vx, vy, ax, ay;
     std::int64_t id;
 };
 
@@ -36,7 +37,7 @@ std::vector<Record> records_of(const Bytes& bytes) {
 }
 
 MovingParticle moving(const Particles& p, std::size_t i) {
-    return {p.x[i], p.y[i], p.vx[i], p.vy[i], p.id[i]};
+    return {p.x[i], p.y[i], p.vx[i], p.vy[i], p.ax[i], p.ay[i], p.id[i]};
 }
 
 void append_particle(Particles& p, const MovingParticle& m) {
@@ -44,13 +45,16 @@ void append_particle(Particles& p, const MovingParticle& m) {
     p.y.push_back(m.y);
     p.vx.push_back(m.vx);
     p.vy.push_back(m.vy);
+    p.ax.push_back(m.ax);
+    p.ay.push_back(m.ay);
     p.id.push_back(m.id);
-    for (auto* field : {&p.rho, &p.p, &p.ax, &p.ay}) field->push_back(0.0);
+    for (auto* field : {&p.rho, &p.p}) field->push_back(0.0);
 }
 
 // The busiest rank owning more than 10 % above the mean triggers a rebalance.
 constexpr double rebalance_threshold = 1.1;
 constexpr long balance_check_interval = 8;
+
 
 }  // namespace
 
@@ -61,8 +65,8 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
       grid_(scene.params.h),
       decomposition_(comm.size(), grid_.domain_columns()),
       accelerations_(scene.params, scene.terms),
-      walls_{scene.walls, scene.params.h, scene.params.e},
-      total_steps_(step_count(scene.params)),
+      walls_{scene.walls, scene.params.h, scene.params.e, scene.stepping.scheme == Scheme::second_order},
+      total_samples_(step_count(scene.params)),
       send_slots_(comm.size()),
       recv_slots_(comm.size()) {
     stage_.exchange_particles = timers_.add("migrate and halo");
@@ -71,6 +75,7 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
     stage_.exchange_densities = timers_.add("halo densities");
     stage_.pressure = timers_.add("pressure");
     stage_.forces = timers_.add("forces");
+    stage_.survey = timers_.add("survey and keep");
     stage_.integrate = timers_.add("integrate");
     stage_.walls = timers_.add("walls");
     stage_.energies = timers_.add("energies");
@@ -82,7 +87,7 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
     for (std::size_t id = 0; id < positions.size(); ++id) {
         if (static_cast<int>(id % static_cast<std::size_t>(comm_.size())) != comm_.rank()) continue;
         append_particle(particles_, {positions[id][0], positions[id][1], scene_.particles.velocity[0],
-                                     scene_.particles.velocity[1], static_cast<std::int64_t>(id)});
+                                     scene_.particles.velocity[1], 0.0, 0.0, static_cast<std::int64_t>(id)});
     }
     is_owned_.assign(particles_.size(), 1);
     owned_count_ = particles_.size();
@@ -103,6 +108,28 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
     exchange_densities();
     compute_pressure(particles_, scene_.params.k, scene_.params.rho0, mass_, volume_);
     energies_ = measure_energies();
+    ExactSum drop;
+    const double h = scene_.params.h;
+    const double g = scene_.terms.gravity ? scene_.params.g : 0.0;
+    for (std::size_t k = 0; k < particles_.size(); ++k) {
+        if (is_owned_[k]) drop.add(g >= 0 ? particles_.y[k] - h : (1.0 - h) - particles_.y[k]);
+    }
+    sum_all(comm_, {&drop});
+    initial_elastic_ = elastic_energy();
+    energy_scale_ = energies_.kinetic + initial_elastic_ + mass_ * std::abs(g) * std::max(drop.value(), 0.0);
+}
+
+double Simulation::elastic_energy() const {
+    // Per unit mass, the integral of p / rho^2 from rho0 to rho with p = k (rho - rho0).
+    if (!scene_.terms.pressure) return 0.0;
+    ExactSum elastic;
+    const double rho0 = scene_.params.rho0;
+    for (std::size_t k = 0; k < particles_.size(); ++k) {
+        const double ratio = particles_.rho[k] / rho0;
+        if (is_owned_[k]) elastic.add(std::log(ratio) + 1.0 / ratio - 1.0);
+    }
+    sum_all(comm_, {&elastic});
+    return mass_ * scene_.params.k * elastic.value();
 }
 
 void Simulation::prepare_neighbours(double mass) {
@@ -133,21 +160,44 @@ void Simulation::prepare_neighbours(double mass) {
 }
 
 void Simulation::step() {
-    const double dt = scene_.params.dt;
-    // The first step only uses dt / 2 for the velocity, so that velocities live at half steps.
-    const double kick_dt = steps_done_ == 0 ? 0.5 * dt : dt;
+    if (stopped_) throw std::logic_error("Simulation::step after the run went unstable");
     prepare_neighbours(mass_);
     {
         auto timer = timers_.time(stage_.forces);
-        accelerations_.compute(particles_, grid_, kernels_, volume_);
+        if (scene_.stepping.scheme == Scheme::second_order) {
+            // Velocities at the whole step, predicted with last step's acceleration: the viscous
+            // force is then second order in dt instead of lagging by half a step.
+            const std::size_t n = particles_.size();
+            viscous_vx_.resize(n);
+            viscous_vy_.resize(n);
+            const double half = 0.5 * dt_;
+            for (std::size_t i = 0; i < n; ++i) {
+                viscous_vx_[i] = particles_.vx[i] + half * particles_.ax[i];
+                viscous_vy_[i] = particles_.vy[i] + half * particles_.ay[i];
+            }
+            accelerations_.compute(particles_, grid_, kernels_, volume_, viscous_vx_.data(), viscous_vy_.data());
+        } else {
+            accelerations_.compute(particles_, grid_, kernels_, volume_);
+        }
     }
+    {
+        auto timer = timers_.time(stage_.survey);
+        survey_state();
+        keep_good_state();
+    }
+    const double dt = choose_dt();
+    // Leap-frog with velocities at half steps: the first kick spans half a step, later ones
+    // half of the previous step and half of this one (just dt when steps are equal).
+    const double kick_dt = steps_done_ == 0 ? 0.5 * dt : 0.5 * (dt_ + dt);
+    const auto* counted = comm_.size() == 1 ? nullptr : &is_owned_;
     {
         auto timer = timers_.time(stage_.integrate);
         kick(particles_, kick_dt);
     }
+    double removed = 0.0;
     {
         auto timer = timers_.time(stage_.walls);
-        walls_.before_drift(particles_);
+        removed += walls_.before_drift(particles_, counted);
     }
     {
         auto timer = timers_.time(stage_.integrate);
@@ -155,11 +205,264 @@ void Simulation::step() {
     }
     {
         auto timer = timers_.time(stage_.walls);
-        walls_.after_drift(particles_);
+        removed += walls_.after_drift(particles_, dt, counted);
     }
+    if (removed != 0.0) wall_removed_.add(removed);
+    dt_ = dt;
     ++steps_done_;
+    if (scene_.stepping.mode == DtMode::fixed) {
+        samples_done_ = steps_done_;
+        time_ = static_cast<double>(steps_done_) * scene_.params.dt;
+    } else if (at_sample_) {
+        ++samples_done_;
+        time_ = static_cast<double>(samples_done_) * scene_.params.dt;
+    } else {
+        time_ += dt;
+    }
     auto timer = timers_.time(stage_.energies);
     energies_ = measure_energies();
+    // Non-finite velocities or heights make the energies NaN: one test covers every particle.
+    if (!std::isfinite(energies_.total)) fail("non-finite");
+    // Walls and viscosity only take energy, and pressure can only give back what compression
+    // stored: more than that, beyond the discretisation error, is energy made by the scheme.
+    if (baseline_.set &&
+        energies_.total - baseline_.total > baseline_.elastic + energy_growth_tolerance * energy_scale_) {
+        fail("energy");
+    }
+}
+
+void Simulation::survey_state() {
+    // The state at the start of the step: what the limits need (largest speed, acceleration) and
+    // what tells a blow-up, in one reduction.
+    double max_speed2 = 0.0, max_acceleration2 = 0.0, max_density = 0.0, min_density = no_limit;
+    bool non_finite = false;
+    double deviation_sum = 0.0;
+    const double rho0 = scene_.params.rho0;
+    const Particles& p = particles_;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!is_owned_[i]) continue;
+        const double speed2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
+        const double acceleration2 = p.ax[i] * p.ax[i] + p.ay[i] * p.ay[i];
+        // A sum of the fields is non-finite when any of them is (or overflows: as bad).
+        non_finite |= !std::isfinite(p.x[i] + p.y[i] + speed2 + acceleration2 + p.rho[i]);
+        max_speed2 = std::max(max_speed2, speed2);
+        max_acceleration2 = std::max(max_acceleration2, acceleration2);
+        max_density = std::max(max_density, p.rho[i]);
+        min_density = std::min(min_density, p.rho[i]);
+        deviation_sum += std::abs(p.rho[i] - rho0);
+    }
+    double reduced[] = {max_speed2, max_acceleration2, max_density, -min_density, non_finite ? 1.0 : 0.0};
+    comm_.max_all(reduced);
+    survey_.max_speed = std::sqrt(reduced[0]);
+    survey_.max_acceleration = std::sqrt(reduced[1]);
+    survey_.max_density = reduced[2];
+    survey_.min_density = -reduced[3];
+    survey_.non_finite = reduced[4] != 0.0;
+    density_deviation_sum_ += deviation_sum / rho0;
+    max_density_deviation_ = std::max(
+        {max_density_deviation_, (survey_.max_density - rho0) / rho0, (rho0 - survey_.min_density) / rho0});
+    max_speed_ = std::max(max_speed_, survey_.max_speed);
+    max_density_ = std::max(max_density_, survey_.max_density);
+    limits_ = step_limits(scene_.params, scene_.terms, survey_.max_speed, survey_.max_acceleration);
+
+    if (survey_.non_finite) fail("non-finite");
+    if (steps_done_ == 1) baseline_ = {energies_.total, elastic_energy(), true};
+    if (survey_.max_speed > scene_.stepping.blow_up_speed * reference_speed(scene_)) {
+        fail("speed");
+    }
+    if (survey_.max_density > scene_.stepping.blow_up_density * rho0) fail("density");
+}
+
+void Simulation::keep_good_state() {
+    // The state at the start of this step passed the survey: keep it, owned particles only.
+    Particles& kept = good_.particles;
+    if (comm_.size() == 1) {
+        kept.x = particles_.x;
+        kept.y = particles_.y;
+        kept.vx = particles_.vx;
+        kept.vy = particles_.vy;
+        kept.rho = particles_.rho;
+        kept.p = particles_.p;
+        kept.id = particles_.id;
+    } else {
+        kept.resize(owned_count_);
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < particles_.size(); ++i) {
+            if (!is_owned_[i]) continue;
+            kept.x[k] = particles_.x[i];
+            kept.y[k] = particles_.y[i];
+            kept.vx[k] = particles_.vx[i];
+            kept.vy[k] = particles_.vy[i];
+            kept.rho[k] = particles_.rho[i];
+            kept.p[k] = particles_.p[i];
+            kept.id[k] = particles_.id[i];
+            ++k;
+        }
+    }
+    good_.energies = energies_;
+    good_.limits = limits_;
+    good_.steps = steps_done_;
+    good_.samples = samples_done_;
+    good_.time = time_;
+    good_.at_sample = at_sample_;
+    good_.kept = true;
+}
+
+double Simulation::choose_dt() {
+    int binding = -1;
+    const double interval = scene_.params.dt;
+    if (scene_.stepping.mode == DtMode::fixed) {
+        if (first_excess_.step < 0) {
+            int limit = 0;
+            const double bound = stable_step(limits_, &limit);
+            if (interval > bound) first_excess_ = {steps_done_, time_, interval, bound, limit};
+        }
+        record_.add(interval, limits_, -1);
+        at_sample_ = true;
+        return interval;
+    }
+    double dt = stable_step(limits_, &binding);
+    const double most = scene_.stepping.dt_max > 0 ? std::min(scene_.stepping.dt_max, interval) : interval;
+    if (dt >= most) {
+        dt = most;
+        binding = -1;
+    }
+    // A step a million times shorter than the output interval means the limits ran away.
+    if (!(dt >= 1e-6 * interval)) fail("step collapse");
+    // Land on the next output time exactly; split the rest evenly rather than leave a sliver.
+    const double remaining = static_cast<double>(samples_done_ + 1) * interval - time_;
+    at_sample_ = dt >= remaining;
+    if (at_sample_) {
+        dt = remaining;
+    } else if (2.0 * dt > remaining) {
+        dt = 0.5 * remaining;
+    }
+    record_.add(dt, limits_, binding);
+    return dt;
+}
+
+void Simulation::fail(const std::string& problem) {
+    // Collective, on the state that failed; empty on ranks other than 0.
+    std::string message = diagnosis(problem);
+    if (good_.kept) {
+        particles_ = std::move(good_.particles);
+        is_owned_.assign(particles_.size(), 1);
+        owned_count_ = particles_.size();
+        energies_ = good_.energies;
+        steps_done_ = good_.steps;
+        samples_done_ = good_.samples;
+        time_ = good_.time;
+        at_sample_ = good_.at_sample;
+    }
+    stopped_ = true;
+    instability_ = message;
+    throw Unstable(message);
+}
+
+namespace {
+
+// The particle a diagnosis names, and what is wrong with it.
+struct Culprit {
+    double value;  ///< the offending value; for non-finite fields, minus the id (lowest id wins)
+    std::int64_t id;
+    int field;  ///< 0 position, 1 velocity, 2 density, 3 acceleration
+};
+
+constexpr const char* field_names[] = {"position", "velocity", "density", "acceleration"};
+
+}  // namespace
+
+std::string Simulation::diagnosis(const std::string& problem) {
+    const Particles& p = particles_;
+    Culprit worst{-no_limit, -1, 0};
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!is_owned_[i]) continue;
+        Culprit c{-no_limit, p.id[i], 0};
+        if (problem == "non-finite") {
+            const bool bad[] = {!std::isfinite(p.x[i] + p.y[i]), !std::isfinite(p.vx[i] + p.vy[i]),
+                                !std::isfinite(p.rho[i]), !std::isfinite(p.ax[i] + p.ay[i])};
+            for (int f = 3; f >= 0; --f) {
+                if (bad[f]) c = {-static_cast<double>(p.id[i]), p.id[i], f};
+            }
+        } else if (problem == "density") {
+            c = {p.rho[i], p.id[i], 2};
+        } else if (problem == "speed" || problem == "energy") {
+            c = {std::hypot(p.vx[i], p.vy[i]), p.id[i], 1};
+        } else {
+            c = {std::hypot(p.ax[i], p.ay[i]), p.id[i], 3};
+        }
+        if (c.value > worst.value) worst = c;
+    }
+    const auto* raw = reinterpret_cast<const std::byte*>(&worst);
+    const auto all = comm_.gather_to_root(Bytes(raw, raw + sizeof worst));
+    if (comm_.rank() != 0) return "";
+    for (const Bytes& from : all) {
+        Culprit c;
+        std::memcpy(&c, from.data(), sizeof c);
+        if (c.value > worst.value) worst = c;
+    }
+
+    const ModelParams& params = scene_.params;
+    char what[400];
+    if (problem == "non-finite") {
+        std::snprintf(what, sizeof what, "particle %lld has a non-finite %s", static_cast<long long>(worst.id),
+                      field_names[worst.field]);
+    } else if (problem == "speed") {
+        std::snprintf(what, sizeof what, "particle %lld moves at %.3g m/s, beyond %g x the reference speed %.3g m/s",
+                      static_cast<long long>(worst.id), worst.value, scene_.stepping.blow_up_speed,
+                      reference_speed(scene_));
+    } else if (problem == "energy") {
+        std::snprintf(what, sizeof what,
+                      "E_k + E_p rose to %.4g J/m, above its value after step 1, %.4g J/m, by more than the elastic "
+                      "energy then, %.3g J/m, and %g %% of the energy scale %.3g J/m (fastest: particle %lld at %.3g m/s)",
+                      energies_.total, baseline_.total, baseline_.elastic, 100 * energy_growth_tolerance, energy_scale_,
+                      static_cast<long long>(worst.id), worst.value);
+    } else if (problem == "density") {
+        std::snprintf(what, sizeof what, "particle %lld is packed to %.4g kg/m^3, beyond %g x rho0 = %.4g kg/m^3",
+                      static_cast<long long>(worst.id), worst.value, scene_.stepping.blow_up_density,
+                      scene_.stepping.blow_up_density * params.rho0);
+    } else {
+        std::snprintf(what, sizeof what,
+                      "particle %lld accelerates at %.3g m/s^2: the stable step fell below a millionth of dt",
+                      static_cast<long long>(worst.id), worst.value);
+    }
+    // Which bound the step that led here broke, judged at the last good state.
+    const StepLimits& limits = good_.kept ? good_.limits : limits_;
+    int broken = 0;
+    double worst_ratio = 0.0;
+    for (int which = 0; which < 3; ++which) {
+        const double ratio = dt_ / (stability_coefficients.of(which) * limit_of(limits, which));
+        if (ratio > worst_ratio) {
+            worst_ratio = ratio;
+            broken = which;
+        }
+    }
+    const double stable = stable_step(limits);
+    char why[400];
+    std::snprintf(why, sizeof why, "dt = %.3g s was %.3g x the %s bound (%g x the %s limit %.3g s)%s; a stable dt is <= %.3g s",
+                  dt_, worst_ratio, limit_names[broken], stability_coefficients.of(broken), limit_names[broken],
+                  limit_of(limits, broken), worst_ratio > 1.0 ? "" : ", within it", stable);
+    char where[200];
+    const long failed_step = good_.kept ? good_.steps + 1 : steps_done_;
+    std::snprintf(where, sizeof where, "unstable at step %ld (t = %.6g s): ", failed_step, time_);
+    char kept[200];
+    std::snprintf(kept, sizeof kept, "; stopped with the last good state, step %ld (t = %.6g s)",
+                  good_.kept ? good_.steps : steps_done_, good_.kept ? good_.time : time_);
+    return std::string(where) + what + "; " + why + kept;
+}
+
+ErrorProxies Simulation::error_proxies() const {
+    ExactSum deviation, removed = wall_removed_;
+    deviation.add(density_deviation_sum_);
+    sum_all(comm_, {&deviation, &removed});
+    ErrorProxies proxies;
+    const double surveyed = static_cast<double>(global_count_) * static_cast<double>(record_.steps());
+    proxies.max_density_deviation = max_density_deviation_;
+    proxies.mean_density_deviation = surveyed > 0 ? deviation.value() / surveyed : 0.0;
+    proxies.wall_energy_removed = 0.5 * mass_ * removed.value();
+    proxies.max_speed = max_speed_;
+    proxies.max_density = max_density_;
+    return proxies;
 }
 
 void Simulation::rebalance_if_needed() {

@@ -8,6 +8,7 @@ add_executable(sph_unit_tests
   test_exact_sum.cpp
   test_initial_conditions.cpp
   test_kernels.cpp
+  test_accuracy.cpp
   test_physics.cpp
   test_regression.cpp
 )
@@ -22,6 +23,14 @@ target_compile_definitions(sph_cli_tests PRIVATE SPH_VIS_EXECUTABLE="$<TARGET_FI
   SPH_BUILT_WITH_VTK=$<BOOL:${SPH_WITH_VTK}>)
 add_dependencies(sph_cli_tests sph-vis)
 gtest_discover_tests(sph_cli_tests PROPERTIES LABELS cli)
+
+# The stiff and extreme scenes of cases/, each in adaptive and in fixed mode.
+add_executable(sph_scene_tests test_scenes_cli.cpp)
+target_link_libraries(sph_scene_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(sph_scene_tests PRIVATE SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>"
+  SPH_BUILT_WITH_VTK=$<BOOL:${SPH_WITH_VTK}>)
+add_dependencies(sph_scene_tests sph-vis)
+gtest_discover_tests(sph_scene_tests PROPERTIES LABELS scenes TIMEOUT 300)
 
 # MPI: the in-process checks on 1 to 4 ranks, and sph-vis under mpirun.
 add_executable(sph_mpi_tests test_mpi.cpp)
@@ -49,7 +58,7 @@ if(SPH_WITH_VTK)
   gtest_discover_tests(sph_render_tests PROPERTIES LABELS render TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
   add_executable(sph_render_cli_tests render/test_render_cli.cpp)
-  target_link_libraries(sph_render_cli_tests PRIVATE sph_render GTest::gtest_main)
+  target_link_libraries(sph_render_cli_tests PRIVATE sph_render GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(sph_render_cli_tests PRIVATE
     SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>" SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(sph_render_cli_tests sph-vis)

@@ -119,7 +119,7 @@ TEST(Mpi, EnergiesAndStatesAreBitwiseThoseOfOneRank) {
     for (const std::string name : {"one-particle", "two-particles", "three-particles", "four-particles", "droplet"}) {
         Simulation parallel(scene(name, {"--T", "0.35"}), *world);
         Simulation reference(scene(name, {"--T", "0.35"}), serial);
-        while (reference.steps_done() < reference.total_steps()) {
+        while (!reference.finished()) {
             parallel.step();
             reference.step();
             const Energies& a = parallel.energies();
@@ -145,7 +145,7 @@ TEST(Mpi, RebalanceMovesTheCutsAsTheColumnCollapses) {
     // must follow it, keeping the busiest rank within 10 % of the mean (to a column's worth).
     Simulation simulation(scene("dam-break", {"--T", "0.6"}), *world);
     const auto start = simulation.decomposition().cuts();
-    while (simulation.steps_done() < simulation.total_steps()) simulation.step();
+    while (!simulation.finished()) simulation.step();
     const auto end = simulation.decomposition().cuts();
     if (world->size() > 1) {
         EXPECT_GT(simulation.load_balance().rebalances, 0);

@@ -80,6 +80,36 @@ TEST_F(MpiCli, AWriteFailureMidRunStopsEveryRankWithOneMessage) {
     EXPECT_FALSE(fs::exists(dir_ / "out" / "output.txt"));
 }
 
+TEST_F(MpiCli, AdaptiveStepsAreTheSameOnAnyNumberOfRanks) {
+    // The step comes from limits reduced over the ranks, so every rank takes the same one and
+    // the files are those of one rank: for one particle crossing four ranks' strips (three own
+    // nothing at any moment), and for the dam break.
+    for (const auto& [scene, T] : {std::pair{"extreme/lone-particle", "0.5"}, {"dam-break", "0.1"}}) {
+        for (const int ranks : {1, 4}) {
+            const Result result = run_on(ranks, {"--case", scene, "--T", T, "--dt-mode", "adaptive", "--quiet",
+                                                 "--outputs", "energy", "positions", "--output",
+                                                 (dir_ / std::to_string(ranks)).string()});
+            ASSERT_EQ(result.exit_code, 0) << result.err;
+        }
+        for (const char* file : {"energy.txt", "output.txt"}) {
+            const std::string one = read_file(dir_ / "1" / file);
+            EXPECT_GT(one.size(), 0u);
+            EXPECT_TRUE(one == read_file(dir_ / "4" / file)) << scene << ": " << file << " differs on 4 ranks";
+        }
+    }
+}
+
+TEST_F(MpiCli, AnUnstableRunStopsEveryRankWithOneDiagnosis) {
+    const Result result = run_on(3, {"--case", "stiff/syrup", "--quiet", "--outputs", "energy", "positions",
+                                     "--output", (dir_ / "out").string()});
+    EXPECT_EQ(result.exit_code, 4) << result.err;
+    EXPECT_EQ(lines_with(result.err, "unstable at step"), 1u) << result.err;
+    // The last good state, whole and finite, from every rank.
+    const std::string positions = read_file(dir_ / "out" / "output.txt");
+    EXPECT_EQ(std::count(positions.begin(), positions.end(), '\n'), 400);
+    EXPECT_EQ(positions.find("nan"), std::string::npos);
+}
+
 TEST_F(MpiCli, BadInputIsOneLineFromOneRank) {
     const Result result = run_on(3, {"--case", "dam-break", "--h", "-1", "--output", (dir_ / "out").string()});
     EXPECT_EQ(result.exit_code, 2) << result.err;

@@ -103,7 +103,7 @@ TEST(Physics, ApproachWallsReverseWithoutMovingTheParticle) {
 TEST(Physics, TwoParticlesStayOnTheirVerticalLine) {
     SerialComm comm;
     Simulation simulation(coursework("two-particles", {"--T", "1"}), comm);
-    while (simulation.steps_done() < simulation.total_steps()) simulation.step();
+    while (!simulation.finished()) simulation.step();
     for (const std::int64_t id : {0, 1}) {
         EXPECT_EQ(body(simulation, id).x, 0.5);
         EXPECT_EQ(body(simulation, id).vx, 0.0);
@@ -115,7 +115,7 @@ TEST(Physics, ThreeParticlesKeepTheirMirrorSymmetry) {
     SerialComm comm;
     Simulation simulation(coursework("three-particles", {"--T", "2"}), comm);
     double largest_motion = 0.0;
-    while (simulation.steps_done() < simulation.total_steps()) {
+    while (!simulation.finished()) {
         simulation.step();
         const Body left = body(simulation, 1), right = body(simulation, 2), top = body(simulation, 0);
         // 0.495 and 0.505 are not exact mirror images in binary: that 1e-17 seed grows slowly.
@@ -177,7 +177,7 @@ TEST(Physics, EnergyIsConservedAwayFromWallsAndLostAtThem) {
     const double e0 = simulation.energies().total;
     while (simulation.time() < 0.3) simulation.step();
     EXPECT_NEAR(simulation.energies().total, e0, 1e-3 * e0);
-    while (simulation.steps_done() < simulation.total_steps()) simulation.step();
+    while (!simulation.finished()) simulation.step();
     EXPECT_LT(simulation.energies().total, 0.9 * e0);
 }
 

@@ -42,7 +42,7 @@ TEST(Regression, ValidationScenesMatchTheIndependentImplementation) {
         SerialComm comm;
         Simulation simulation(load_run_config({"--case", name, "--T", "0.5"}).scene, comm);
         std::size_t next = 0;
-        while (simulation.steps_done() < simulation.total_steps() && next < rows.size()) {
+        while (!simulation.finished() && next < rows.size()) {
             simulation.step();
             if (simulation.steps_done() != rows[next].step) continue;
             const Row& want = rows[next++];

@@ -22,8 +22,13 @@ public:
     virtual int size() const = 0;
     /// Element-wise sum over all ranks, in place. Integers, so the result is exact.
     virtual void sum_all(std::span<std::int64_t> values) = 0;
-    /// The largest `value` over all ranks (exact: max does not round).
-    virtual double max_all(double value) = 0;
+    /// Element-wise largest value over all ranks, in place (exact: max does not round).
+    virtual void max_all(std::span<double> values) = 0;
+    /// The largest `value` over all ranks.
+    double max_all(double value) {
+        max_all(std::span<double>(&value, 1));
+        return value;
+    }
     /// True on every rank when `flag` is true on any rank.
     virtual bool any(bool flag) = 0;
     /// Sends to_rank[d] to rank d (to_rank has size() entries); returns what each rank sent to
@@ -44,7 +49,8 @@ public:
     int rank() const override { return 0; }
     int size() const override { return 1; }
     void sum_all(std::span<std::int64_t>) override {}
-    double max_all(double value) override { return value; }
+    void max_all(std::span<double>) override {}
+    using Comm::max_all;
     bool any(bool flag) override { return flag; }
     std::vector<Bytes> exchange(const std::vector<Bytes>& to_rank) override { return to_rank; }
     std::vector<Bytes> gather_to_root(const Bytes& bytes) override { return {bytes}; }

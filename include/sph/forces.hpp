@@ -23,13 +23,19 @@ class Accelerations {
 public:
     Accelerations(const ModelParams& params, const Terms& terms);
 
-    /// a_i = (F^p_i + F^v_i + F^g_i) / rho_i [m/s^2] into particles.ax, particles.ay.
+    /// a_i = (F^p_i + F^v_i + F^g_i) / rho_i [m/s^2] into particles.ax, particles.ay. The viscous
+    /// term uses the velocities (viscous_vx, viscous_vy), one per particle: particles.vx and
+    /// particles.vy in the coursework scheme, velocities predicted to the whole step otherwise.
+    void compute(Particles& particles, const CellGrid& grid, const Kernels& kernels, const std::vector<double>& volume,
+                 const double* viscous_vx, const double* viscous_vy) const;
     void compute(Particles& particles, const CellGrid& grid, const Kernels& kernels,
-                 const std::vector<double>& volume) const;
+                 const std::vector<double>& volume) const {
+        compute(particles, grid, kernels, volume, particles.vx.data(), particles.vy.data());
+    }
 
 private:
-    using PairLoop = void (*)(Particles&, const CellGrid&, const Kernels&, const std::vector<double>&, double mu,
-                              double g);
+    using PairLoop = void (*)(Particles&, const CellGrid&, const Kernels&, const std::vector<double>&,
+                              const double* vx, const double* vy, double mu, double g);
     PairLoop pair_loop_;
     double mu_, g_;
 };

@@ -50,7 +50,8 @@ void on_all_ranks(Comm& comm, Action&& action) {
 
 /// Runs the simulation to its last step, calling the observers; their time counts as the stage
 /// "observe" in the simulation's timers. Throws RankFailure on every rank if an observer failed
-/// on any.
+/// on any. When the run goes unstable the observers still finish, with the last good state, and
+/// then Unstable is rethrown.
 void run_to_end(Simulation& simulation, Observers& observers);
 
 }  // namespace sph

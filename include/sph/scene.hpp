@@ -65,6 +65,29 @@ struct Outputs {
     bool frames = true;       ///< frames/frame_NNNNNN.png, every frame_every steps
 };
 
+/// How the time step is chosen.
+enum class DtMode {
+    fixed,     ///< dt as given (model.md); a one-time warning when it exceeds a stability bound
+    adaptive,  ///< the smallest stability limit times its coefficient; dt is then the output interval
+};
+
+/// The time-integration scheme.
+enum class Scheme {
+    coursework,    ///< model.md: viscosity from half-step velocities, walls clamp at the wall line
+    second_order,  ///< viscosity from velocities predicted to the whole step, walls reflect at the crossing
+};
+
+struct Stepping {
+    DtMode mode = DtMode::fixed;
+    /// Adaptive mode: the largest step [s]; 0 means no bound but the output interval dt.
+    double dt_max = 0.0;
+    Scheme scheme = Scheme::coursework;
+    /// Blow-up thresholds: a speed beyond blow_up_speed times the reference speed (the sound speed,
+    /// at least the speed of a fall across the box) or a density beyond blow_up_density times rho0
+    /// stops the run. Defaults from the stability map (docs/stability.md); infinity disables.
+    double blow_up_speed = 3.0, blow_up_density = 50.0;
+};
+
 /// The field that colours the particles of the frames.
 enum class ColorField { speed, density, pressure };
 
@@ -86,6 +109,7 @@ struct Scene {
     ModelParams params;
     WallMode walls = WallMode::clamp;
     Terms terms;
+    Stepping stepping;
     ParticleSources particles;
     Outputs outputs;
     Visuals visuals;
@@ -93,6 +117,8 @@ struct Scene {
 
 const char* to_string(WallMode mode);
 const char* to_string(ColorField field);
+const char* to_string(DtMode mode);
+const char* to_string(Scheme scheme);
 /// The unit of a colour field, for colour bars: "m/s", "kg/m^3", "Pa".
 const char* unit_of(ColorField field);
 

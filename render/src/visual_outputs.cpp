@@ -128,8 +128,9 @@ public:
     }
 
     void after_step(const Simulation& simulation) override {
+        if (!simulation.at_sample()) return;  // adaptive mode: between output times
         record_energies(simulation);
-        if (snapshots() && simulation.steps_done() % config_.scene.visuals.frame_every == 0) snapshot(simulation);
+        if (snapshots() && simulation.samples_done() % config_.scene.visuals.frame_every == 0) snapshot(simulation);
     }
 
     void finish(const Simulation& simulation) override {
@@ -231,12 +232,31 @@ private:
     std::unique_ptr<render::OutputWorker> worker_;  // last: joined first, while the rest still exists
 };
 
+// A run that went unstable stops at its last good state: this writes it as last_good_state.vtp,
+// whatever the frame settings, so that the state before the blow-up can be looked at.
+class LastGoodState final : public Observer {
+public:
+    explicit LastGoodState(fs::path file) : file_(std::move(file)) {}
+    void start(const Simulation& simulation) override {
+        if (simulation.comm().rank() == 0) fs::remove(file_);  // a previous run's
+    }
+    void finish(const Simulation& simulation) override {
+        if (!simulation.went_unstable()) return;
+        const Particles all = simulation.gather();  // collective
+        if (simulation.comm().rank() == 0) render::write_vtp(all, file_);
+    }
+
+private:
+    fs::path file_;
+};
+
 class VtkVisualOutputs final : public VisualOutputs {
 public:
     VtkVisualOutputs(const RunConfig& config, Wanted wanted, std::unique_ptr<render::HeadlessDisplay> display)
         : config_(config), wanted_(wanted), display_(std::move(display)), statistics_(std::make_shared<Statistics>()) {}
 
     void add_observers(Simulation& simulation, Observers& observers) override {
+        observers.push_back(std::make_unique<LastGoodState>(config_.output_dir / "last_good_state.vtp"));
         if (!wanted_.frames && !wanted_.vtp && !wanted_.plot) return;
         observers.push_back(std::make_unique<SnapshotObserver>(config_, wanted_, simulation, statistics_));
     }
@@ -255,7 +275,8 @@ public:
                 {"seconds_per_frame_render", per(s.render_seconds, s.frames)},
                 {"seconds_per_frame_png", per(s.png_seconds, s.frames)},
                 {"seconds_per_vtp", per(s.vtp_seconds, s.vtp_files)},
-                {"seconds_per_energy_plot", per(s.plot_seconds, s.plots)}};
+                {"seconds_per_energy_plot", per(s.plot_seconds, s.plots)},
+                {"xvfb_pid", display_ ? static_cast<double>(display_->server()) : 0.0}};
     }
 
 private:

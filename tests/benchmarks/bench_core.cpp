@@ -80,7 +80,7 @@ void BM_BlockDropWholeRun(benchmark::State& state) {
     for (auto _ : state) {
         sph::SerialComm comm;
         sph::Simulation simulation(scene, comm);
-        while (simulation.steps_done() < simulation.total_steps()) simulation.step();
+        while (!simulation.finished()) simulation.step();
         particle_steps += static_cast<long>(simulation.global_count()) * simulation.steps_done();
     }
     state.SetItemsProcessed(particle_steps);

@@ -2,6 +2,8 @@
 // ffmpeg, no X server left behind, and a clear refusal when there is no way to render.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <regex>
 
 #include "../command.hpp"
@@ -20,20 +22,16 @@ std::size_t count_files(const fs::path& dir, const std::regex& pattern) {
     return n;
 }
 
-// Xvfb servers running now, to see that a run leaves none behind.
-std::size_t xvfb_servers() {
-    std::size_t n = 0;
-    for (const auto& entry : fs::directory_iterator("/proc")) {
-        const std::string comm = read_file(entry.path() / "comm");
-        n += comm == "Xvfb\n";
-    }
-    return n;
+// Whether process `pid` still runs (a zombie has ended: only its parent has not collected it).
+bool running(long pid) {
+    const std::string stat = read_file("/proc/" + std::to_string(pid) + "/stat");
+    const auto state = stat.find(") ");
+    return state != std::string::npos && stat[state + 2] != 'Z';
 }
 
 class RenderCli : public sph::testing::CommandTest {};
 
 TEST_F(RenderCli, TwoRanksWriteFramesSeriesAndPlot) {
-    const std::size_t servers_before = xvfb_servers();
     const fs::path out = dir_ / "block-drop";
     const Result result = run("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " SPH_MPIEXEC
                               " --oversubscribe -np 2 " SPH_VIS_EXECUTABLE,
@@ -62,7 +60,13 @@ TEST_F(RenderCli, TwoRanksWriteFramesSeriesAndPlot) {
                                             (out / "frames" / "frame_%06d.png").string(), "-f", "null", "-"});
         EXPECT_EQ(probe.exit_code, 0) << probe.err;
     }
-    EXPECT_EQ(xvfb_servers(), servers_before) << "a virtual X server was left running";
+    // The run's own virtual X server, if it started one, is gone.
+    const auto report = nlohmann::json::parse(read_file(out / "run.json"));
+    const long server = report["rendering"]["xvfb_pid"].get<long>();
+    if (report["rendering"]["mode"].get<std::string>().rfind("xvfb", 0) == 0) {
+        ASSERT_GT(server, 0);
+        EXPECT_FALSE(running(server)) << "the virtual X server " << server << " was left running";
+    }
 }
 
 TEST_F(RenderCli, AFailedWriteOnRankZeroDoesNotLeaveTheOthersInAGather) {

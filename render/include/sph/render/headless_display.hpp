@@ -24,6 +24,8 @@ public:
 
     /// "osmesa", "x display :0" or "xvfb :1".
     const std::string& mode() const { return mode_; }
+    /// The process id of the Xvfb this object started, or 0.
+    pid_t server() const { return server_; }
 
 private:
     HeadlessDisplay(std::string mode, pid_t server) : mode_(std::move(mode)), server_(server) {}

@@ -1,0 +1,55 @@
+#pragma once
+// What the studies share (sph-study's stability map and error-against-run-time study, and the
+// accuracy tests): running a scene in this process, convergence orders, tables (CSV, markdown)
+// and the generated part of a docs page.
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sph/scene.hpp"
+#include "sph/simulation.hpp"
+
+namespace sph::study {
+
+/// A scene as `sph-vis` would read it: a case name or file and key overrides ("--dt", "1e-4", ...).
+Scene load_scene(const std::string& case_name, const std::vector<std::string>& overrides);
+
+struct RunResult {
+    bool stable = false;        ///< reached T with finite values and no energy growth
+    std::string failure;        ///< why not, when not
+    long steps = 0;
+    double wall_seconds = 0.0;  ///< the solver's time, hooks excluded
+    Particles final_state;      ///< id order
+    StepRecord record;
+    ErrorProxies proxies;
+    double max_energy_growth = 0.0;  ///< largest (E_t - E_t(0)) / Simulation::energy_scale()
+};
+
+/// Called at every output time (and the start) with the running simulation.
+using SampleHook = std::function<void(const Simulation&)>;
+
+/// Runs `scene` on one rank to T or to the step that went unstable (see Simulation::step).
+RunResult run_scene(const Scene& scene, const SampleHook& at_sample = {});
+
+/// Root-mean-square distance between the same ids of two states [m].
+double rms_distance(const Particles& a, const Particles& b);
+
+/// Least-squares slope of log(error) against log(step): the observed order of convergence.
+double observed_order(const std::vector<double>& steps, const std::vector<double>& errors);
+
+using Row = std::vector<std::string>;
+void write_csv(const std::filesystem::path& file, const Row& header, const std::vector<Row>& rows);
+std::string markdown_table(const Row& header, const std::vector<Row>& rows);
+/// `value` with `digits` significant digits.
+std::string number(double value, int digits = 4);
+
+/// Replaces what lies between "<!-- generated: NAME -->" and "<!-- end: NAME -->" in `page`
+/// (creating the page or appending the markers when absent), leaving the hand-written rest alone.
+void replace_generated(const std::filesystem::path& page, const std::string& name, const std::string& content);
+
+/// Build type, processor and date, for the note under a generated table.
+std::string machine_note();
+
+}  // namespace sph::study
