@@ -77,7 +77,8 @@ po::options_description scene_options() {
         ("scheme", po::value<std::string>(),
             "coursework (default, model.md) or second-order (predicted viscous velocities, reflecting walls)")
         ("blow-up-speed", po::value<double>(),
-            ("stop when a speed exceeds this many times the sound speed (" +
+            ("stop when a speed exceeds this many times the reference speed: sqrt(k), at least the speed "
+             "of a fall across the box or the initial speed (" +
              format_default(Stepping{}.blow_up_speed) + "; inf: never)").c_str())
         ("blow-up-density", po::value<double>(),
             ("stop when a density exceeds this many times rho0 (" + format_default(Stepping{}.blow_up_density) +
@@ -170,6 +171,7 @@ std::filesystem::path find_case(const std::string& name) {
         if (std::filesystem::is_regular_file(given)) return given;
         throw ConfigError("--case " + name + ": no such file");
     }
+    if (name.find('/') != std::string::npos && std::filesystem::is_regular_file(given)) return given;
     std::string looked;
     for (const auto& dir : case_search_path()) {
         const auto candidate = dir / (name + ".ini");

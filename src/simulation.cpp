@@ -55,7 +55,6 @@ void append_particle(Particles& p, const MovingParticle& m) {
 constexpr double rebalance_threshold = 1.1;
 constexpr long balance_check_interval = 8;
 
-
 }  // namespace
 
 Simulation::Simulation(const Scene& scene, Comm& comm)
@@ -221,56 +220,39 @@ void Simulation::step() {
     }
     auto timer = timers_.time(stage_.energies);
     energies_ = measure_energies();
-    // Non-finite velocities or heights make the energies NaN: one test covers every particle.
-    if (!std::isfinite(energies_.total)) fail("non-finite");
-    // Walls and viscosity only take energy, and pressure can only give back what compression
-    // stored: more than that, beyond the discretisation error, is energy made by the scheme.
-    if (baseline_.set &&
-        energies_.total - baseline_.total > baseline_.elastic + energy_growth_tolerance * energy_scale_) {
-        fail("energy");
-    }
+    check_new_state();
 }
 
 void Simulation::survey_state() {
-    // The state at the start of the step: what the limits need (largest speed, acceleration) and
-    // what tells a blow-up, in one reduction.
-    double max_speed2 = 0.0, max_acceleration2 = 0.0, max_density = 0.0, min_density = no_limit;
+    // The state at the start of the step, once its densities and accelerations are known: what the
+    // limits need and what tells a blow-up, in one reduction.
+    double max_acceleration2 = 0.0, max_density = 0.0, min_density = no_limit;
     bool non_finite = false;
     double deviation_sum = 0.0;
     const double rho0 = scene_.params.rho0;
     const Particles& p = particles_;
     for (std::size_t i = 0; i < p.size(); ++i) {
         if (!is_owned_[i]) continue;
-        const double speed2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
         const double acceleration2 = p.ax[i] * p.ax[i] + p.ay[i] * p.ay[i];
-        // A sum of the fields is non-finite when any of them is (or overflows: as bad).
-        non_finite |= !std::isfinite(p.x[i] + p.y[i] + speed2 + acceleration2 + p.rho[i]);
-        max_speed2 = std::max(max_speed2, speed2);
+        non_finite |= !std::isfinite(acceleration2 + p.rho[i]);
         max_acceleration2 = std::max(max_acceleration2, acceleration2);
         max_density = std::max(max_density, p.rho[i]);
         min_density = std::min(min_density, p.rho[i]);
         deviation_sum += std::abs(p.rho[i] - rho0);
     }
-    double reduced[] = {max_speed2, max_acceleration2, max_density, -min_density, non_finite ? 1.0 : 0.0};
+    double reduced[] = {max_acceleration2, max_density, -min_density, non_finite ? 1.0 : 0.0};
     comm_.max_all(reduced);
-    survey_.max_speed = std::sqrt(reduced[0]);
-    survey_.max_acceleration = std::sqrt(reduced[1]);
-    survey_.max_density = reduced[2];
-    survey_.min_density = -reduced[3];
-    survey_.non_finite = reduced[4] != 0.0;
+    const double max_acceleration = std::sqrt(reduced[0]);
+    max_density = reduced[1];
+    min_density = -reduced[2];
     density_deviation_sum_ += deviation_sum / rho0;
-    max_density_deviation_ = std::max(
-        {max_density_deviation_, (survey_.max_density - rho0) / rho0, (rho0 - survey_.min_density) / rho0});
-    max_speed_ = std::max(max_speed_, survey_.max_speed);
-    max_density_ = std::max(max_density_, survey_.max_density);
-    limits_ = step_limits(scene_.params, scene_.terms, survey_.max_speed, survey_.max_acceleration);
+    max_density_deviation_ = std::max({max_density_deviation_, (max_density - rho0) / rho0, (rho0 - min_density) / rho0});
+    max_density_ = std::max(max_density_, max_density);
+    limits_ = step_limits(scene_.params, scene_.terms, max_speed_now_, max_acceleration);
 
-    if (survey_.non_finite) fail("non-finite");
+    if (reduced[3] != 0.0) fail("non-finite");
     if (steps_done_ == 1) baseline_ = {energies_.total, elastic_energy(), true};
-    if (survey_.max_speed > scene_.stepping.blow_up_speed * reference_speed(scene_)) {
-        fail("speed");
-    }
-    if (survey_.max_density > scene_.stepping.blow_up_density * rho0) fail("density");
+    if (max_density > scene_.stepping.blow_up_density * rho0) fail("density");
 }
 
 void Simulation::keep_good_state() {
@@ -315,7 +297,7 @@ double Simulation::choose_dt() {
         if (first_excess_.step < 0) {
             int limit = 0;
             const double bound = stable_step(limits_, &limit);
-            if (interval > bound) first_excess_ = {steps_done_, time_, interval, bound, limit};
+            if (interval > bound) first_excess_ = {steps_done_ + 1, time_, interval, bound, limit};
         }
         record_.add(interval, limits_, -1);
         at_sample_ = true;
@@ -329,10 +311,15 @@ double Simulation::choose_dt() {
     }
     // A step a million times shorter than the output interval means the limits ran away.
     if (!(dt >= 1e-6 * interval)) fail("step collapse");
-    // Land on the next output time exactly; split the rest evenly rather than leave a sliver.
+    // Land on the next output time exactly; split the rest evenly rather than leave a sliver. A
+    // whole interval from an output time is taken as it is, so that where no limit binds the steps
+    // are those of fixed mode, to the bit (the difference of two output times may round either way).
     const double remaining = static_cast<double>(samples_done_ + 1) * interval - time_;
-    at_sample_ = dt >= remaining;
-    if (at_sample_) {
+    const bool whole_interval = at_sample_ && dt == interval;
+    at_sample_ = whole_interval || dt >= remaining * (1.0 - 1e-12);
+    if (whole_interval) {
+        dt = interval;
+    } else if (at_sample_) {
         dt = remaining;
     } else if (2.0 * dt > remaining) {
         dt = 0.5 * remaining;
@@ -346,6 +333,9 @@ void Simulation::fail(const std::string& problem) {
     std::string message = diagnosis(problem);
     if (good_.kept) {
         particles_ = std::move(good_.particles);
+        // The kept state has no accelerations: the step that would have given them failed.
+        particles_.ax.assign(particles_.size(), 0.0);
+        particles_.ay.assign(particles_.size(), 0.0);
         is_owned_.assign(particles_.size(), 1);
         owned_count_ = particles_.size();
         energies_ = good_.energies;
@@ -590,19 +580,42 @@ void Simulation::exchange_densities() {
 
 Energies Simulation::measure_energies() {
     ExactSum speed_squared, height;
+    double fastest2 = 0.0;
+    bool non_finite = false;
     const std::size_t n = particles_.size();
     for (std::size_t i = 0; i < n; ++i) {
         if (!is_owned_[i]) continue;
-        speed_squared.add(particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i]);
+        const double speed2 = particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i];
+        speed_squared.add(speed2);
         height.add(particles_.y[i]);
+        fastest2 = std::max(fastest2, speed2);
+        non_finite |= !std::isfinite(particles_.x[i] + particles_.y[i] + speed2);
     }
     sum_all(comm_, {&speed_squared, &height});
+    // The state's largest speed, for the blow-up check now and the acoustic limit of the next step.
+    double reduced[] = {fastest2, non_finite ? 1.0 : 0.0};
+    comm_.max_all(reduced);
+    max_speed_now_ = std::sqrt(reduced[0]);
+    motion_non_finite_ = reduced[1] != 0.0 || !std::isfinite(reduced[0]);
+    max_speed_ = std::max(max_speed_, max_speed_now_);
     const double g = scene_.terms.gravity ? scene_.params.g : 0.0;
     Energies energies;
     energies.kinetic = 0.5 * mass_ * speed_squared.value();
     energies.potential = mass_ * g * height.value();
     energies.total = energies.kinetic + energies.potential;
     return energies;
+}
+
+void Simulation::check_new_state() {
+    // Before any observer sees the state: nothing non-finite or blown up reaches a file.
+    if (motion_non_finite_ || !std::isfinite(energies_.total)) fail("non-finite");
+    if (max_speed_now_ > scene_.stepping.blow_up_speed * reference_speed(scene_)) fail("speed");
+    // Walls and viscosity only take energy, and pressure can only give back what compression
+    // stored: more than that, beyond the discretisation error, is energy made by the scheme.
+    if (baseline_.set &&
+        energies_.total - baseline_.total > baseline_.elastic + energy_growth_tolerance * energy_scale_) {
+        fail("energy");
+    }
 }
 
 Particles Simulation::gather() const {

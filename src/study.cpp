@@ -65,6 +65,17 @@ double rms_distance(const Particles& a, const Particles& b) {
     return a.size() > 0 ? std::sqrt(sum / static_cast<double>(a.size())) : 0.0;
 }
 
+double free_fall_deviation(const std::string& scheme, double T) {
+    const Scene scene = load_scene("one-particle", {"--T", number(T, 17), "--scheme", scheme});
+    const double y0 = scene.particles.points.at(0)[1], g = scene.params.g, dt = scene.params.dt;
+    double worst = 0;
+    run_scene(scene, [&](const Simulation& s) {
+        const double n = static_cast<double>(s.steps_done());
+        worst = std::max(worst, std::abs(s.gather().y[0] - (y0 - g * dt * dt * n * n / 2)));
+    });
+    return worst;
+}
+
 double observed_order(const std::vector<double>& steps, const std::vector<double>& errors) {
     const std::size_t n = std::min(steps.size(), errors.size());
     double sx = 0, sy = 0, sxx = 0, sxy = 0;

@@ -55,7 +55,7 @@ void StepRecord::add(double dt, const StepLimits& limits, int binding) {
 std::string LimitExcess::message() const {
     char text[400];
     std::snprintf(text, sizeof text,
-                  "warning: at step %ld (t = %.6g s) dt = %.3g s exceeds the %s stability bound %.3g s "
+                  "warning: in step %ld (from t = %.6g s) dt = %.3g s exceeds the %s stability bound %.3g s "
                   "(%.3g x the %s limit); the run may go unstable: try --dt %.2g or --dt-mode adaptive",
                   step, time, dt, limit_names[limit], bound, stability_coefficients.of(limit), limit_names[limit],
                   0.9 * bound);

@@ -12,7 +12,7 @@ namespace {
 
 using namespace sph;
 
-double order_of(const char* scheme, const char* mode = "fixed") {
+double order_of(const char* scheme) {
     const std::vector<double> steps = {4e-4, 2e-4, 1e-4, 5e-5};
     const std::vector<std::string> common = {"--T", "0.4", "--scheme", scheme};
     auto with = [&](std::vector<std::string> more) {
@@ -24,7 +24,7 @@ double order_of(const char* scheme, const char* mode = "fixed") {
     std::vector<double> errors;
     for (const double dt : steps) {
         const auto run =
-            study::run_scene(study::load_scene("four-particles", with({"--dt", study::number(dt, 17), "--dt-mode", mode})));
+            study::run_scene(study::load_scene("four-particles", with({"--dt", study::number(dt, 17)})));
         EXPECT_TRUE(run.stable) << run.failure;
         errors.push_back(study::rms_distance(run.final_state, reference.final_state));
     }
@@ -61,18 +61,22 @@ TEST(Accuracy, OneBounceIsExactInTheSecondOrderScheme) {
     EXPECT_GT(study::rms_distance(coursework.final_state, reference.final_state), 1e-6);
 }
 
+TEST(Accuracy, AdaptiveStepsAreTheFixedOnesWhereNoLimitBinds) {
+    // The dam break's stable step (about 5e-4 s) is above dt = 1e-4: adaptive mode then takes the
+    // fixed steps, to the bit. Where the bound binds (dt = 1e-3) it takes more, shorter steps.
+    const auto fixed = study::run_scene(study::load_scene("dam-break", {"--T", "0.2"}));
+    const auto adaptive = study::run_scene(study::load_scene("dam-break", {"--T", "0.2", "--dt-mode", "adaptive"}));
+    EXPECT_EQ(adaptive.steps, fixed.steps);
+    EXPECT_TRUE(adaptive.final_state.x == fixed.final_state.x && adaptive.final_state.y == fixed.final_state.y);
+    const auto bound = study::run_scene(study::load_scene("dam-break", {"--T", "0.2", "--dt", "1e-3", "--dt-mode", "adaptive"}));
+    EXPECT_GT(bound.steps, 200);
+    EXPECT_LE(bound.record.largest_number(0), stability_coefficients.acoustic * (1 + 1e-12));
+}
+
 TEST(Accuracy, FreeFallIsExactToRoundOffUntilTheBounce) {
+    // Round-off only: a unit in the last place of y per step, at most (3000 steps of 1e-4 s).
     for (const char* scheme : {"coursework", "second-order"}) {
-        const Scene scene = study::load_scene("one-particle", {"--T", "0.3", "--scheme", scheme});
-        const double y0 = 0.5, g = scene.params.g, dt = scene.params.dt;
-        double worst = 0;
-        study::run_scene(scene, [&](const Simulation& s) {
-            const double n = static_cast<double>(s.steps_done());
-            worst = std::max(worst, std::abs(s.gather().y[0] - (y0 - g * dt * dt * n * n / 2)));
-        });
-        // Round-off only: a few units in the last place of y per step, at most.
-        const double steps = 0.3 / dt;
-        EXPECT_LT(worst, steps * 0x1p-52 * y0) << scheme;
+        EXPECT_LT(study::free_fall_deviation(scheme), 3000 * 0x1p-52 * 0.5) << scheme;
     }
 }
 

@@ -72,11 +72,12 @@ TEST_P(Scenes, AdaptiveStepsCompleteWithTheExpectedPhysics) {
     for (std::size_t n = 0; n < energies.size(); ++n) ASSERT_DOUBLE_EQ(energies[n][0], n * dt);
     // Walls and viscosity only take energy: after the first step (whose walls may move particles
     // started beyond the wall lines) E_k + E_p may rise by what compression stored then, plus the
-    // time-discretisation error (2 % of the energy the run can set in motion).
+    // time-discretisation error. sph-vis stops a run beyond 2 % of the energy it can set in motion;
+    // a run that does what the physics says stays well inside that: 0.5 % here.
     const auto& check = report["energy_check"];
     ASSERT_GE(energies.size(), 2u);
     const double allowed = check["baseline_total"].get<double>() + check["baseline_elastic"].get<double>() +
-                           0.02 * check["energy_scale"].get<double>();
+                           0.005 * check["energy_scale"].get<double>();
     double highest = energies[1][3];
     for (std::size_t n = 1; n < energies.size(); ++n) highest = std::max(highest, energies[n][3]);
     EXPECT_LE(highest, allowed) << GetParam().name << ": energy grew";

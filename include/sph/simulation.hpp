@@ -85,13 +85,11 @@ public:
     /// Output times reached: t = n dt for n = 1, 2, ... In fixed mode every step ends at one; in
     /// adaptive mode dt is the output interval and the steps in between are shorter.
     long samples_done() const { return samples_done_; }
-    long total_samples() const { return total_samples_; }
     /// Whether the last step ended at an output time (always, in fixed mode).
     bool at_sample() const { return at_sample_; }
     double time() const { return time_; }  ///< [s]
     double last_dt() const { return dt_; }  ///< the last step's dt [s]
-    /// The limits at the start of the last step and their record over the run.
-    const StepLimits& limits() const { return limits_; }
+    /// The record of the limits over the run.
     const StepRecord& step_record() const { return record_; }
     /// Fixed mode: the first step whose dt exceeded a stability bound (step -1: none).
     const LimitExcess& first_excess() const { return first_excess_; }
@@ -129,6 +127,7 @@ private:
     void classify_slots();
     void exchange_densities();
     Energies measure_energies();
+    void check_new_state();
     void survey_state();
     double choose_dt();
     void keep_good_state();
@@ -154,15 +153,15 @@ private:
     bool at_sample_ = true;
     double time_ = 0.0, dt_ = 0.0;
 
-    // The stability limits of the state at the start of the step, the record over the run, and
-    // what the state survey found (reduced over the ranks, so every rank takes the same decision).
+    // The stability limits of the state at the start of the step and their record over the run.
+    // The largest speed and whether a position or velocity is non-finite come from the energies'
+    // pass at the end of a step; densities and accelerations from the survey after the forces.
+    // Both are reduced over the ranks, so every rank takes the same decisions.
     StepLimits limits_;
     StepRecord record_;
     LimitExcess first_excess_;
-    struct Survey {
-        double max_speed = 0, max_acceleration = 0, max_density = 0, min_density = 0;
-        bool non_finite = false;
-    } survey_;
+    double max_speed_now_ = 0.0;
+    bool motion_non_finite_ = false;
     double density_deviation_sum_ = 0.0, max_density_deviation_ = 0.0, max_speed_ = 0.0, max_density_ = 0.0;
     ExactSum wall_removed_;
     std::vector<double> viscous_vx_, viscous_vy_;

@@ -36,6 +36,11 @@ RunResult run_scene(const Scene& scene, const SampleHook& at_sample = {});
 /// Root-mean-square distance between the same ids of two states [m].
 double rms_distance(const Particles& a, const Particles& b);
 
+/// One particle's free fall from y0 = 0.5 to t = T (before its bounce at about 0.316 s): the largest
+/// |y_n - (y0 - g dt^2 n^2 / 2)| over the steps [m]. Leap-frog with its half first kick is exact
+/// for a constant acceleration, so this is round-off.
+double free_fall_deviation(const std::string& scheme, double T = 0.3);
+
 /// Least-squares slope of log(error) against log(step): the observed order of convergence.
 double observed_order(const std::vector<double>& steps, const std::vector<double>& errors);
 

@@ -22,15 +22,16 @@ struct StepLimits {
 /// The limits' names, in the order used by every table: acoustic, viscous, force.
 constexpr const char* limit_names[3] = {"acoustic", "viscous", "force"};
 
-/// Largest stable dt / limit for each limit, measured with the stability map.
+/// The dt / limit each limit allows, chosen from the stability map (docs/stability.md) with a
+/// margin below the smallest dt / limit at which its runs went unstable.
 struct StabilityCoefficients {
     double acoustic, viscous, force;
     double of(int limit) const { return limit == 0 ? acoustic : limit == 1 ? viscous : force; }
 };
 constexpr StabilityCoefficients stability_coefficients{2.5, 0.15, 0.25};
 
-/// E_k + E_p rising above its start plus the initial elastic energy by more than this fraction of
-/// Simulation::energy_scale() is a blow-up (the stability map's stable runs stayed below 0.3 %).
+/// E_k + E_p rising above its value after the first step plus the elastic energy then stored by
+/// more than this fraction of Simulation::energy_scale() is a blow-up (see docs/stability.md).
 constexpr double energy_growth_tolerance = 0.02;
 
 StepLimits step_limits(const ModelParams& params, const Terms& terms, double max_speed, double max_acceleration);
@@ -71,7 +72,7 @@ private:
 
 /// The first step of a fixed-dt run at which dt exceeded a stability bound, for the warning.
 struct LimitExcess {
-    long step = -1;  ///< -1: never
+    long step = -1;  ///< the step's number, from 1; -1: never
     double time = 0.0, dt = 0.0, bound = 0.0;
     int limit = 0;
     std::string message() const;

@@ -17,6 +17,8 @@
 #include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
+#include <limits>
+#include <tuple>
 #include <stdexcept>
 
 namespace sph::render {
@@ -65,8 +67,6 @@ void draw_chart(const Chart& spec, const std::filesystem::path& file) {
     chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::CENTER);
     chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(spec.x_title);
     chart->GetAxis(vtkAxis::LEFT)->SetTitle(spec.y_title);
-    chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(spec.log_x);
-    chart->GetAxis(vtkAxis::LEFT)->SetLogScale(spec.log_y);
     for (const int axis : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
         chart->GetAxis(axis)->GetTitleProperties()->SetFontSize(std::max(10, spec.height / 50));
         chart->GetAxis(axis)->GetLabelProperties()->SetFontSize(std::max(9, spec.height / 60));
@@ -87,7 +87,26 @@ void draw_chart(const Chart& spec, const std::filesystem::path& file) {
             points->SetMarkerStyle(vtkPlotPoints::NONE);
         }
     }
+    chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(spec.log_x);
+    chart->GetAxis(vtkAxis::LEFT)->SetLogScale(spec.log_y);
+    // On a log axis VTK puts the extreme points on the frame, half hidden: widen it a little.
+    for (const auto& [axis, log, pick] : {std::tuple{vtkAxis::BOTTOM, spec.log_x, &Series::x},
+                                          std::tuple{vtkAxis::LEFT, spec.log_y, &Series::y}}) {
+        if (!log) continue;
+        double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+        for (const Series& series : spec.series) {
+            for (const double v : series.*pick) {
+                if (v > 0) lo = std::min(lo, v), hi = std::max(hi, v);
+            }
+        }
+        if (!(hi > 0)) continue;
+        chart->GetAxis(axis)->SetBehavior(vtkAxis::FIXED);
+        chart->GetAxis(axis)->SetRange(lo / 1.3, hi * 1.3);
+    }
     view->GetRenderWindow()->Render();
+    // A log scale becomes active during the first paint, after the plots took their points in
+    // linear coordinates: a second render draws them on the log axes.
+    if (spec.log_x || spec.log_y) view->GetRenderWindow()->Render();
 
     vtkNew<vtkWindowToImageFilter> grab;
     grab->SetInput(view->GetRenderWindow());

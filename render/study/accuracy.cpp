@@ -81,12 +81,19 @@ SurgeData read_surge_front(const fs::path& file) {
 }
 
 // A water column of width a and height 2a in the corner: the front x_max / a against Martin &
-// Moyce (1952) at the same T = t sqrt(2 g / a), RMS over the measured points.
+// Moyce (1952) at the same T = t sqrt(2 g / a), RMS over the measured points. The particles of a
+// column of width a sit at x = h, 2h, ..., a, each standing for a share of width h, so the fluid
+// spans [h/2, a + h/2]: measured from its wall side, the front is x_max + h/2 - h/2 = x_max.
+// The dam break's noise (5 % of the spacing) breaks the lattice's symmetry, without which a
+// column at spacing h never spreads: its horizontal neighbours stay at q = 1, outside the kernel.
 void surge_front(const SurgeData& data, const std::vector<double>& resolutions, std::vector<Point>& points) {
     const double a = 0.1, g = 9.81;
     const double time_scale = std::sqrt(2 * g / a);
     const double T = std::ceil(data.T.back() / time_scale * 1000) / 1000;
-    for (const char* scheme : scheme_names) {
+    // The coursework's fluid (mu = 1 Pa s) with both schemes, and water's viscosity (1e-3 Pa s).
+    const std::pair<const char*, const char*> variants[] = {
+        {scheme_names[0], "1"}, {scheme_names[1], "1"}, {scheme_names[0], "0.001"}};
+    for (const auto& [scheme, mu] : variants) {
         for (const char* mode : {"fixed", "adaptive"}) {
             for (const double h : resolutions) {
                 // Fixed mode keeps the coursework's acoustic number (dt = 1e-4 at h = 0.01).
@@ -97,10 +104,10 @@ void surge_front(const SurgeData& data, const std::vector<double>& resolutions, 
                     times.push_back(s.time() * time_scale);
                     fronts.push_back(*std::max_element(all.x.begin(), all.x.end()) / a);
                 };
-                const Scene scene = load_scene("dam-break", {"--block", "0 0.1 0 0.2", "--h", number(h, 17), "--noise", "0",
-                                                             "--dt", number(dt, 17), "--T", number(T, 17), "--dt-mode",
-                                                             mode, "--scheme", scheme});
-                Point p{"resolution: surge front", "column", scheme, mode, h, {}, NAN};
+                const Scene scene = load_scene("dam-break", {"--block", "0 0.1 0 0.2", "--h", number(h, 17), "--dt",
+                                                             number(dt, 17), "--T", number(T, 17), "--dt-mode", mode,
+                                                             "--scheme", scheme, "--mu", mu});
+                Point p{"resolution: surge front", std::string("column, mu = ") + mu, scheme, mode, h, {}, NAN};
                 p.result = run_scene(scene, track);
                 if (p.result.stable) {
                     double sum = 0;
@@ -120,42 +127,52 @@ void surge_front(const SurgeData& data, const std::vector<double>& resolutions, 
     }
 }
 
-// A resting layer of depth 0.2 m: pressures against rho0 g (H - y) once settled, RMS over the
-// particles and relative to rho0 g H. H is the top of the top particles' share, max y + s / 2.
-void resting_tank(const std::vector<double>& resolutions, std::vector<Point>& points) {
-    for (const double h : resolutions) {
-        const Scene scene = load_scene("dam-break", {"--block", "0 1 0 0.2", "--h", number(h, 17), "--noise", "0", "--dt",
-                                                     "0.01", "--T", "1", "--dt-mode", "adaptive"});
-        Point p{"resolution: resting tank", "tank", "coursework", "adaptive", h, {}, NAN};
+// A resting layer of depth 0.2 m, settled for 1 s: the pressure averaged over each layer of
+// particles against rho0 g (H - y), RMS over the layers relative to rho0 g H, where H is the top
+// of the top layer's share (max y + s / 2). Also the interior pressure gradient (a least-squares
+// line through the layers) over -rho0 g: 1 for a hydrostatic profile. Both at the coursework's
+// spacing s = h for three h, and at s = h / 2 and h / 3 (more neighbours in the kernel).
+struct TankCase {
+    double h, spacing;
+};
+
+void resting_tank(const std::vector<TankCase>& cases, std::vector<Point>& points, std::vector<Row>& gradients) {
+    for (const auto& [h, spacing] : cases) {
+        const std::string label = "tank, h/s = " + number(h / spacing, 2);
+        const Scene scene = load_scene("dam-break", {"--block", "0 1 0 0.2", "--h", number(h, 17), "--spacing",
+                                                     number(spacing, 17), "--noise", "0", "--dt", "0.01", "--T", "1",
+                                                     "--dt-mode", "adaptive"});
+        Point p{"resolution: resting tank", label, "coursework", "adaptive", h, {}, NAN};
         p.result = run_scene(scene);
+        double gradient_ratio = NAN;
         if (p.result.stable) {
             const Particles& all = p.result.final_state;
             const double rho0 = scene.params.rho0, g = scene.params.g;
-            const double H = *std::max_element(all.y.begin(), all.y.end()) + h / 2;
-            double sum = 0;
+            std::map<long, std::pair<double, double>> layers;  // layer -> (sum of p, count)
+            double top = 0;
             for (std::size_t i = 0; i < all.size(); ++i) {
-                const double want = rho0 * g * (H - all.y[i]);
-                sum += (all.p[i] - want) * (all.p[i] - want);
+                auto& layer = layers[std::lround(all.y[i] / spacing)];
+                layer.first += all.p[i];
+                layer.second += 1;
+                top = std::max(top, all.y[i]);
             }
-            p.error = std::sqrt(sum / static_cast<double>(all.size())) / (rho0 * g * H);
+            const double H = top + spacing / 2;
+            double sum = 0, sy = 0, sp = 0, syy = 0, syp = 0, n = 0;
+            for (const auto& [index, layer] : layers) {
+                const double y = static_cast<double>(index) * spacing, mean = layer.first / layer.second;
+                sum += std::pow(mean - rho0 * g * (H - y), 2);
+                // The interior: away from the floor and the free surface by two layers.
+                if (y < 2.5 * spacing || y > H - 2.5 * spacing) continue;
+                sy += y, sp += mean, syy += y * y, syp += y * mean, n += 1;
+            }
+            p.error = std::sqrt(sum / static_cast<double>(layers.size())) / (rho0 * g * H);
+            if (n >= 2) gradient_ratio = (n * syp - sy * sp) / (n * syy - sy * sy) / (-rho0 * g);
         }
+        gradients.push_back({label, number(h, 3), number(spacing, 3), std::to_string(p.result.final_state.size()),
+                             number(p.error, 3), number(gradient_ratio, 3), number(p.result.wall_seconds, 3)});
         log_point(p);
         points.push_back(std::move(p));
     }
-}
-
-// Free fall of one particle until just before its bounce: the leap-frog with the half first kick
-// is exact for a constant acceleration, so the only difference is round-off.
-double free_fall_deviation(const char* scheme) {
-    double worst = 0;
-    const Scene scene = load_scene("one-particle", {"--T", "0.3", "--scheme", scheme});
-    const double y0 = 0.5, g = scene.params.g, dt = scene.params.dt;
-    run_scene(scene, [&](const Simulation& s) {
-        const double n = static_cast<double>(s.steps_done());
-        const double exact = y0 - g * dt * dt * n * n / 2;
-        worst = std::max(worst, std::abs(s.gather().y[0] - exact));
-    });
-    return worst;
 }
 
 render::Colour colour_of(std::size_t index) {
@@ -231,18 +248,19 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
     time_convergence("dam-break", 0.1, steps, points);
     std::fprintf(stderr, "resolution convergence\n");
     surge_front(read_surge_front(data_dir / "martin_moyce_1952_surge_front.csv"), {0.02, 0.01, 0.005, 0.0025}, points);
-    resting_tank({0.02, 0.01, 0.005}, points);
-    const double fall[] = {free_fall_deviation(scheme_names[0]), free_fall_deviation(scheme_names[1])};
+    std::vector<Row> tank_rows;
+    resting_tank({{0.02, 0.02}, {0.01, 0.01}, {0.005, 0.005}, {0.02, 0.01}, {0.02, 0.02 / 3}}, points, tank_rows);
+    const double fall[] = {free_fall_deviation(scheme_names[0]), free_fall_deviation(scheme_names[1])};  // T = 0.3 s
 
     fs::create_directories(docs / "accuracy");
     std::vector<Row> rows;
     for (const Point& p : points) {
-        rows.push_back({p.study, p.scheme, p.mode, number(p.resolution, 4), std::to_string(p.result.steps),
+        rows.push_back({p.study, p.scene, p.scheme, p.mode, number(p.resolution, 4), std::to_string(p.result.steps),
                         number(p.result.wall_seconds, 3), std::isfinite(p.error) ? number(p.error, 3) : "-",
                         number(p.result.record.largest_number(0), 3), number(p.result.proxies.max_density_deviation, 3),
                         p.result.stable ? "completed" : "unstable"});
     }
-    const Row header = {"study", "scheme", "dt mode", "dt or h", "steps", "wall [s]", "error", "max acoustic number",
+    const Row header = {"study", "scene", "scheme", "dt mode", "dt or h", "steps", "wall [s]", "error", "max acoustic number",
                         "max density deviation", "outcome"};
     write_csv(docs / "accuracy" / "accuracy.csv", header, rows);
     draw_error_against_time(points, "time", "time convergence: RMS position error against cost", "RMS position error [m]",
@@ -256,6 +274,12 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
     page += "Observed orders (fixed dt, runs with dt <= 2.5e-4 s):\n\n" +
             markdown_table({"scene", "scheme", "observed order", "runs"}, order_rows(points)) + "\n";
     page += "![time convergence](accuracy/time_convergence.png)\n\n![surge front](accuracy/surge_front.png)\n\n";
+    page += "Resting tank after 1 s (adaptive steps): layer-averaged pressure against rho0 g (H - y), and the "
+            "interior pressure gradient over -rho0 g:\n\n" +
+            markdown_table({"case", "h [m]", "spacing [m]", "particles", "RMS error / (rho0 g H)",
+                            "gradient / (-rho0 g)", "wall [s]"},
+                           tank_rows) +
+            "\n";
     page += "Every run (also in accuracy/accuracy.csv):\n\n" + markdown_table(header, rows);
     replace_generated(docs / "accuracy.md", "accuracy-study", page);
     std::fprintf(stderr, "wrote %s\n", (docs / "accuracy.md").c_str());

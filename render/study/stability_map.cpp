@@ -19,6 +19,7 @@ struct MapRun {
     double parameter;  ///< k or mu
     double dt;
     RunResult result;
+    double reference_speed;  ///< of the run's own scene [m/s]
 };
 
 struct Sweep {
@@ -42,7 +43,8 @@ std::vector<MapRun> run_sweep(const Sweep& sweep, const std::string& case_name, 
                                                   "--T", number(whole_T, 17), "--blow-up-speed", "inf",
                                                   "--blow-up-density", "inf"};
             overrides.insert(overrides.end(), sweep.fixed.begin(), sweep.fixed.end());
-            MapRun run{value, dt, run_scene(load_scene(case_name, overrides))};
+            const Scene scene = load_scene(case_name, overrides);
+            MapRun run{value, dt, run_scene(scene), reference_speed(scene)};
             std::fprintf(stderr, "  %s = %-8g dt = %-10.4g %s (%.2f s)\n", sweep.parameter.c_str(), value, dt,
                          run.result.stable ? "stable" : "unstable", run.result.wall_seconds);
             runs.push_back(std::move(run));
@@ -143,6 +145,10 @@ int stability_map(const std::string& case_name, double T, const fs::path& docs) 
     sweeps.push_back({"stability_mu_soft", "mu", "Pa s", case_name + ": dt against mu (soft fluid, k = 20)",
                       {"--k", "20"}, {1, 2, 5, 10, 20, 50, 100}, [&](double) { return absolute_steps; }});
 
+    // Files and the page's section are named after the scene, so that maps of several scenes sit
+    // side by side.
+    const std::string stem = fs::path(case_name).filename().string();
+    for (Sweep& sweep : sweeps) sweep.name = stem + "_" + sweep.name.substr(sweep.name.find('_') + 1);
     fs::create_directories(docs / "stability");
     std::string page;
     page += machine_note() + " Scene `" + case_name + "`, T = " + number(T) +
@@ -165,7 +171,7 @@ int stability_map(const std::string& case_name, double T, const fs::path& docs) 
         page += "### " + sweep.title + "\n\n" + summary_table(scene, sweep, runs) + "\n![" + sweep.title +
                 "](stability/" + sweep.name + ".png)\n\n";
         for (const MapRun& run : runs) {
-            const double speed = run.result.proxies.max_speed / reference_speed(scene);
+            const double speed = run.result.proxies.max_speed / run.reference_speed;
             const double density = run.result.proxies.max_density / scene.params.rho0;
             if (run.result.stable) {
                 stable_speed = std::max(stable_speed, speed);
@@ -181,7 +187,7 @@ int stability_map(const std::string& case_name, double T, const fs::path& docs) 
             "; unstable runs, when stopped, had at least " + number(unstable_speed, 3) + " and " +
             number(unstable_density, 3) + ". Thresholds in use: speed " + number(Stepping{}.blow_up_speed) +
             ", density " + number(Stepping{}.blow_up_density) + ".\n";
-    replace_generated(docs / "stability.md", "stability-map", page);
+    replace_generated(docs / "stability.md", "stability map of " + stem, page);
     std::fprintf(stderr, "wrote %s\n", (docs / "stability.md").c_str());
     return 0;
 }

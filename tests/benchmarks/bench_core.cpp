@@ -8,13 +8,14 @@
 
 namespace {
 
-sph::Scene refined_dam_break() {
-    return sph::load_run_config({"--case", "dam-break", "--h", "0.000625", "--dt", "6.25e-6"}).scene;
+sph::Scene refined_dam_break(const char* scheme = "coursework") {
+    return sph::load_run_config({"--case", "dam-break", "--h", "0.000625", "--dt", "6.25e-6", "--scheme", scheme})
+        .scene;
 }
 
 // A state a little into the collapse, so that neighbours are closer than the initial lattice.
 struct Developed {
-    Developed() : simulation(refined_dam_break(), comm) {
+    explicit Developed(const char* scheme = "coursework") : simulation(refined_dam_break(scheme), comm) {
         for (int s = 0; s < 100; ++s) simulation.step();
     }
     sph::SerialComm comm;
@@ -73,6 +74,14 @@ void BM_Step(benchmark::State& state) {
     state.counters["particles"] = static_cast<double>(simulation.global_count());
 }
 
+// The same step with the second-order scheme (predicted viscous velocities, reflecting walls).
+void BM_StepSecondOrder(benchmark::State& state) {
+    static Developed second_order("second-order");
+    auto& simulation = second_order.simulation;
+    for (auto _ : state) simulation.step();
+    state.SetItemsProcessed(state.iterations() * static_cast<long>(simulation.global_count()));
+}
+
 // The whole block-drop scene, T = 2 (20,000 steps, 651 particles), without file output.
 void BM_BlockDropWholeRun(benchmark::State& state) {
     const sph::Scene scene = sph::load_run_config({"--case", "block-drop"}).scene;
@@ -90,6 +99,7 @@ BENCHMARK(BM_GridBin)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Density)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Forces)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Step)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepSecondOrder)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BlockDropWholeRun)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
