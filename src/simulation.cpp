@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <type_traits>
 
 #include "sph/initial_conditions.hpp"
 
@@ -11,10 +12,16 @@ namespace sph {
 namespace {
 
 // What crosses between ranks for a particle that moves or is copied as halo.
-// The acceleration of the last step comes along for the second-order scheme's prediction.
+// What crosses between ranks for a particle that moves or is copied as halo.
 struct MovingParticle {
-    double x, y, vx, vy, ax, ay;
+    double x, y, vx, vy;
     std::int64_t id;
+};
+
+// The second-order scheme's prediction also needs the last step's acceleration.
+struct AcceleratedParticle {
+    MovingParticle motion;
+    double ax, ay;
 };
 
 // What rank 0 gathers for observers that need the whole set.
@@ -36,19 +43,29 @@ std::vector<Record> records_of(const Bytes& bytes) {
     return records;
 }
 
-MovingParticle moving(const Particles& p, std::size_t i) {
-    return {p.x[i], p.y[i], p.vx[i], p.vy[i], p.ax[i], p.ay[i], p.id[i]};
+template <typename Record>
+Record record_of(const Particles& p, std::size_t i) {
+    const MovingParticle motion{p.x[i], p.y[i], p.vx[i], p.vy[i], p.id[i]};
+    if constexpr (std::is_same_v<Record, MovingParticle>) {
+        return motion;
+    } else {
+        return {motion, p.ax[i], p.ay[i]};
+    }
 }
 
-void append_particle(Particles& p, const MovingParticle& m) {
+void append_particle(Particles& p, const MovingParticle& m, double ax = 0.0, double ay = 0.0) {
     p.x.push_back(m.x);
     p.y.push_back(m.y);
     p.vx.push_back(m.vx);
     p.vy.push_back(m.vy);
-    p.ax.push_back(m.ax);
-    p.ay.push_back(m.ay);
+    p.ax.push_back(ax);
+    p.ay.push_back(ay);
     p.id.push_back(m.id);
     for (auto* field : {&p.rho, &p.p}) field->push_back(0.0);
+}
+
+void append_particle(Particles& p, const AcceleratedParticle& m) {
+    append_particle(p, m.motion, m.ax, m.ay);
 }
 
 // The busiest rank owning more than 10 % above the mean triggers a rebalance.
@@ -85,8 +102,8 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
     global_count_ = positions.size();
     for (std::size_t id = 0; id < positions.size(); ++id) {
         if (static_cast<int>(id % static_cast<std::size_t>(comm_.size())) != comm_.rank()) continue;
-        append_particle(particles_, {positions[id][0], positions[id][1], scene_.particles.velocity[0],
-                                     scene_.particles.velocity[1], 0.0, 0.0, static_cast<std::int64_t>(id)});
+        append_particle(particles_, MovingParticle{positions[id][0], positions[id][1], scene_.particles.velocity[0],
+                                                   scene_.particles.velocity[1], static_cast<std::int64_t>(id)});
     }
     is_owned_.assign(particles_.size(), 1);
     owned_count_ = particles_.size();
@@ -486,6 +503,16 @@ void Simulation::rebalance() {
 
 void Simulation::exchange_particles() {
     if (comm_.size() == 1) return;
+    // Accelerations cross only when the scheme needs them: 40 % more bytes otherwise.
+    if (scene_.stepping.scheme == Scheme::second_order) {
+        exchange_particles_as<AcceleratedParticle>();
+    } else {
+        exchange_particles_as<MovingParticle>();
+    }
+}
+
+template <typename Record>
+void Simulation::exchange_particles_as() {
     // One pass and one exchange for both migration and halo: each owned particle goes to the
     // rank that owns its column now, and a copy to every rank that needs that column as halo.
     // Receivers tell owned from halo by the column, with the same cuts as everyone.
@@ -505,19 +532,19 @@ void Simulation::exchange_particles() {
         if (owner == self) {
             keep_[k] = 1;
         } else {
-            append_record(outgoing[owner], moving(particles_, k));
+            append_record(outgoing[owner], record_of<Record>(particles_, k));
         }
         for (const int r : decomposition_.halo_ranks(column)) {
             if (r == self) {
                 keep_[k] = 1;  // leaving, but this rank still needs it as halo
             } else {
-                append_record(outgoing[r], moving(particles_, k));
+                append_record(outgoing[r], record_of<Record>(particles_, k));
             }
         }
     }
     const auto incoming = comm_.exchange(outgoing);
     for (const Bytes& from : incoming) {
-        for (const auto& m : records_of<MovingParticle>(from)) {
+        for (const auto& m : records_of<Record>(from)) {
             append_particle(particles_, m);
             keep_.push_back(1);
         }

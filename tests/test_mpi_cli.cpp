@@ -99,6 +99,20 @@ TEST_F(MpiCli, AdaptiveStepsAreTheSameOnAnyNumberOfRanks) {
     }
 }
 
+TEST_F(MpiCli, TheSecondOrderSchemeIsTheSameOnAnyNumberOfRanks) {
+    // Its viscous prediction needs last step's accelerations of the halo copies too: they cross
+    // with the particles, and the files stay those of one rank.
+    for (const int ranks : {1, 3}) {
+        const Result result = run_on(ranks, {"--case", "dam-break", "--T", "0.2", "--scheme", "second-order", "--quiet",
+                                             "--outputs", "energy", "positions", "--output",
+                                             (dir_ / std::to_string(ranks)).string()});
+        ASSERT_EQ(result.exit_code, 0) << result.err;
+    }
+    for (const char* file : {"energy.txt", "output.txt"}) {
+        EXPECT_TRUE(read_file(dir_ / "1" / file) == read_file(dir_ / "3" / file)) << file << " differs on 3 ranks";
+    }
+}
+
 TEST_F(MpiCli, AnUnstableRunStopsEveryRankWithOneDiagnosis) {
     const Result result = run_on(3, {"--case", "stiff/syrup", "--quiet", "--outputs", "energy", "positions",
                                      "--output", (dir_ / "out").string()});

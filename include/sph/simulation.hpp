@@ -124,6 +124,8 @@ private:
     void rebalance_if_needed();
     void rebalance();
     void exchange_particles();
+    template <typename Record>
+    void exchange_particles_as();
     void classify_slots();
     void exchange_densities();
     Energies measure_energies();
