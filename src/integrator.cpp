@@ -24,19 +24,17 @@ void drift(Particles& particles, double dt) {
 namespace {
 
 // The hits are rare: their energy is added in a second branch that costs nothing otherwise.
-double clamp_axis(std::vector<double>& position, std::vector<double>& velocity, double low, double high, double e,
-                  const std::uint8_t* counted) {
+void clamp_axis(std::vector<double>& position, std::vector<double>& velocity, double low, double high, double e,
+                const std::uint8_t* counted, ExactSum& removed) {
     const std::size_t n = position.size();
-    double removed = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         const double x = position[i];
         if (!(x < low) && !(x > high)) continue;
         const double u = velocity[i];
         position[i] = x < low ? low : high;
         velocity[i] = -e * u;
-        if (!counted || counted[i]) removed += (1.0 - e * e) * u * u;
+        if (!counted || counted[i]) removed.add((1.0 - e * e) * u * u);
     }
-    return removed;
 }
 
 // One bounce in the frame where the wall line is at 0 and the fluid side positive: `depth` is
@@ -70,10 +68,9 @@ double bounce(double depth, double& v, double a, double e, double dt, double& im
     return std::max(u * rest + 0.5 * a * rest * rest, 0.0);
 }
 
-double reflect_axis(std::vector<double>& position, std::vector<double>& velocity, const std::vector<double>& acceleration,
-                    double low, double high, double e, double dt, const std::uint8_t* counted) {
+void reflect_axis(std::vector<double>& position, std::vector<double>& velocity, const std::vector<double>& acceleration,
+                  double low, double high, double e, double dt, const std::uint8_t* counted, ExactSum& removed) {
     const std::size_t n = position.size();
-    double removed = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         const double x = position[i];
         if (!(x < low) && !(x > high)) continue;
@@ -85,43 +82,42 @@ double reflect_axis(std::vector<double>& position, std::vector<double>& velocity
             position[i] = std::max(high - bounce(x - high, v, -acceleration[i], e, dt, impact), low);
             velocity[i] = -v;
         }
-        if (!counted || counted[i]) removed += (1.0 - e * e) * impact * impact;
+        if (!counted || counted[i]) removed.add((1.0 - e * e) * impact * impact);
     }
-    return removed;
 }
 
-double reflect_approaching_axis(const std::vector<double>& position, std::vector<double>& velocity, double low,
-                                double high, double e, const std::uint8_t* counted) {
+void reflect_approaching_axis(const std::vector<double>& position, std::vector<double>& velocity, double low,
+                              double high, double e, const std::uint8_t* counted, ExactSum& removed) {
     const std::size_t n = position.size();
-    double removed = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         const double u = velocity[i];
         if ((position[i] < low && u < 0.0) || (position[i] > high && u > 0.0)) {
             velocity[i] = -e * u;
-            if (!counted || counted[i]) removed += (1.0 - e * e) * u * u;
+            if (!counted || counted[i]) removed.add((1.0 - e * e) * u * u);
         }
     }
-    return removed;
 }
 
 }  // namespace
 
-double Walls::before_drift(Particles& particles, const std::vector<std::uint8_t>* counted) const {
-    if (mode != WallMode::approach) return 0.0;
+void Walls::before_drift(Particles& particles, ExactSum& removed, const std::vector<std::uint8_t>* counted) const {
+    if (mode != WallMode::approach) return;
     const std::uint8_t* mask = counted ? counted->data() : nullptr;
-    return reflect_approaching_axis(particles.x, particles.vx, h, 1.0 - h, e, mask) +
-           reflect_approaching_axis(particles.y, particles.vy, h, 1.0 - h, e, mask);
+    reflect_approaching_axis(particles.x, particles.vx, h, 1.0 - h, e, mask, removed);
+    reflect_approaching_axis(particles.y, particles.vy, h, 1.0 - h, e, mask, removed);
 }
 
-double Walls::after_drift(Particles& particles, double dt, const std::vector<std::uint8_t>* counted) const {
-    if (mode != WallMode::clamp) return 0.0;
+void Walls::after_drift(Particles& particles, double dt, ExactSum& removed,
+                        const std::vector<std::uint8_t>* counted) const {
+    if (mode != WallMode::clamp) return;
     const std::uint8_t* mask = counted ? counted->data() : nullptr;
     if (reflect_at_crossing) {
-        return reflect_axis(particles.x, particles.vx, particles.ax, h, 1.0 - h, e, dt, mask) +
-               reflect_axis(particles.y, particles.vy, particles.ay, h, 1.0 - h, e, dt, mask);
+        reflect_axis(particles.x, particles.vx, particles.ax, h, 1.0 - h, e, dt, mask, removed);
+        reflect_axis(particles.y, particles.vy, particles.ay, h, 1.0 - h, e, dt, mask, removed);
+        return;
     }
-    return clamp_axis(particles.x, particles.vx, h, 1.0 - h, e, mask) +
-           clamp_axis(particles.y, particles.vy, h, 1.0 - h, e, mask);
+    clamp_axis(particles.x, particles.vx, h, 1.0 - h, e, mask, removed);
+    clamp_axis(particles.y, particles.vy, h, 1.0 - h, e, mask, removed);
 }
 
 }  // namespace sph

@@ -210,10 +210,9 @@ void Simulation::step() {
         auto timer = timers_.time(stage_.integrate);
         kick(particles_, kick_dt);
     }
-    double removed = 0.0;
     {
         auto timer = timers_.time(stage_.walls);
-        removed += walls_.before_drift(particles_, counted);
+        walls_.before_drift(particles_, wall_removed_, counted);
     }
     {
         auto timer = timers_.time(stage_.integrate);
@@ -221,9 +220,8 @@ void Simulation::step() {
     }
     {
         auto timer = timers_.time(stage_.walls);
-        removed += walls_.after_drift(particles_, dt, counted);
+        walls_.after_drift(particles_, dt, wall_removed_, counted);
     }
-    if (removed != 0.0) wall_removed_.add(removed);
     dt_ = dt;
     ++steps_done_;
     if (scene_.stepping.mode == DtMode::fixed) {
@@ -245,7 +243,9 @@ void Simulation::survey_state() {
     // limits need and what tells a blow-up, in one reduction.
     double max_acceleration2 = 0.0, max_density = 0.0, min_density = no_limit;
     bool non_finite = false;
-    double deviation_sum = 0.0;
+    // |rho - rho0| / rho0 in whole units of 2^-30, summed as integers: exact in any order, so the
+    // mean in run.json is the same on any number of ranks (deviations beyond 64 count as 64).
+    std::int64_t deviation_units = 0;
     const double rho0 = scene_.params.rho0;
     const Particles& p = particles_;
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -255,14 +255,16 @@ void Simulation::survey_state() {
         max_acceleration2 = std::max(max_acceleration2, acceleration2);
         max_density = std::max(max_density, p.rho[i]);
         min_density = std::min(min_density, p.rho[i]);
-        deviation_sum += std::abs(p.rho[i] - rho0);
+        deviation_units += static_cast<std::int64_t>(std::min(std::abs(p.rho[i] - rho0) / rho0, 64.0) * 0x1p30);
     }
     double reduced[] = {max_acceleration2, max_density, -min_density, non_finite ? 1.0 : 0.0};
     comm_.max_all(reduced);
     const double max_acceleration = std::sqrt(reduced[0]);
     max_density = reduced[1];
     min_density = -reduced[2];
-    density_deviation_sum_ += deviation_sum / rho0;
+    // Both halves are exact doubles (the high one a multiple of 2^32 below 2^63).
+    density_deviation_.add(static_cast<double>(deviation_units - (deviation_units & 0xffffffff)));
+    density_deviation_.add(static_cast<double>(deviation_units & 0xffffffff));
     max_density_deviation_ = std::max({max_density_deviation_, (max_density - rho0) / rho0, (rho0 - min_density) / rho0});
     max_density_ = std::max(max_density_, max_density);
     limits_ = step_limits(scene_.params, scene_.terms, max_speed_now_, max_acceleration);
@@ -459,13 +461,12 @@ std::string Simulation::diagnosis(const std::string& problem) {
 }
 
 ErrorProxies Simulation::error_proxies() const {
-    ExactSum deviation, removed = wall_removed_;
-    deviation.add(density_deviation_sum_);
+    ExactSum deviation = density_deviation_, removed = wall_removed_;
     sum_all(comm_, {&deviation, &removed});
     ErrorProxies proxies;
     const double surveyed = static_cast<double>(global_count_) * static_cast<double>(record_.steps());
     proxies.max_density_deviation = max_density_deviation_;
-    proxies.mean_density_deviation = surveyed > 0 ? deviation.value() / surveyed : 0.0;
+    proxies.mean_density_deviation = surveyed > 0 ? deviation.value() * 0x1p-30 / surveyed : 0.0;
     proxies.wall_energy_removed = 0.5 * mass_ * removed.value();
     proxies.max_speed = max_speed_;
     proxies.max_density = max_density_;

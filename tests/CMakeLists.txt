@@ -44,7 +44,7 @@ foreach(ranks 1 2 3 4)
 endforeach()
 
 add_executable(sph_mpi_cli_tests test_mpi_cli.cpp)
-target_link_libraries(sph_mpi_cli_tests PRIVATE GTest::gtest_main)
+target_link_libraries(sph_mpi_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sph_mpi_cli_tests PRIVATE
   SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>" SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(sph_mpi_cli_tests sph-vis)

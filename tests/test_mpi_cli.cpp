@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include <nlohmann/json.hpp>
+
 #include "command.hpp"
 
 namespace {
@@ -95,6 +97,12 @@ TEST_F(MpiCli, AdaptiveStepsAreTheSameOnAnyNumberOfRanks) {
             const std::string one = read_file(dir_ / "1" / file);
             EXPECT_GT(one.size(), 0u);
             EXPECT_TRUE(one == read_file(dir_ / "4" / file)) << scene << ": " << file << " differs on 4 ranks";
+        }
+        // So are the accuracy proxies and the limits' record: exact sums and reduced maxima.
+        const auto one = nlohmann::json::parse(read_file(dir_ / "1" / "run.json"));
+        const auto four = nlohmann::json::parse(read_file(dir_ / "4" / "run.json"));
+        for (const char* key : {"error_proxies", "time_step_limits", "energy_check", "steps"}) {
+            EXPECT_EQ(one[key], four[key]) << scene << ": run.json " << key << " differs on 4 ranks";
         }
     }
 }

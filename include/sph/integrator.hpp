@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sph/exact_sum.hpp"
 #include "sph/particles.hpp"
 #include "sph/scene.hpp"
 
@@ -17,9 +18,9 @@ void drift(Particles& particles, double dt);
 
 /// The walls of the box [0, 1]^2 at distance h [m], for each axis on its own, tangential velocity
 /// untouched. Strict inequalities: a particle exactly at h is not reflected.
-/// Both passes return the normal speed squared the hits removed, sum of (1 - e^2) u^2 over the
-/// particles whose `counted` flag is set (all when null), so that 1/2 m times it is the kinetic
-/// energy the walls took [m^2/s^2].
+/// Both passes add to `removed`, exactly, (1 - e^2) u^2 for every hit of a particle whose `counted`
+/// flag is set (all when null), u its normal velocity: 1/2 m times the total is the kinetic energy
+/// the walls took [m^2/s^2], the same on any number of ranks.
 struct Walls {
     WallMode mode;
     double h;  ///< [m]
@@ -30,14 +31,15 @@ struct Walls {
 
     /// Before the position update: the `approach` variant reverses and damps the normal velocity of
     /// a particle within h of a wall and moving towards it.
-    double before_drift(Particles& particles, const std::vector<std::uint8_t>* counted = nullptr) const;
+    void before_drift(Particles& particles, ExactSum& removed, const std::vector<std::uint8_t>* counted = nullptr) const;
     /// After the position update of a step of length dt: `clamp` puts a particle beyond h back on
     /// the wall line and multiplies its normal velocity by -e. With reflect_at_crossing, the step
     /// is replayed as the motion under the step's constant acceleration that leap-frog follows:
     /// the particle meets the wall line at the root of the quadratic, leaves it with -e times its
     /// velocity there, and ends the step where that motion puts it, with the half-step velocity
     /// that gives the right velocity at the step's end (second order through the bounce).
-    double after_drift(Particles& particles, double dt, const std::vector<std::uint8_t>* counted = nullptr) const;
+    void after_drift(Particles& particles, double dt, ExactSum& removed,
+                     const std::vector<std::uint8_t>* counted = nullptr) const;
 };
 
 }  // namespace sph

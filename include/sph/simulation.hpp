@@ -164,8 +164,8 @@ private:
     LimitExcess first_excess_;
     double max_speed_now_ = 0.0;
     bool motion_non_finite_ = false;
-    double density_deviation_sum_ = 0.0, max_density_deviation_ = 0.0, max_speed_ = 0.0, max_density_ = 0.0;
-    ExactSum wall_removed_;
+    double max_density_deviation_ = 0.0, max_speed_ = 0.0, max_density_ = 0.0;
+    ExactSum density_deviation_, wall_removed_;  // the first in units of 2^-30
     std::vector<double> viscous_vx_, viscous_vy_;
 
     // The state at the start of the current step (owned particles only), to fall back to.

@@ -69,6 +69,28 @@ TEST_F(RenderCli, TwoRanksWriteFramesSeriesAndPlot) {
     }
 }
 
+TEST_F(RenderCli, AdaptiveStepsGiveFramesAtTheRequestedTimes) {
+    // k = 2e6: the stable step is a fraction of dt = 1e-4, so each output interval takes several
+    // steps; frames still come every 10 intervals, at t = 0, 1e-3, ..., 1e-2 exactly.
+    const fs::path out = dir_ / "stiff";
+    const Result result = run(SPH_VIS_EXECUTABLE, {"--case", "stiff/very-stiff-fluid", "--dt-mode", "adaptive", "--T",
+                                                   "0.01", "--frame-every", "10", "--outputs", "energy", "vtp", "frames",
+                                                   "--quiet", "--output", out.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_EQ(count_files(out / "frames", std::regex(R"(frame_\d{6}\.png)")), 11u);
+    EXPECT_EQ(count_files(out / "vtp", std::regex(R"(particles_\d{6}\.vtp)")), 11u);
+    const auto report = nlohmann::json::parse(read_file(out / "run.json"));
+    EXPECT_GT(report["steps"].get<long>(), 100) << "the limits should have shortened the steps";
+    const std::string pvd = read_file(out / "particles.pvd");
+    const std::regex dataset(R"rx(timestep="([^"]+)")rx");
+    std::vector<double> times;
+    for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), dataset); it != std::sregex_iterator(); ++it) {
+        times.push_back(std::stod((*it)[1]));
+    }
+    ASSERT_EQ(times.size(), 11u);
+    for (std::size_t i = 0; i < times.size(); ++i) EXPECT_NEAR(times[i], 1e-3 * static_cast<double>(i), 1e-15);
+}
+
 TEST_F(RenderCli, AFailedWriteOnRankZeroDoesNotLeaveTheOthersInAGather) {
     // energy.txt fails on rank 0 mid-run while snapshots keep gathering from every rank: the
     // ranks must still meet in the same collectives and stop together (a hang would hit timeout).
