@@ -29,6 +29,17 @@ bool running(long pid) {
     return state != std::string::npos && stat[state + 2] != 'Z';
 }
 
+// The simulated times a .pvd collection lists, in order.
+std::vector<double> pvd_times(const fs::path& file) {
+    const std::string pvd = read_file(file);
+    const std::regex dataset(R"rx(timestep="([^"]+)")rx");
+    std::vector<double> times;
+    for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), dataset); it != std::sregex_iterator(); ++it) {
+        times.push_back(std::stod((*it)[1]));
+    }
+    return times;
+}
+
 class RenderCli : public sph::testing::CommandTest {};
 
 TEST_F(RenderCli, TwoRanksWriteFramesSeriesAndPlot) {
@@ -42,12 +53,7 @@ TEST_F(RenderCli, TwoRanksWriteFramesSeriesAndPlot) {
     EXPECT_TRUE(fs::exists(out / "frames" / "frame_000010.png"));
     EXPECT_EQ(count_files(out / "vtp", std::regex(R"(particles_\d{6}\.vtp)")), 11u);
     EXPECT_TRUE(fs::exists(out / "energy.png"));
-    const std::string pvd = read_file(out / "particles.pvd");
-    const std::regex dataset(R"rx(timestep="([^"]+)")rx");
-    std::vector<double> times;
-    for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), dataset); it != std::sregex_iterator(); ++it) {
-        times.push_back(std::stod((*it)[1]));
-    }
+    const std::vector<double> times = pvd_times(out / "particles.pvd");
     ASSERT_EQ(times.size(), 11u);
     for (std::size_t i = 1; i < times.size(); ++i) EXPECT_GT(times[i], times[i - 1]);
     EXPECT_NEAR(times.back(), 0.05, 1e-12);
@@ -81,12 +87,7 @@ TEST_F(RenderCli, AdaptiveStepsGiveFramesAtTheRequestedTimes) {
     EXPECT_EQ(count_files(out / "vtp", std::regex(R"(particles_\d{6}\.vtp)")), 11u);
     const auto report = nlohmann::json::parse(read_file(out / "run.json"));
     EXPECT_GT(report["steps"].get<long>(), 100) << "the limits should have shortened the steps";
-    const std::string pvd = read_file(out / "particles.pvd");
-    const std::regex dataset(R"rx(timestep="([^"]+)")rx");
-    std::vector<double> times;
-    for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), dataset); it != std::sregex_iterator(); ++it) {
-        times.push_back(std::stod((*it)[1]));
-    }
+    const std::vector<double> times = pvd_times(out / "particles.pvd");
     ASSERT_EQ(times.size(), 11u);
     for (std::size_t i = 0; i < times.size(); ++i) EXPECT_NEAR(times[i], 1e-3 * static_cast<double>(i), 1e-15);
 }
