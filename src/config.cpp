@@ -19,6 +19,9 @@ namespace po = boost::program_options;
 namespace sph {
 namespace {
 
+// Where a key's value came from, for error messages: "file:line" or "command line: --key".
+using Where = std::function<std::string(const std::string&)>;
+
 // The coursework's own selectors: --ic-<name> picks cases/<name>.ini.
 const std::vector<std::string> coursework_cases = {
     "dam-break", "block-drop", "droplet", "one-particle", "two-particles", "three-particles", "four-particles",
@@ -271,7 +274,7 @@ void read_outputs(const po::variables_map& vm, Outputs& outputs, const std::stri
     }
 }
 
-void read_visuals(const po::variables_map& vm, Visuals& visuals, double h, const std::string& origin) {
+void read_visuals(const po::variables_map& vm, Visuals& visuals, double h, const Where& where) {
     if (vm.count("frame-every")) visuals.frame_every = vm["frame-every"].as<long>();
     if (vm.count("color-by")) {
         const std::string field = vm["color-by"].as<std::string>();
@@ -282,10 +285,11 @@ void read_visuals(const po::variables_map& vm, Visuals& visuals, double h, const
         else if (field == "pressure")
             visuals.color_by = ColorField::pressure;
         else
-            throw ConfigError(origin + ": key 'color-by': '" + field + "' is not one of speed, density, pressure");
+            throw ConfigError(where("color-by") + ": key 'color-by': '" + field +
+                              "' is not one of speed, density, pressure");
     }
-    const auto range = tuples_of(vm, "color-range", 2, h, origin);
-    if (range.size() > 1) throw ConfigError(origin + ": key 'color-range': expected one pair LO HI");
+    const auto range = tuples_of(vm, "color-range", 2, h, where("color-range"));
+    if (range.size() > 1) throw ConfigError(where("color-range") + ": key 'color-range': expected one pair LO HI");
     if (range.size() == 1) visuals.color_range = {range[0][0], range[0][1]};
     if (vm.count("frame-size")) {
         const std::string text = vm["frame-size"].as<std::string>();
@@ -293,7 +297,8 @@ void read_visuals(const po::variables_map& vm, Visuals& visuals, double h, const
         char separator = 0, extra = 0;
         std::istringstream in(text);
         if (!(in >> width >> separator >> height) || separator != 'x' || (in >> extra)) {
-            throw ConfigError(origin + ": key 'frame-size': '" + text + "' is not WIDTHxHEIGHT (like 1024x1024)");
+            throw ConfigError(where("frame-size") + ": key 'frame-size': '" + text +
+                              "' is not WIDTHxHEIGHT (like 1024x1024)");
         }
         visuals.width = width;
         visuals.height = height;
@@ -308,8 +313,7 @@ WallMode parse_walls(const std::string& text, const std::string& origin) {
     throw ConfigError(origin + ": key 'walls': '" + text + "' is not one of clamp, approach, none");
 }
 
-Scene scene_from(const po::variables_map& vm, const std::filesystem::path& file) {
-    const std::string origin = file.string();
+Scene scene_from(const po::variables_map& vm, const std::filesystem::path& file, const Where& where) {
     Scene scene;
     scene.source_file = file.string();
     scene.name = vm.count("name") ? vm["name"].as<std::string>() : file.stem().string();
@@ -343,35 +347,36 @@ Scene scene_from(const po::variables_map& vm, const std::filesystem::path& file)
             used = 0;
         }
         if (used == 0 || used != text.size()) {
-            throw ConfigError(origin + ": key 'seed': '" + text + "' is not a whole number >= 0");
+            throw ConfigError(where("seed") + ": key 'seed': '" + text + "' is not a whole number >= 0");
         }
         scene.particles.seed = seed;
     }
-    if (vm.count("walls")) scene.walls = parse_walls(vm["walls"].as<std::string>(), origin);
+    if (vm.count("walls")) scene.walls = parse_walls(vm["walls"].as<std::string>(), where("walls"));
     if (vm.count("dt-mode")) {
         const std::string text = vm["dt-mode"].as<std::string>();
         if (text != "fixed" && text != "adaptive") {
-            throw ConfigError(origin + ": key 'dt-mode': '" + text + "' is not one of fixed, adaptive");
+            throw ConfigError(where("dt-mode") + ": key 'dt-mode': '" + text + "' is not one of fixed, adaptive");
         }
         scene.stepping.mode = text == "fixed" ? DtMode::fixed : DtMode::adaptive;
     }
     if (vm.count("scheme")) {
         const std::string text = vm["scheme"].as<std::string>();
         if (text != "coursework" && text != "second-order") {
-            throw ConfigError(origin + ": key 'scheme': '" + text + "' is not one of coursework, second-order");
+            throw ConfigError(where("scheme") + ": key 'scheme': '" + text +
+                              "' is not one of coursework, second-order");
         }
         scene.stepping.scheme = text == "coursework" ? Scheme::coursework : Scheme::second_order;
     }
-    read_terms(vm, scene.terms, origin);
-    read_outputs(vm, scene.outputs, origin);
-    read_visuals(vm, scene.visuals, p.h, origin);
+    read_terms(vm, scene.terms, where("terms"));
+    read_outputs(vm, scene.outputs, where("outputs"));
+    read_visuals(vm, scene.visuals, p.h, where);
 
-    for (const auto& t : tuples_of(vm, "point", 2, p.h, origin)) scene.particles.points.push_back({t[0], t[1]});
-    for (const auto& t : tuples_of(vm, "block", 4, p.h, origin))
+    for (const auto& t : tuples_of(vm, "point", 2, p.h, where("point"))) scene.particles.points.push_back({t[0], t[1]});
+    for (const auto& t : tuples_of(vm, "block", 4, p.h, where("block")))
         scene.particles.blocks.push_back({t[0], t[1], t[2], t[3]});
-    for (const auto& t : tuples_of(vm, "disc", 3, p.h, origin)) scene.particles.discs.push_back({t[0], t[1], t[2]});
-    const auto velocity = tuples_of(vm, "velocity", 2, p.h, origin);
-    if (velocity.size() > 1) throw ConfigError(origin + ": key 'velocity': expected one pair VX VY");
+    for (const auto& t : tuples_of(vm, "disc", 3, p.h, where("disc"))) scene.particles.discs.push_back({t[0], t[1], t[2]});
+    const auto velocity = tuples_of(vm, "velocity", 2, p.h, where("velocity"));
+    if (velocity.size() > 1) throw ConfigError(where("velocity") + ": key 'velocity': expected one pair VX VY");
     if (velocity.size() == 1) scene.particles.velocity = {velocity[0][0], velocity[0][1]};
     return scene;
 }
@@ -509,11 +514,12 @@ RunConfig load_run_config(const std::vector<std::string>& args) {
         rethrow_as_config_error(error, file.string(), file);
     }
 
-    config.scene = scene_from(vm, file);
-    validate_scene(config.scene, [&](const std::string& key) {
+    const Where where = [&](const std::string& key) {
         if (set_on_command_line.count(key)) return "command line: --" + key;
         return key.empty() ? file.string() : locate_key(file, key);
-    });
+    };
+    config.scene = scene_from(vm, file, where);
+    validate_scene(config.scene, where);
     // Blocks are clipped to the walls: a valid-looking block can still hold no particle.
     if (initial_positions(config.scene).empty()) {
         throw ConfigError(file.string() + ": the scene's particles all fall outside the walls: nothing to simulate");

@@ -91,6 +91,14 @@ TEST(Config, MalformedValuesNameTheKeyAndWhatWasExpected) {
     CaseFile terms(std::string(valid_scene) + "terms = pressure magic\n");
     EXPECT_NE(error_of({"--case", terms.path()}).find("unknown term 'magic'"), std::string::npos);
     EXPECT_NE(error_of({"--case", "dam-break", "--dt", "fast"}).find("expected a number"), std::string::npos);
+    // A word-valued key names where its value came from: the file's line, or the command line.
+    CaseFile mode(std::string(valid_scene) + "dt-mode = quick\n");
+    EXPECT_EQ(error_of({"--case", mode.path()}).rfind(mode.path() + ":", 0), 0u);
+    EXPECT_NE(error_of({"--case", mode.path()}).find("'quick' is not one of fixed, adaptive"), std::string::npos);
+    for (const char* key : {"--dt-mode", "--scheme", "--walls", "--color-by"}) {
+        const std::string message = error_of({"--case", "dam-break", key, "sideways"});
+        EXPECT_EQ(message.rfind(std::string("command line: ") + key + ":", 0), 0u) << message;
+    }
 }
 
 TEST(Config, ImpossibleValuesAreRejectedWithTheirKey) {
