@@ -81,7 +81,7 @@ po::options_description scene_options() {
             "coursework (default, model.md) or second-order (predicted viscous velocities, reflecting walls)")
         ("blow-up-speed", po::value<double>(),
             ("stop when a speed exceeds this many times the reference speed: sqrt(k), at least the speed "
-             "of a fall across the box or the initial speed (" +
+             "of a fall across the box, the initial speed or 1 m/s (" +
              format_default(Stepping{}.blow_up_speed) + "; inf: never)").c_str())
         ("blow-up-density", po::value<double>(),
             ("stop when a density exceeds this many times rho0 (" + format_default(Stepping{}.blow_up_density) +

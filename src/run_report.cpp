@@ -74,7 +74,7 @@ void RunReport::finish(const Simulation& simulation) {
         if (r.min == no_limit) return nlohmann::ordered_json(nullptr);
         out["min"] = r.min;
         out["max"] = r.max;
-        out["mean"] = record.steps() > 0 ? r.sum / static_cast<double>(record.steps()) : 0.0;
+        out["mean"] = r.mean();
         return out;
     };
     auto limits = nlohmann::ordered_json::object();

@@ -12,7 +12,6 @@ namespace sph {
 namespace {
 
 // What crosses between ranks for a particle that moves or is copied as halo.
-// What crosses between ranks for a particle that moves or is copied as halo.
 struct MovingParticle {
     double x, y, vx, vy;
     std::int64_t id;
@@ -302,6 +301,12 @@ void Simulation::keep_good_state() {
     }
     good_.energies = energies_;
     good_.limits = limits_;
+    good_.record = record_;
+    good_.density_deviation = density_deviation_;
+    good_.wall_removed = wall_removed_;
+    good_.max_density_deviation = max_density_deviation_;
+    good_.max_speed = max_speed_;
+    good_.max_density = max_density_;
     good_.steps = steps_done_;
     good_.samples = samples_done_;
     good_.time = time_;
@@ -323,6 +328,7 @@ double Simulation::choose_dt() {
         return interval;
     }
     double dt = stable_step(limits_, &binding);
+    const double stable = dt;
     const double most = scene_.stepping.dt_max > 0 ? std::min(scene_.stepping.dt_max, interval) : interval;
     if (dt >= most) {
         dt = most;
@@ -343,6 +349,8 @@ double Simulation::choose_dt() {
     } else if (2.0 * dt > remaining) {
         dt = 0.5 * remaining;
     }
+    // A step shortened to land on an output time was not set by its limit.
+    if (dt < stable) binding = -1;
     record_.add(dt, limits_, binding);
     return dt;
 }
@@ -352,7 +360,7 @@ void Simulation::fail(const std::string& problem) {
     std::string message = diagnosis(problem);
     if (good_.kept) {
         particles_ = std::move(good_.particles);
-        // The kept state has no accelerations: the step that would have given them failed.
+        // Accelerations are not kept (nothing after a failure reads them): zeros, not garbage.
         particles_.ax.assign(particles_.size(), 0.0);
         particles_.ay.assign(particles_.size(), 0.0);
         is_owned_.assign(particles_.size(), 1);
@@ -362,6 +370,12 @@ void Simulation::fail(const std::string& problem) {
         samples_done_ = good_.samples;
         time_ = good_.time;
         at_sample_ = good_.at_sample;
+        record_ = good_.record;
+        density_deviation_ = good_.density_deviation;
+        wall_removed_ = good_.wall_removed;
+        max_density_deviation_ = good_.max_density_deviation;
+        max_speed_ = good_.max_speed;
+        max_density_ = good_.max_density;
     }
     stopped_ = true;
     instability_ = message;
@@ -413,7 +427,9 @@ std::string Simulation::diagnosis(const std::string& problem) {
 
     const ModelParams& params = scene_.params;
     char what[400];
-    if (problem == "non-finite") {
+    if (problem == "non-finite" && worst.id < 0) {
+        std::snprintf(what, sizeof what, "the energies are not finite (too large to sum)");
+    } else if (problem == "non-finite") {
         std::snprintf(what, sizeof what, "particle %lld has a non-finite %s", static_cast<long long>(worst.id),
                       field_names[worst.field]);
     } else if (problem == "speed") {
@@ -455,8 +471,12 @@ std::string Simulation::diagnosis(const std::string& problem) {
     const long failed_step = good_.kept ? good_.steps + 1 : steps_done_;
     std::snprintf(where, sizeof where, "unstable at step %ld (t = %.6g s): ", failed_step, time_);
     char kept[200];
-    std::snprintf(kept, sizeof kept, "; stopped with the last good state, step %ld (t = %.6g s)",
-                  good_.kept ? good_.steps : steps_done_, good_.kept ? good_.time : time_);
+    if (good_.kept) {
+        std::snprintf(kept, sizeof kept, "; stopped with the last good state, step %ld (t = %.6g s)", good_.steps,
+                      good_.time);
+    } else {
+        std::snprintf(kept, sizeof kept, "; stopped with the initial state, which did not pass");
+    }
     return std::string(where) + what + "; " + why + kept;
 }
 

@@ -39,8 +39,11 @@ RunResult run_scene(const Scene& scene, const SampleHook& at_sample) {
         while (!simulation.finished()) {
             simulation.step();
             if (!simulation.at_sample()) continue;
+            // Measured as the blow-up test does: above the baseline after step 1 and its elastic energy.
+            const auto& baseline = simulation.energy_baseline();
+            const double reference = baseline.set ? baseline.total + baseline.elastic : initial;
             result.max_energy_growth =
-                std::max(result.max_energy_growth, (simulation.energies().total - initial) / scale);
+                std::max(result.max_energy_growth, (simulation.energies().total - reference) / scale);
             hook(simulation);
         }
     } catch (const Unstable& unstable) {

@@ -40,6 +40,7 @@ void StepRecord::add(double dt, const StepLimits& limits, int binding) {
         range.min = std::min(range.min, value);
         range.max = std::max(range.max, value);
         range.sum += value;
+        ++range.count;
     };
     note(dt_, dt);
     for (int which = 0; which < 3; ++which) {

@@ -83,7 +83,8 @@ struct Stepping {
     double dt_max = 0.0;
     Scheme scheme = Scheme::coursework;
     /// Blow-up thresholds: a speed beyond blow_up_speed times the reference speed (the sound speed,
-    /// at least the speed of a fall across the box) or a density beyond blow_up_density times rho0
+    /// at least the speed of a fall across the box, the initial speed or 1 m/s: reference_speed in
+    /// time_step.hpp) or a density beyond blow_up_density times rho0
     /// stops the run. Defaults from the stability map (docs/stability.md); infinity disables.
     double blow_up_speed = 3.0, blow_up_density = 50.0;
 };

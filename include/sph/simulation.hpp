@@ -34,8 +34,9 @@ struct LoadBalance {
 };
 
 /// Thrown by Simulation::step on every rank when a step produced a state that is not physical
-/// (non-finite values, speeds far beyond the sound speed, packing far beyond rho0). The simulation
-/// is then back at its last good state. what() is the diagnosis on rank 0 and empty on the others.
+/// (non-finite values, speeds far beyond the sound speed, packing far beyond rho0, energy made by
+/// the scheme, or, in adaptive mode, a stable step that collapsed). The simulation is then back at
+/// its last good state. what() is the diagnosis on rank 0 and empty on the others.
 class Unstable : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
@@ -169,10 +170,14 @@ private:
     std::vector<double> viscous_vx_, viscous_vy_;
 
     // The state at the start of the current step (owned particles only), to fall back to.
+    // With what the run had measured up to it, so that a failed step leaves no trace in run.json.
     struct GoodState {
         Particles particles;
         Energies energies;
         StepLimits limits;
+        StepRecord record;
+        ExactSum density_deviation, wall_removed;
+        double max_density_deviation = 0.0, max_speed = 0.0, max_density = 0.0;
         long steps = 0, samples = 0;
         double time = 0.0;
         bool at_sample = true, kept = false;

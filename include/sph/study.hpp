@@ -24,7 +24,9 @@ struct RunResult {
     Particles final_state;      ///< id order
     StepRecord record;
     ErrorProxies proxies;
-    double max_energy_growth = 0.0;  ///< largest (E_t - E_t(0)) / Simulation::energy_scale()
+    /// Largest growth of E_k + E_p above the blow-up test's baseline (its value after step 1 plus
+    /// the elastic energy then), over Simulation::energy_scale(): the test stops a run beyond 0.02.
+    double max_energy_growth = 0.0;
 };
 
 /// Called at every output time (and the start) with the running simulation.

@@ -12,7 +12,8 @@ namespace sph {
 
 constexpr double no_limit = std::numeric_limits<double>::infinity();
 
-/// The three limits [s], each without its coefficient; no_limit where a term is absent.
+/// The three limits [s], each without its coefficient; no_limit where nothing sets one (no
+/// viscosity, no acceleration, no pressure and no motion).
 struct StepLimits {
     double acoustic = no_limit;  ///< h / (c + |v|max), c = sqrt(k)
     double viscous = no_limit;   ///< rho0 h^2 / mu
@@ -43,8 +44,8 @@ inline double limit_of(const StepLimits& limits, int which) {
 double stable_step(const StepLimits& limits, int* binding = nullptr);
 
 /// The speed [m/s] against which "far beyond the sound speed" is judged: the sound speed, but no
-/// less than the speed of a fall across the whole box or the speed the particles start with, so
-/// that a soft fluid or a thrown one still has a fair scale.
+/// less than the speed of a fall across the whole box, the speed the particles start with, or
+/// 1 m/s, so that a soft fluid or a thrown one still has a fair scale.
 double reference_speed(const Scene& scene);
 
 /// What the limits did over a run: the range of each and the largest dt / limit reached.
@@ -54,6 +55,8 @@ public:
 
     struct Range {
         double min = no_limit, max = 0.0, sum = 0.0;
+        long count = 0;  ///< steps at which the limit applied
+        double mean() const { return count > 0 ? sum / static_cast<double>(count) : 0.0; }
     };
     const Range& limit_range(int which) const { return limits_[which]; }
     const Range& dt_range() const { return dt_; }

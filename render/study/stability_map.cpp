@@ -153,11 +153,13 @@ int stability_map(const std::string& case_name, double T, const fs::path& docs) 
     std::string page;
     page += machine_note() + " Scene `" + case_name + "`, T = " + number(T) +
             " s per run, speed and density thresholds off; unstable: non-finite values or E_k + E_p grown beyond "
-            "its start plus the initial elastic energy by more than " +
-            number(100 * energy_growth_tolerance) + " % of the energy scale. Coefficients in use: " +
+            "its value after the first step plus the elastic energy then stored by more than " +
+            number(100 * energy_growth_tolerance) + " % of the energy scale. The predicted bound is the acoustic and "
+            "viscous one (the force bound depends on each run's accelerations). Coefficients in use: " +
             "acoustic " + number(stability_coefficients.acoustic) + ", viscous " +
             number(stability_coefficients.viscous) + ", force " + number(stability_coefficients.force) + ".\n\n";
-    double stable_speed = 0, stable_density = 0, unstable_speed = no_limit, unstable_density = no_limit;
+    double stable_speed = 0, stable_density = 0, stable_growth = 0, unstable_speed = no_limit,
+           unstable_density = no_limit;
     for (const Sweep& sweep : sweeps) {
         std::fprintf(stderr, "%s\n", sweep.title.c_str());
         Scene scene = base;
@@ -176,14 +178,17 @@ int stability_map(const std::string& case_name, double T, const fs::path& docs) 
             if (run.result.stable) {
                 stable_speed = std::max(stable_speed, speed);
                 stable_density = std::max(stable_density, density);
+                stable_growth = std::max(stable_growth, run.result.max_energy_growth);
             } else {
                 unstable_speed = std::min(unstable_speed, speed);
                 unstable_density = std::min(unstable_density, density);
             }
         }
     }
-    page += "Blow-up indicators over all sweeps: stable runs reached at most speed / reference speed " +
-            number(stable_speed, 3) + " and density / rho0 " + number(stable_density, 3) +
+    page += "Blow-up indicators over all sweeps: stable runs grew by at most " + number(100 * stable_growth, 3) +
+            " % of the energy scale (the test stops at " + number(100 * energy_growth_tolerance) +
+            " %), and reached at most speed / reference speed " + number(stable_speed, 3) + " and density / rho0 " +
+            number(stable_density, 3) +
             "; unstable runs, when stopped, had at least " + number(unstable_speed, 3) + " and " +
             number(unstable_density, 3) + ". Thresholds in use: speed " + number(Stepping{}.blow_up_speed) +
             ", density " + number(Stepping{}.blow_up_density) + ".\n";
