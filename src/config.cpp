@@ -1,5 +1,6 @@
 // The only translation unit that uses Boost.Program_options: command line and case files share one
-// set of option names, so `--T 0.5` on the command line overrides `T = 2` in the file.
+// set of option names, so `--T 0.5` on the command line overrides `T = 2` in the file. sph-study's
+// few options are read here too.
 
 #include "sph/config.hpp"
 
@@ -382,6 +383,43 @@ Scene scene_from(const po::variables_map& vm, const std::filesystem::path& file,
 }
 
 }  // namespace
+
+StudyConfig load_study_config(const std::vector<std::string>& args, const std::filesystem::path& source_dir) {
+    StudyConfig config;
+    po::options_description options("Usage: sph-study stability-map|accuracy [options]");
+    // clang-format off
+    options.add_options()
+        ("help", "print this help")
+        ("study", po::value<std::string>(), "stability-map or accuracy")
+        ("case", po::value<std::string>()->default_value(config.case_name), "stability map: the scene")
+        ("T", po::value<double>()->default_value(config.T), "stability map: simulated time per run [s]")
+        ("docs", po::value<std::string>()->default_value((source_dir / "docs").string()), "where the reports go")
+        ("data", po::value<std::string>()->default_value((source_dir / "tests" / "data").string()),
+            "accuracy: the folder with martin_moyce_1952_surge_front.csv");
+    // clang-format on
+    po::positional_options_description positional;
+    positional.add("study", 1);
+    po::variables_map vm;
+    try {
+        po::store(po::command_line_parser(args).options(options).positional(positional).run(), vm);
+        po::notify(vm);
+    } catch (const po::error& error) {
+        throw ConfigError(error.what());
+    }
+    std::ostringstream help;
+    help << options;
+    config.help_text = help.str();
+    config.help = vm.count("help") > 0;
+    if (vm.count("study")) config.study = vm["study"].as<std::string>();
+    if (!config.study.empty() && config.study != "stability-map" && config.study != "accuracy") {
+        throw ConfigError("'" + config.study + "' is not a study (expected stability-map or accuracy)");
+    }
+    config.case_name = vm["case"].as<std::string>();
+    config.T = vm["T"].as<double>();
+    config.docs = vm["docs"].as<std::string>();
+    config.data = vm["data"].as<std::string>();
+    return config;
+}
 
 std::vector<std::filesystem::path> case_search_path() {
     return {SPH_SOURCE_CASES_DIR, SPH_INSTALLED_CASES_DIR};

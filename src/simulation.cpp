@@ -211,7 +211,7 @@ void Simulation::step() {
     }
     {
         auto timer = timers_.time(stage_.walls);
-        walls_.before_drift(particles_, wall_removed_, counted);
+        walls_.before_drift(particles_, tally_.wall_removed, counted);
     }
     {
         auto timer = timers_.time(stage_.integrate);
@@ -219,7 +219,7 @@ void Simulation::step() {
     }
     {
         auto timer = timers_.time(stage_.walls);
-        walls_.after_drift(particles_, dt, wall_removed_, counted);
+        walls_.after_drift(particles_, dt, tally_.wall_removed, counted);
     }
     dt_ = dt;
     ++steps_done_;
@@ -262,10 +262,11 @@ void Simulation::survey_state() {
     max_density = reduced[1];
     min_density = -reduced[2];
     // Both halves are exact doubles (the high one a multiple of 2^32 below 2^63).
-    density_deviation_.add(static_cast<double>(deviation_units - (deviation_units & 0xffffffff)));
-    density_deviation_.add(static_cast<double>(deviation_units & 0xffffffff));
-    max_density_deviation_ = std::max({max_density_deviation_, (max_density - rho0) / rho0, (rho0 - min_density) / rho0});
-    max_density_ = std::max(max_density_, max_density);
+    tally_.density_deviation.add(static_cast<double>(deviation_units - (deviation_units & 0xffffffff)));
+    tally_.density_deviation.add(static_cast<double>(deviation_units & 0xffffffff));
+    tally_.max_density_deviation =
+        std::max({tally_.max_density_deviation, (max_density - rho0) / rho0, (rho0 - min_density) / rho0});
+    tally_.max_density = std::max(tally_.max_density, max_density);
     limits_ = step_limits(scene_.params, scene_.terms, max_speed_now_, max_acceleration);
 
     if (reduced[3] != 0.0) fail("non-finite");
@@ -301,12 +302,7 @@ void Simulation::keep_good_state() {
     }
     good_.energies = energies_;
     good_.limits = limits_;
-    good_.record = record_;
-    good_.density_deviation = density_deviation_;
-    good_.wall_removed = wall_removed_;
-    good_.max_density_deviation = max_density_deviation_;
-    good_.max_speed = max_speed_;
-    good_.max_density = max_density_;
+    good_.tally = tally_;
     good_.steps = steps_done_;
     good_.samples = samples_done_;
     good_.time = time_;
@@ -323,7 +319,7 @@ double Simulation::choose_dt() {
             const double bound = stable_step(limits_, &limit);
             if (interval > bound) first_excess_ = {steps_done_ + 1, time_, interval, bound, limit};
         }
-        record_.add(interval, limits_, -1);
+        tally_.record.add(interval, limits_, -1);
         at_sample_ = true;
         return interval;
     }
@@ -351,7 +347,7 @@ double Simulation::choose_dt() {
     }
     // A step shortened to land on an output time was not set by its limit.
     if (dt < stable) binding = -1;
-    record_.add(dt, limits_, binding);
+    tally_.record.add(dt, limits_, binding);
     return dt;
 }
 
@@ -370,12 +366,7 @@ void Simulation::fail(const std::string& problem) {
         samples_done_ = good_.samples;
         time_ = good_.time;
         at_sample_ = good_.at_sample;
-        record_ = good_.record;
-        density_deviation_ = good_.density_deviation;
-        wall_removed_ = good_.wall_removed;
-        max_density_deviation_ = good_.max_density_deviation;
-        max_speed_ = good_.max_speed;
-        max_density_ = good_.max_density;
+        tally_ = good_.tally;
     }
     stopped_ = true;
     instability_ = message;
@@ -481,15 +472,15 @@ std::string Simulation::diagnosis(const std::string& problem) {
 }
 
 ErrorProxies Simulation::error_proxies() const {
-    ExactSum deviation = density_deviation_, removed = wall_removed_;
+    ExactSum deviation = tally_.density_deviation, removed = tally_.wall_removed;
     sum_all(comm_, {&deviation, &removed});
     ErrorProxies proxies;
-    const double surveyed = static_cast<double>(global_count_) * static_cast<double>(record_.steps());
-    proxies.max_density_deviation = max_density_deviation_;
+    const double surveyed = static_cast<double>(global_count_) * static_cast<double>(tally_.record.steps());
+    proxies.max_density_deviation = tally_.max_density_deviation;
     proxies.mean_density_deviation = surveyed > 0 ? deviation.value() * 0x1p-30 / surveyed : 0.0;
     proxies.wall_energy_removed = 0.5 * mass_ * removed.value();
-    proxies.max_speed = max_speed_;
-    proxies.max_density = max_density_;
+    proxies.max_speed = tally_.max_speed;
+    proxies.max_density = tally_.max_density;
     return proxies;
 }
 
@@ -645,7 +636,7 @@ Energies Simulation::measure_energies() {
     comm_.max_all(reduced);
     max_speed_now_ = std::sqrt(reduced[0]);
     motion_non_finite_ = reduced[1] != 0.0 || !std::isfinite(reduced[0]);
-    max_speed_ = std::max(max_speed_, max_speed_now_);
+    tally_.max_speed = std::max(tally_.max_speed, max_speed_now_);
     const double g = scene_.terms.gravity ? scene_.params.g : 0.0;
     Energies energies;
     energies.kinetic = 0.5 * mass_ * speed_squared.value();

@@ -36,6 +36,20 @@ RunConfig load_run_config(const std::vector<std::string>& args);
 /// "command line: --key"), and `where("")` names the scene's source as a whole.
 void validate_scene(const Scene& scene, const std::function<std::string(const std::string&)>& where);
 
+/// sph-study's command line: which study, and where its files come from and go.
+struct StudyConfig {
+    std::string study;  ///< "stability-map" or "accuracy"; empty when none was given
+    std::string case_name = "dam-break";  ///< stability map: the scene
+    double T = 0.25;                      ///< stability map: simulated time per run [s]
+    std::filesystem::path docs, data;     ///< reports; the folder with the measured data
+    bool help = false;                    ///< --help was given: print help_text
+    std::string help_text;
+};
+
+/// Parses sph-study's arguments; the default folders lie below `source_dir`. Throws ConfigError on
+/// an unknown option or study.
+StudyConfig load_study_config(const std::vector<std::string>& args, const std::filesystem::path& source_dir);
+
 /// Where a case name is looked up: the source tree's cases/ and the installed share folder.
 std::vector<std::filesystem::path> case_search_path();
 

@@ -91,7 +91,7 @@ public:
     double time() const { return time_; }  ///< [s]
     double last_dt() const { return dt_; }  ///< the last step's dt [s]
     /// The record of the limits over the run.
-    const StepRecord& step_record() const { return record_; }
+    const StepRecord& step_record() const { return tally_.record; }
     /// Fixed mode: the first step whose dt exceeded a stability bound (step -1: none).
     const LimitExcess& first_excess() const { return first_excess_; }
     /// Collective.
@@ -161,23 +161,24 @@ private:
     // pass at the end of a step; densities and accelerations from the survey after the forces.
     // Both are reduced over the ranks, so every rank takes the same decisions.
     StepLimits limits_;
-    StepRecord record_;
     LimitExcess first_excess_;
     double max_speed_now_ = 0.0;
     bool motion_non_finite_ = false;
-    double max_density_deviation_ = 0.0, max_speed_ = 0.0, max_density_ = 0.0;
-    ExactSum density_deviation_, wall_removed_;  // the first in units of 2^-30
+    // What the run has measured of itself so far, for run.json: kept with the good state and
+    // restored with it, so that a failed step leaves no trace.
+    struct Tally {
+        StepRecord record;
+        ExactSum density_deviation, wall_removed;  // the first in units of 2^-30
+        double max_density_deviation = 0.0, max_speed = 0.0, max_density = 0.0;
+    } tally_;
     std::vector<double> viscous_vx_, viscous_vy_;
 
     // The state at the start of the current step (owned particles only), to fall back to.
-    // With what the run had measured up to it, so that a failed step leaves no trace in run.json.
     struct GoodState {
         Particles particles;
         Energies energies;
         StepLimits limits;
-        StepRecord record;
-        ExactSum density_deviation, wall_removed;
-        double max_density_deviation = 0.0, max_speed = 0.0, max_density = 0.0;
+        Tally tally;
         long steps = 0, samples = 0;
         double time = 0.0;
         bool at_sample = true, kept = false;
