@@ -21,8 +21,3 @@ if(X11_FOUND)
 endif()
 vtk_module_autoinit(TARGETS sph_render MODULES ${VTK_LIBRARIES})
 
-# sph-study: the stability map and the error-against-run-time study (docs/stability.md, docs/accuracy.md).
-add_executable(sph-study study/main.cpp study/stability_map.cpp study/accuracy.cpp)
-target_link_libraries(sph-study PRIVATE sph_render)
-target_compile_definitions(sph-study PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-set_target_properties(sph-study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,24 +1,34 @@
+# The solver library: each folder a layer that uses only the ones listed before it.
 add_library(sph_core
-  cell_grid.cpp
-  comm.cpp
-  decomposition.cpp
-  config.cpp
-  energy_log.cpp
-  exact_sum.cpp
-  forces.cpp
-  initial_conditions.cpp
-  integrator.cpp
-  number_format.cpp
-  observer.cpp
-  particles.cpp
-  positions_file.cpp
-  progress.cpp
-  run_report.cpp
-  scene.cpp
-  simulation.cpp
-  stage_timers.cpp
-  study.cpp
-  time_step.cpp
+  # data: the scene's plain description, the particle arrays, the cell grid, exact sums
+  data/cell_grid.cpp
+  data/exact_sum.cpp
+  data/particles.cpp
+  data/scene.cpp
+  # model: the SPH model's kernels, pair terms, integrator, walls, stability limits, initial state
+  model/density.cpp
+  model/initial_conditions.cpp
+  model/integrator.cpp
+  model/pair_loop.cpp
+  model/time_step.cpp
+  # parallel: the communication interface and the decomposition into strips
+  parallel/comm.cpp
+  parallel/decomposition.cpp
+  # run: the step as a list of stages, and the observers' loop
+  run/observer.cpp
+  run/simulation.cpp
+  run/stage_timers.cpp
+  # io: options and case files, text outputs, the run report, progress
+  io/case_lookup.cpp
+  io/energy_log.cpp
+  io/number_format.cpp
+  io/options.cpp
+  io/positions_file.cpp
+  io/progress.cpp
+  io/run_config.cpp
+  io/run_report.cpp
+  io/scene_reader.cpp
+  io/scene_validation.cpp
 )
 target_include_directories(sph_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(sph_core PRIVATE Boost::program_options nlohmann_json::nlohmann_json)
@@ -28,7 +38,7 @@ target_compile_definitions(sph_core PRIVATE
   SPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 # The MPI communicator: its own library, so that the core and its tests never need MPI.
-add_library(sph_mpi mpi_comm.cpp)
+add_library(sph_mpi parallel/mpi_comm.cpp)
 target_link_libraries(sph_mpi PUBLIC sph_core PRIVATE MPI::MPI_CXX)
 
 add_executable(sph-vis main.cpp)
@@ -36,7 +46,21 @@ target_link_libraries(sph-vis PRIVATE sph_core sph_mpi)
 if(SPH_WITH_VTK)
   target_link_libraries(sph-vis PRIVATE sph_render)
 else()
-  target_sources(sph-vis PRIVATE no_visual_outputs.cpp)
+  target_sources(sph-vis PRIVATE io/no_visual_outputs.cpp)
 endif()
 set_target_properties(sph-vis PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 install(TARGETS sph-vis)
+
+# The studies: running scenes in this process and their tables (no VTK), used by sph-study and the
+# accuracy tests; sph-study itself draws its figures with the render library's charts.
+add_library(sph_study study/study.cpp)
+target_link_libraries(sph_study PUBLIC sph_core)
+target_compile_definitions(sph_study PRIVATE SPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+# sph-study: the stability map and the error-against-run-time study (docs/stability.md, docs/accuracy.md).
+if(SPH_WITH_VTK)
+  add_executable(sph-study study/main.cpp study/stability_map.cpp study/accuracy.cpp)
+  target_link_libraries(sph-study PRIVATE sph_study sph_render)
+  target_compile_definitions(sph-study PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(sph-study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+endif()

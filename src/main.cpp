@@ -6,13 +6,13 @@
 #include <exception>
 #include <filesystem>
 
-#include "sph/config.hpp"
-#include "sph/energy_log.hpp"
-#include "sph/mpi_comm.hpp"
-#include "sph/positions_file.hpp"
-#include "sph/progress.hpp"
-#include "sph/run_report.hpp"
-#include "sph/visual_outputs.hpp"
+#include "sph/io/run_config.hpp"
+#include "sph/io/energy_log.hpp"
+#include "sph/parallel/mpi_comm.hpp"
+#include "sph/io/positions_file.hpp"
+#include "sph/io/progress.hpp"
+#include "sph/io/run_report.hpp"
+#include "sph/io/visual_outputs.hpp"
 
 namespace {
 
@@ -25,8 +25,8 @@ constexpr int exit_unstable = 4;
 sph::Observers make_observers(const sph::RunConfig& config, sph::Simulation& simulation, sph::VisualOutputs& visuals) {
     sph::Observers observers;
     const auto& dir = config.output_dir;
-    if (config.scene.outputs.energy) observers.push_back(std::make_unique<sph::EnergyLog>(dir / "energy.txt"));
-    if (config.scene.outputs.positions) observers.push_back(std::make_unique<sph::PositionsFile>(dir / "output.txt"));
+    if (config.scene.outputs.has(sph::Output::energy)) observers.push_back(std::make_unique<sph::EnergyLog>(dir / "energy.txt"));
+    if (config.scene.outputs.has(sph::Output::positions)) observers.push_back(std::make_unique<sph::PositionsFile>(dir / "output.txt"));
     visuals.add_observers(simulation, observers);
     // After the others: it reports what they did.
     observers.push_back(std::make_unique<sph::RunReport>(dir / "run.json", visuals));

@@ -12,7 +12,7 @@ add_executable(sph_unit_tests
   test_physics.cpp
   test_regression.cpp
 )
-target_link_libraries(sph_unit_tests PRIVATE sph_core GTest::gtest_main)
+target_link_libraries(sph_unit_tests PRIVATE sph_core sph_study GTest::gtest_main)
 target_compile_definitions(sph_unit_tests PRIVATE SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit)
 

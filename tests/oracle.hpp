@@ -6,8 +6,8 @@
 #include <numbers>
 #include <vector>
 
-#include "sph/particles.hpp"
-#include "sph/scene.hpp"
+#include "sph/data/particles.hpp"
+#include "sph/data/scene.hpp"
 
 namespace sph::oracle {
 
@@ -37,18 +37,18 @@ inline State evaluate(const Particles& particles, const ModelParams& params, con
             const double rx = particles.x[i] - particles.x[j], ry = particles.y[i] - particles.y[j];
             const double r = std::hypot(rx, ry), q = r / h;
             if (q >= 1) continue;
-            if (terms.pressure && r > 0) {
+            if (terms.has(Term::pressure) && r > 0) {
                 const double grad = -30.0 / (pi * h * h * h) * std::pow(1.0 - q, 2) / q;
                 fx -= mass / s.rho[j] * (s.p[i] + s.p[j]) / 2.0 * grad * rx;
                 fy -= mass / s.rho[j] * (s.p[i] + s.p[j]) / 2.0 * grad * ry;
             }
-            if (terms.viscosity) {
+            if (terms.has(Term::viscosity)) {
                 const double lap = 40.0 / (pi * h * h * h * h) * (1.0 - q);
                 fx -= params.mu * mass / s.rho[j] * (particles.vx[i] - particles.vx[j]) * lap;
                 fy -= params.mu * mass / s.rho[j] * (particles.vy[i] - particles.vy[j]) * lap;
             }
         }
-        const double gravity = terms.gravity ? -s.rho[i] * params.g : 0.0;
+        const double gravity = terms.has(Term::gravity) ? -s.rho[i] * params.g : 0.0;
         s.ax[i] = fx / s.rho[i];
         s.ay[i] = (fy + gravity) / s.rho[i];
     }

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <string>
 
-#include "sph/study.hpp"
+#include "sph/study/study.hpp"
 
 namespace {
 

@@ -8,8 +8,9 @@
 #include <set>
 
 #include "oracle.hpp"
-#include "sph/cell_grid.hpp"
-#include "sph/forces.hpp"
+#include "sph/data/cell_grid.hpp"
+#include "sph/model/density.hpp"
+#include "sph/model/pair_loop.hpp"
 
 namespace sph {
 namespace {
@@ -120,7 +121,7 @@ TEST(CellGrid, OrdersParticlesByCellThenId) {
                 const IndexRange cell = grid.cell(column, row);
                 EXPECT_EQ(cell.begin, seen) << set.name;
                 for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
-                    EXPECT_EQ(grid.cell_coordinate(particles.x[i]), grid.cell_coordinate(particles.x[cell.begin]));
+                    EXPECT_EQ(grid.column_of(particles.x[i]), grid.column_of(particles.x[cell.begin]));
                     if (i > cell.begin) {
                         EXPECT_LT(particles.id[i - 1], particles.id[i]) << set.name;
                     }
@@ -147,7 +148,7 @@ TEST(CellGrid, DensityAndAccelerationsMatchTheAllPairsOracle) {
         compute_density(particles, grid, kernels, mass);
         std::vector<double> volume;
         compute_pressure(particles, params.k, params.rho0, mass, volume);
-        Accelerations(params, terms).compute(particles, grid, kernels, volume);
+        Accelerations(params, terms).compute(particles, grid, volume);
         const auto truth = oracle::evaluate(particles, params, terms, mass);
         for (std::size_t i = 0; i < particles.size(); ++i) {
             EXPECT_NEAR(particles.rho[i], truth.rho[i], 1e-12 * truth.rho[i]) << set.name;

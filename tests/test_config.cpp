@@ -7,7 +7,7 @@
 
 #include <fstream>
 
-#include "sph/config.hpp"
+#include "sph/io/run_config.hpp"
 
 namespace sph {
 namespace {
@@ -58,12 +58,12 @@ TEST(Config, CourseworkFlagsAndNamesFindTheScenes) {
 TEST(Config, SceneKeysSelectTermsWallsAndOutputs) {
     CaseFile file(std::string(valid_scene) + "terms = pressure gravity\nwalls = approach\noutputs = energy\n");
     const Scene scene = load_run_config({"--case", file.path()}).scene;
-    EXPECT_TRUE(scene.terms.pressure);
-    EXPECT_FALSE(scene.terms.viscosity);
-    EXPECT_TRUE(scene.terms.gravity);
+    EXPECT_TRUE(scene.terms.has(Term::pressure));
+    EXPECT_FALSE(scene.terms.has(Term::viscosity));
+    EXPECT_TRUE(scene.terms.has(Term::gravity));
     EXPECT_EQ(scene.walls, WallMode::approach);
-    EXPECT_TRUE(scene.outputs.energy);
-    EXPECT_FALSE(scene.outputs.positions);
+    EXPECT_TRUE(scene.outputs.has(Output::energy));
+    EXPECT_FALSE(scene.outputs.has(Output::positions));
 }
 
 TEST(Config, UnknownOptionsAndKeysAreNamed) {
@@ -79,22 +79,23 @@ TEST(Config, MalformedValuesNameTheKeyAndWhatWasExpected) {
     const std::string message = error_of({"--case", file.path()});
     EXPECT_NE(message.find(file.path() + ":1"), std::string::npos) << message;
     EXPECT_NE(message.find("'k'"), std::string::npos) << message;
-    EXPECT_NE(message.find("expected a number"), std::string::npos) << message;
+    EXPECT_NE(message.find("'abc' is not a number"), std::string::npos) << message;
 
     CaseFile points("point = 0.5\n");
     EXPECT_NE(error_of({"--case", points.path()}).find("key 'point': expected groups of 2 numbers"), std::string::npos);
     CaseFile word("point = 0.5 half\n");
     EXPECT_NE(error_of({"--case", word.path()}).find("'half' is not a number"), std::string::npos);
     CaseFile walls(std::string(valid_scene) + "walls = sticky\n");
-    EXPECT_NE(error_of({"--case", walls.path()}).find("'sticky' is not one of clamp, approach, none"),
+    EXPECT_NE(error_of({"--case", walls.path()}).find("'sticky' is not one of clamp, approach or none"),
               std::string::npos);
     CaseFile terms(std::string(valid_scene) + "terms = pressure magic\n");
-    EXPECT_NE(error_of({"--case", terms.path()}).find("unknown term 'magic'"), std::string::npos);
-    EXPECT_NE(error_of({"--case", "dam-break", "--dt", "fast"}).find("expected a number"), std::string::npos);
+    EXPECT_NE(error_of({"--case", terms.path()}).find(":6: key 'terms': 'magic' is not one of pressure, viscosity or gravity"),
+              std::string::npos);
+    EXPECT_EQ(error_of({"--case", "dam-break", "--dt", "fast"}), "command line: --dt: key 'dt': 'fast' is not a number");
     // A word-valued key names where its value came from: the file's line, or the command line.
     CaseFile mode(std::string(valid_scene) + "dt-mode = quick\n");
     EXPECT_EQ(error_of({"--case", mode.path()}).rfind(mode.path() + ":", 0), 0u);
-    EXPECT_NE(error_of({"--case", mode.path()}).find("'quick' is not one of fixed, adaptive"), std::string::npos);
+    EXPECT_NE(error_of({"--case", mode.path()}).find("'quick' is not one of fixed or adaptive"), std::string::npos);
     for (const char* key : {"--dt-mode", "--scheme", "--walls", "--color-by"}) {
         const std::string message = error_of({"--case", "dam-break", key, "sideways"});
         EXPECT_EQ(message.rfind(std::string("command line: ") + key + ":", 0), 0u) << message;
@@ -134,11 +135,28 @@ TEST(Config, ScenesThatCannotBeMadeAreRejected) {
     EXPECT_NE(error_of({"--case", "droplet", "--disc", "0.5", "0.5", "5"}).find("radius 0 <= R <= 1"),
               std::string::npos);
     EXPECT_NE(error_of({"--case", "droplet", "--disc", "3", "0.5", "0.1"}).find("outside the box"), std::string::npos);
-    EXPECT_NE(error_of({"--case", "dam-break", "--spacing", "1e-6"}).find("at most 5e7"), std::string::npos);
-    EXPECT_NE(error_of({"--case", "dam-break", "--h", "1e-10"}).find("1e-5 <= h"), std::string::npos);
+    EXPECT_NE(error_of({"--case", "dam-break", "--spacing", "1e-6"}).find("particles (at most 50000000)"), std::string::npos);
+    EXPECT_NE(error_of({"--case", "dam-break", "--h", "1e-10"}).find("<= h < 0.5 [m]: at most 1e5 cells"), std::string::npos);
     EXPECT_NE(error_of({"--case", "dam-break", "--seed", "-1"}).find("'-1' is not a whole number"), std::string::npos);
     EXPECT_EQ(load_run_config({"--case", "dam-break", "--seed", "18446744073709551615"}).scene.particles.seed,
               18446744073709551615ull);
+}
+
+TEST(Config, WordsThatAreNoOptionAndKeysGivenTwiceAreRefused) {
+    // Neither may be dropped or replaced silently.
+    EXPECT_EQ(error_of({"--case", "dam-break", "--T", "0.01", "0.5"}),
+              "command line: unexpected word '0.5' (options are written --key value)");
+    EXPECT_NE(error_of({"--case", "dam-break", "-h", "0.02"}).find("unexpected word '-h'"), std::string::npos);
+    EXPECT_EQ(error_of({"--case", "dam-break", "--T", "1", "--T", "2"}), "command line: --T: key 'T' given more than once");
+    CaseFile twice("point = 0.5 0.5\nk = 1\nk = 2\n");
+    EXPECT_EQ(error_of({"--case", twice.path()}), twice.path() + ":3: key 'k' given more than once");
+    CaseFile section("[scene]\npoint = 0.5 0.5\n");
+    EXPECT_NE(error_of({"--case", section.path()}).find(section.path() + ":1: sections are not part of"),
+              std::string::npos);
+    // Repeatable keys gather every line; the command line replaces the file's.
+    CaseFile points("point = 0.5 0.5\npoint = 0.25 h\n");
+    EXPECT_EQ(load_run_config({"--case", points.path()}).scene.particles.points.size(), 2u);
+    EXPECT_EQ(load_run_config({"--case", points.path(), "--point", "0.1", "0.1"}).scene.particles.points.size(), 1u);
 }
 
 TEST(Config, MissingOrAmbiguousScenes) {

@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "sph/exact_sum.hpp"
+#include "sph/data/exact_sum.hpp"
 
 namespace sph {
 namespace {

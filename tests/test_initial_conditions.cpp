@@ -5,8 +5,8 @@
 #include <cmath>
 #include <map>
 
-#include "sph/config.hpp"
-#include "sph/initial_conditions.hpp"
+#include "sph/io/run_config.hpp"
+#include "sph/model/initial_conditions.hpp"
 
 namespace sph {
 namespace {

@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-#include "sph/kernels.hpp"
+#include "sph/model/kernels.hpp"
 
 namespace sph {
 namespace {

@@ -8,10 +8,10 @@
 #include <memory>
 #include <set>
 
-#include "sph/config.hpp"
-#include "sph/initial_conditions.hpp"
-#include "sph/mpi_comm.hpp"
-#include "sph/simulation.hpp"
+#include "sph/io/run_config.hpp"
+#include "sph/model/initial_conditions.hpp"
+#include "sph/parallel/mpi_comm.hpp"
+#include "sph/run/simulation.hpp"
 
 namespace sph {
 namespace {
@@ -82,7 +82,7 @@ TEST(Mpi, HaloHoldsEveryNeighbourWithTheOwnersDensity) {
             const auto& cuts = parallel.decomposition().cuts();
             const CellGrid grid(h);
             for (const auto& [id, mine] : local) {
-                const int column = grid.cell_coordinate(mine.x);
+                const int column = grid.column_of(mine.x);
                 EXPECT_GE(column, cuts[world->rank()] - 1) << name;
                 EXPECT_LE(column, cuts[world->rank() + 1]) << name;
             }

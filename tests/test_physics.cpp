@@ -7,8 +7,8 @@
 #include <random>
 
 #include "oracle.hpp"
-#include "sph/config.hpp"
-#include "sph/simulation.hpp"
+#include "sph/io/run_config.hpp"
+#include "sph/run/simulation.hpp"
 
 namespace sph {
 namespace {

@@ -7,8 +7,8 @@
 #include <map>
 #include <sstream>
 
-#include "sph/config.hpp"
-#include "sph/simulation.hpp"
+#include "sph/io/run_config.hpp"
+#include "sph/run/simulation.hpp"
 
 namespace sph {
 namespace {

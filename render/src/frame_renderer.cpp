@@ -1,5 +1,7 @@
 #include "sph/render/frame_renderer.hpp"
 
+#include "sph/data/names.hpp"
+
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
@@ -40,8 +42,8 @@ constexpr const char* disc_shader =
     "//VTK::Color::Impl\n"
     "if (dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy) > 1.0) { discard; }\n";
 
-// The box's walls drawn just outside [0, 1]^2; a margin keeps them off the frame's edge.
-constexpr double margin = 0.03;
+// A margin of this fraction of the box's larger side keeps the walls off the frame's edge.
+constexpr double margin_fraction = 0.03;
 // Fractions of the frame: the box on the left, the colour bar on the right, text on top.
 constexpr double box_width_fraction = 0.80, box_height_fraction = 0.90;
 
@@ -106,13 +108,17 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
 
     p.cloud->SetPoints(p.points);
     p.cloud->SetVerts(p.vertices);
-    p.values->SetName(to_string(style.field));
+    p.values->SetName(std::string(to_string(style.field)).c_str());
     p.cloud->GetPointData()->SetScalars(p.values);
 
-    // Camera: parallel projection fitting [-margin, 1 + margin]^2 into the box's part of the frame.
+    // Camera: parallel projection fitting the box and a margin around it into the box's part of
+    // the frame.
+    const Domain& box = style.box;
+    const double margin = margin_fraction * std::max(box.width(), box.height());
     const double aspect = static_cast<double>(style.width) / style.height;
-    const double extent = 1.0 + 2 * margin;
-    const double half_height = std::max(extent / (2 * box_height_fraction), extent / (2 * box_width_fraction * aspect));
+    const double extent_x = box.width() + 2 * margin, extent_y = box.height() + 2 * margin;
+    const double half_height =
+        std::max(extent_y / (2 * box_height_fraction), extent_x / (2 * box_width_fraction * aspect));
     const double world_per_pixel = 2 * half_height / style.height;
     vtkCamera* camera = p.renderer->GetActiveCamera();
     camera->ParallelProjectionOn();
@@ -120,8 +126,8 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     // The box's left edge a little inside the frame's, and its middle at 45 % of the frame's
     // height, leaving the top tenth for the caption.
     const double visible_width = 2 * half_height * aspect, visible_height = 2 * half_height;
-    const double centre_x = -margin - 0.02 * visible_width + 0.5 * visible_width;
-    const double centre_y = 0.5 + 0.05 * visible_height;
+    const double centre_x = box.x0 - margin - 0.02 * visible_width + 0.5 * visible_width;
+    const double centre_y = 0.5 * (box.y0 + box.y1) + 0.05 * visible_height;
     camera->SetFocalPoint(centre_x, centre_y, 0.0);
     camera->SetPosition(centre_x, centre_y, 10.0);
     camera->SetViewUp(0.0, 1.0, 0.0);
@@ -142,7 +148,7 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     p.particles->GetProperty()->SetDiffuse(0.0);
     p.particles->GetProperty()->SetSpecular(0.0);
 
-    p.outline->SetBounds(0.0, 1.0, 0.0, 1.0, 0.0, 0.0);
+    p.outline->SetBounds(box.x0, box.x1, box.y0, box.y1, 0.0, 0.0);
     p.outline_mapper->SetInputConnection(p.outline->GetOutputPort());
     p.walls->SetMapper(p.outline_mapper);
     p.walls->GetProperty()->SetColor(wall_colour[0], wall_colour[1], wall_colour[2]);
@@ -150,7 +156,7 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     p.walls->GetProperty()->LightingOff();
 
     p.colour_bar->SetLookupTable(p.table);
-    p.colour_bar->SetTitle((std::string(to_string(style.field)) + " [" + unit_of(style.field) + "]").c_str());
+    p.colour_bar->SetTitle((std::string(to_string(style.field)) + " [" + std::string(unit_of(style.field)) + "]").c_str());
     p.colour_bar->SetNumberOfLabels(5);
     p.colour_bar->SetLabelFormat("%-#6.3g");
     p.colour_bar->SetPosition(0.84, 0.08);

@@ -15,7 +15,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "sph/visual_outputs.hpp"
+#include "sph/io/visual_outputs.hpp"
 
 #ifndef VTK_OPENGL_HAS_OSMESA
 #include <X11/Xlib.h>

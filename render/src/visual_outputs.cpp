@@ -1,7 +1,7 @@
 // The VTK outputs of a run: .vtp series, PNG frames and the energy plot, written on rank 0 by a
 // thread of their own while the ranks keep stepping.
 
-#include "sph/visual_outputs.hpp"
+#include "sph/io/visual_outputs.hpp"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <regex>
 
+#include "sph/model/integrator.hpp"
 #include "sph/render/energy_plot.hpp"
 #include "sph/render/frame_renderer.hpp"
 #include "sph/render/headless_display.hpp"
@@ -44,16 +45,13 @@ void remove_old_series(const fs::path& dir, const std::regex& pattern) {
 // fall from the highest particle, and the compression that speed causes at sound speed sqrt(k).
 std::array<double, 2> default_range(const Scene& scene, const Particles& initial) {
     const ModelParams& p = scene.params;
-    double top = p.h, bottom = 1.0 - p.h, fastest = 0.0;
+    const double g = scene.terms.has(Term::gravity) ? p.g : 0.0;
+    double fall = 0.0, fastest = 0.0;
     for (std::size_t i = 0; i < initial.size(); ++i) {
-        top = std::max(top, initial.y[i]);
-        bottom = std::min(bottom, initial.y[i]);
+        fall = std::max(fall, fall_height(scene.box, p.h, g, initial.y[i]));
         fastest = std::max(fastest, std::hypot(initial.vx[i], initial.vy[i]));
     }
-    // Gravity may point up (g < 0): then the fall is towards the top wall.
-    const double g = scene.terms.gravity ? p.g : 0.0;
-    const double fall = g >= 0 ? top - p.h : (1.0 - p.h) - bottom;
-    const double speed = std::sqrt(2 * std::abs(g) * std::max(fall, 0.0)) + fastest;
+    const double speed = std::sqrt(2 * std::abs(g) * fall) + fastest;
     const double compression = p.k > 0 ? std::clamp(speed / std::sqrt(p.k), 0.01, 0.5) : 0.05;
     switch (scene.visuals.color_by) {
         case ColorField::speed:
@@ -174,7 +172,8 @@ private:
         if (frame_ == 0) {
             style_ = {config_.scene.visuals.color_by, config_.scene.visuals.color_range,
                       config_.scene.visuals.width,    config_.scene.visuals.height,
-                      config_.scene.params.h,         config_.scene.name};
+                      config_.scene.params.h,         config_.scene.name,
+                      config_.scene.box};
             if (style_.range[0] == style_.range[1]) style_.range = default_range(config_.scene, all);
         }
         auto samples =
@@ -290,8 +289,8 @@ private:
 
 std::unique_ptr<VisualOutputs> prepare_visual_outputs(const RunConfig& config, Comm& comm) {
     const Scene& scene = config.scene;
-    Wanted wanted{scene.visuals.snapshots() && scene.outputs.frames, scene.visuals.snapshots() && scene.outputs.vtp,
-                  scene.outputs.energy_plot, config.movie};
+    Wanted wanted{scene.visuals.snapshots() && scene.outputs.has(Output::frames), scene.visuals.snapshots() && scene.outputs.has(Output::vtp),
+                  scene.outputs.has(Output::energy_plot), config.movie};
     if (wanted.movie && !wanted.frames) {
         throw ConfigError("--movie: the movie is made of frames: pass --frame-every K (and keep frames in outputs)");
     }

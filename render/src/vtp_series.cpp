@@ -13,7 +13,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "sph/number_format.hpp"
+#include "sph/io/number_format.hpp"
 
 namespace sph::render {
 

@@ -3,8 +3,8 @@
 // particle-steps per second for BM_Step.
 #include <benchmark/benchmark.h>
 
-#include "sph/config.hpp"
-#include "sph/simulation.hpp"
+#include "sph/io/run_config.hpp"
+#include "sph/run/simulation.hpp"
 
 namespace {
 
@@ -61,7 +61,7 @@ void BM_Forces(benchmark::State& state) {
     sph::compute_pressure(particles, simulation.params().k, simulation.params().rho0, simulation.mass(), volume);
     const sph::Accelerations accelerations(simulation.params(), simulation.scene().terms);
     for (auto _ : state) {
-        accelerations.compute(particles, grid, kernels, volume);
+        accelerations.compute(particles, grid, volume);
         benchmark::DoNotOptimize(particles.ax.data());
     }
     state.SetItemsProcessed(state.iterations() * static_cast<long>(particles.size()));

@@ -1,6 +1,6 @@
 #pragma once
 // One offscreen VTK pipeline for the frames of a run: built once, fed new arrays every frame.
-// Fixed camera on the whole box, the walls drawn, particles as filled discs of radius h/2 (at
+// Fixed camera on the whole box (any aspect), the walls drawn, particles as filled discs of radius h/2 (at
 // least a pixel), coloured by one field over a range fixed for the run, a colour bar with its
 // title and units, the simulated time written on the frame.
 
@@ -9,8 +9,8 @@
 #include <memory>
 #include <string>
 
-#include "sph/particles.hpp"
-#include "sph/scene.hpp"
+#include "sph/data/particles.hpp"
+#include "sph/data/scene.hpp"
 
 class vtkLookupTable;
 
@@ -22,6 +22,7 @@ struct FrameStyle {
     int width = 1024, height = 1024;           ///< [pixels]
     double h = 0.01;                           ///< kernel radius [m]: discs have radius h / 2
     std::string title;                         ///< written above the time, usually the scene name
+    Domain box;                                ///< drawn as the walls; the camera frames it
 };
 
 /// The colour of a field's values: a viridis-like ramp of 256 entries over `range`.

@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "sph/particles.hpp"
+#include "sph/data/particles.hpp"
 
 namespace sph::render {
 

@@ -1,0 +1,20 @@
+#pragma once
+// Where the scene a command line names is found.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+/// The coursework's scenes, which also have selectors of their own: --ic-<name> is --case <name>.
+const std::vector<std::string>& coursework_cases();
+
+/// Where a case name is looked up: the source tree's cases/ and the installed share folder.
+std::vector<std::filesystem::path> case_search_path();
+
+/// The case file of `name`: a path with an extension as given; otherwise cases/<name>.ini in the
+/// search path (names may hold folders: "stiff/syrup"). Throws ConfigError when there is none.
+std::filesystem::path find_case(const std::string& name);
+
+}  // namespace sph

@@ -1,0 +1,35 @@
+#pragma once
+
+#include <chrono>
+#include <string>
+
+#include "sph/run/observer.hpp"
+
+namespace sph {
+
+/// The progress line on stderr (only when stderr is a terminal) and the summary at the end: what
+/// the run cost and the proxies of its accuracy.
+class Progress final : public Observer {
+public:
+    Progress(bool live_line, std::string output_dir) : live_line_(live_line), output_dir_(std::move(output_dir)) {}
+    void start(const Simulation& simulation) override;
+    void after_step(const Simulation& simulation) override;
+    void finish(const Simulation& simulation) override;
+
+private:
+    using Clock = std::chrono::steady_clock;
+    bool live_line_;
+    std::string output_dir_;
+    Clock::time_point started_, last_line_;
+};
+
+/// Fixed mode: says once, on stderr, when dt first exceeds a stability bound (even with --quiet).
+class LimitWarning final : public Observer {
+public:
+    void after_step(const Simulation& simulation) override;
+
+private:
+    bool said_ = false;
+};
+
+}  // namespace sph

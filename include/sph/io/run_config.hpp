@@ -1,0 +1,28 @@
+#pragma once
+// What sph-vis is asked to do: the scene (a case file with command-line overrides) and the run's
+// own options.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sph/data/scene.hpp"
+#include "sph/io/config_error.hpp"
+
+namespace sph {
+
+struct RunConfig {
+    Scene scene;
+    std::filesystem::path output_dir;
+    bool quiet = false;
+    bool movie = false;  ///< --movie: run ffmpeg on the frames at the end
+    bool help = false;   ///< --help was given; help_text holds what to print
+    std::string help_text;
+};
+
+/// Parses the command line, reads the case file it names and applies the command-line overrides:
+/// a key given on the command line replaces the file's. Throws ConfigError on any unknown option
+/// or key, malformed or impossible value.
+RunConfig load_run_config(const std::vector<std::string>& args);
+
+}  // namespace sph

@@ -1,0 +1,19 @@
+#pragma once
+// Steps 1 and 2 of model.md: densities by the kernel sum, pressures by the equation of state.
+
+#include <vector>
+
+#include "sph/data/cell_grid.hpp"
+#include "sph/data/particles.hpp"
+#include "sph/model/kernels.hpp"
+
+namespace sph {
+
+/// Step 1: rho_i = sum_j m phi_d(r_ij), self term included, for every particle [kg/m^3].
+/// `particles` must be in the grid's order (CellGrid::bin).
+void compute_density(Particles& particles, const CellGrid& grid, const Kernels& kernels, double mass);
+
+/// Step 2, and the volumes m / rho_j that the pair terms use [m^3].
+void compute_pressure(Particles& particles, double k, double rho0, double mass, std::vector<double>& volume);
+
+}  // namespace sph

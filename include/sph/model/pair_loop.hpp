@@ -1,0 +1,38 @@
+#pragma once
+// Steps 3 to 6 of model.md for the terms a scene has: one generic loop over the cell grid,
+// instantiated for every subset of the evaluators in terms.hpp and chosen once, at construction.
+// A scene without viscosity never runs viscous code; one with no pair term runs no pair loop.
+
+#include <memory>
+#include <vector>
+
+#include "sph/data/cell_grid.hpp"
+#include "sph/data/particles.hpp"
+#include "sph/data/scene.hpp"
+
+namespace sph {
+
+class Accelerations {
+public:
+    Accelerations(const ModelParams& params, const Terms& terms);
+    ~Accelerations();
+    Accelerations(Accelerations&&) noexcept;
+    Accelerations& operator=(Accelerations&&) noexcept;
+
+    /// a_i = (sum of the terms' forces on i) / rho_i [m/s^2] into particles.ax, particles.ay, for
+    /// particles in the grid's order with densities, pressures and volumes (m / rho) known. The
+    /// viscous term uses the velocities (viscous_vx, viscous_vy), one per particle: particles.vx
+    /// and particles.vy in the coursework scheme, velocities predicted to the whole step otherwise.
+    void compute(Particles& particles, const CellGrid& grid, const std::vector<double>& volume,
+                 const double* viscous_vx, const double* viscous_vy) const;
+    void compute(Particles& particles, const CellGrid& grid, const std::vector<double>& volume) const {
+        compute(particles, grid, volume, particles.vx.data(), particles.vy.data());
+    }
+
+    class Pass;  // the loop for one subset of the terms
+
+private:
+    std::unique_ptr<Pass> pass_;
+};
+
+}  // namespace sph

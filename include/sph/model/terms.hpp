@@ -1,0 +1,126 @@
+#pragma once
+// The force terms of model.md (steps 3 to 5), one evaluator each. A pair term adds one candidate
+// pair's contribution to a sum of its own and turns the sum into a force at the end; a body term
+// acts on one particle. The generic loop in pair_loop.cpp runs a scene's terms over the cell grid.
+//
+// An evaluator has:
+//   static constexpr Term kind;        which word of the `terms` key it is (names.hpp)
+//   static constexpr bool pairwise;    whether it needs the neighbour loop
+//   explicit Evaluator(const TermContext&);
+//   struct Sum;                        what it accumulates over j (pair terms; empty for body terms)
+//   Own own(i, fields) const;          what it reads of particle i once, before the loop over j
+//   void add(Sum&, const Own&, const PairGeometry&, j, fields) const;    pair terms only
+//   void apply(const Sum&, const Own&, rho_i, i, Force&) const;          the force on i
+// Forces are added in the order of AllTerms (pair_loop.cpp), whatever order the scene lists them in.
+
+#include <cstdint>
+
+#include "sph/data/scene.hpp"
+#include "sph/model/kernels.hpp"
+
+namespace sph {
+
+/// What every evaluator is built from.
+struct TermContext {
+    const ModelParams& params;
+    const Kernels& kernels;
+};
+
+/// The arrays the terms read, one value per particle in the grid's order.
+struct PairFields {
+    const double* __restrict x;
+    const double* __restrict y;
+    const double* __restrict vx;  ///< the velocities the viscous term uses (see Accelerations::compute)
+    const double* __restrict vy;
+    const double* __restrict p;
+    const double* __restrict rho;
+    const double* __restrict volume;  ///< m / rho
+};
+
+/// One candidate pair (i, j): r_ij = x_i - x_j = (dx, dy), r^2, q = r / h, and whether j lies in
+/// i's support (r < h, j != i). Candidates outside the support must add exact zeros.
+struct PairGeometry {
+    double dx, dy, r2, q;
+    bool in_support;
+};
+
+/// A force density on one particle [N/m^3]: a_i = force / rho_i.
+struct Force {
+    double x = 0.0, y = 0.0;
+};
+
+/// Step 3: F^p_i = -sum_j (m / rho_j) (p_i + p_j) / 2 grad phi_p(r_ij).
+class PressureForce {
+public:
+    static constexpr Term kind = Term::pressure;
+    static constexpr bool pairwise = true;
+    explicit PressureForce(const TermContext& context) : scale_(pressure_scale(context.kernels)) {}
+
+    struct Sum {
+        double x = 0.0, y = 0.0;
+    };
+    struct Own {
+        double p;
+    };
+    Own own(std::uint32_t i, const PairFields& f) const { return {f.p[i]}; }
+    void add(Sum& sum, const Own& own, const PairGeometry& g, std::uint32_t j, const PairFields& f) const {
+        // Coincident particles (r = 0) have no direction: they add nothing (model.md step 3).
+        const double s = pressure_pair(g.in_support & (g.r2 > 0.0), g.q, f.volume[j], own.p, f.p[j]);
+        sum.x += s * g.dx;
+        sum.y += s * g.dy;
+    }
+    void apply(const Sum& sum, const Own&, double, std::uint32_t, Force& force) const {
+        force.x += scale_ * sum.x;
+        force.y += scale_ * sum.y;
+    }
+
+private:
+    double scale_;
+};
+
+/// Step 4: F^v_i = -mu sum_j (m / rho_j) v_ij lap phi_v(r_ij).
+class ViscousForce {
+public:
+    static constexpr Term kind = Term::viscosity;
+    static constexpr bool pairwise = true;
+    explicit ViscousForce(const TermContext& context) : scale_(viscous_scale(context.kernels, context.params.mu)) {}
+
+    struct Sum {
+        double x = 0.0, y = 0.0;
+    };
+    struct Own {
+        double vx, vy;
+    };
+    Own own(std::uint32_t i, const PairFields& f) const { return {f.vx[i], f.vy[i]}; }
+    void add(Sum& sum, const Own& own, const PairGeometry& g, std::uint32_t j, const PairFields& f) const {
+        // Well defined at r = 0: coincident particles interact.
+        const double s = viscous_pair(g.in_support, g.q, f.volume[j]);
+        sum.x += s * (own.vx - f.vx[j]);
+        sum.y += s * (own.vy - f.vy[j]);
+    }
+    void apply(const Sum& sum, const Own&, double, std::uint32_t, Force& force) const {
+        force.x += scale_ * sum.x;
+        force.y += scale_ * sum.y;
+    }
+
+private:
+    double scale_;
+};
+
+/// Step 5: F^g_i = (0, -rho_i g), a body force.
+class GravityForce {
+public:
+    static constexpr Term kind = Term::gravity;
+    static constexpr bool pairwise = false;
+    explicit GravityForce(const TermContext& context) : g_(context.params.g) {}
+
+    struct Sum {};
+    struct Own {};
+    Own own(std::uint32_t, const PairFields&) const { return {}; }
+    void apply(const Sum&, const Own&, double rho, std::uint32_t, Force& force) const { force.y += -rho * g_; }
+
+private:
+    double g_;
+};
+
+}  // namespace sph

@@ -1,0 +1,84 @@
+#pragma once
+// The explicit stability limits of the time step (model.md, "Stability facts"), the thresholds
+// that tell a run that went unstable, and the record of both over a run. The coefficients and
+// thresholds come from the stability map (`sph-study stability-map`, docs/stability.md).
+
+#include <limits>
+#include <string>
+
+#include "sph/data/scene.hpp"
+
+namespace sph {
+
+constexpr double no_limit = std::numeric_limits<double>::infinity();
+
+/// The three limits [s], each without its coefficient; no_limit where nothing sets one (no
+/// viscosity, no acceleration, no pressure and no motion).
+struct StepLimits {
+    double acoustic = no_limit;  ///< h / (c + |v|max), c = sqrt(k)
+    double viscous = no_limit;   ///< rho0 h^2 / mu
+    double force = no_limit;     ///< sqrt(h / |a|max)
+};
+
+/// The limits' names, in the order used by every table: acoustic, viscous, force.
+constexpr const char* limit_names[3] = {"acoustic", "viscous", "force"};
+
+/// The dt / limit each limit allows, chosen from the stability map (docs/stability.md) with a
+/// margin below the smallest dt / limit at which its runs went unstable.
+struct StabilityCoefficients {
+    double acoustic, viscous, force;
+    double of(int limit) const { return limit == 0 ? acoustic : limit == 1 ? viscous : force; }
+};
+constexpr StabilityCoefficients stability_coefficients{2.5, 0.15, 0.25};
+
+/// E_k + E_p rising above its value after the first step plus the elastic energy then stored by
+/// more than this fraction of Simulation::energy_scale() is a blow-up (see docs/stability.md).
+constexpr double energy_growth_tolerance = 0.02;
+
+StepLimits step_limits(const ModelParams& params, const Terms& terms, double max_speed, double max_acceleration);
+inline double limit_of(const StepLimits& limits, int which) {
+    return which == 0 ? limits.acoustic : which == 1 ? limits.viscous : limits.force;
+}
+
+/// The largest step the limits allow, coefficients applied; `binding` gets which limit sets it.
+double stable_step(const StepLimits& limits, int* binding = nullptr);
+
+/// The speed [m/s] against which "far beyond the sound speed" is judged: the sound speed, but no
+/// less than the speed of a fall across the whole box, the speed the particles start with, or
+/// 1 m/s, so that a soft fluid or a thrown one still has a fair scale.
+double reference_speed(const Scene& scene);
+
+/// What the limits did over a run: the range of each and the largest dt / limit reached.
+class StepRecord {
+public:
+    void add(double dt, const StepLimits& limits, int binding);
+
+    struct Range {
+        double min = no_limit, max = 0.0, sum = 0.0;
+        long count = 0;  ///< steps at which the limit applied
+        double mean() const { return count > 0 ? sum / static_cast<double>(count) : 0.0; }
+    };
+    const Range& limit_range(int which) const { return limits_[which]; }
+    const Range& dt_range() const { return dt_; }
+    /// Largest dt / limit over the run, per limit (0 when the limit never applied).
+    double largest_number(int which) const { return largest_number_[which]; }
+    /// Steps at which each limit set the adaptive step.
+    long binding_steps(int which) const { return binding_[which]; }
+    long steps() const { return steps_; }
+
+private:
+    Range limits_[3], dt_;
+    double largest_number_[3] = {0.0, 0.0, 0.0};
+    long binding_[3] = {0, 0, 0};
+    long steps_ = 0;
+};
+
+/// The first step of a fixed-dt run at which dt exceeded a stability bound, for the warning.
+struct LimitExcess {
+    long step = -1;  ///< the step's number, from 1; -1: never
+    double time = 0.0, dt = 0.0, bound = 0.0;
+    int limit = 0;
+    std::string message() const;
+};
+
+}  // namespace sph

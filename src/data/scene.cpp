@@ -1,0 +1,11 @@
+#include "sph/data/scene.hpp"
+
+#include <cmath>
+
+namespace sph {
+
+long step_count(const ModelParams& params) {
+    return std::lround(params.T / params.dt);
+}
+
+}  // namespace sph

@@ -1,0 +1,13 @@
+#include "sph/io/number_format.hpp"
+
+#include <charconv>
+
+namespace sph {
+
+void append_number(std::string& out, double value) {
+    char buffer[32];
+    const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, 17);
+    out.append(buffer, result.ptr);
+}
+
+}  // namespace sph

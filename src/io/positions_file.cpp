@@ -1,0 +1,36 @@
+#include "sph/io/positions_file.hpp"
+
+#include <fstream>
+#include <stdexcept>
+#include <vector>
+
+#include "sph/io/number_format.hpp"
+
+namespace sph {
+
+std::string positions_text(const Particles& particles) {
+    const std::size_t n = particles.size();
+    std::vector<std::size_t> slot_of_id(n);
+    for (std::size_t k = 0; k < n; ++k) slot_of_id.at(static_cast<std::size_t>(particles.id[k])) = k;
+    std::string text;
+    text.reserve(n * 48);
+    for (const std::size_t k : slot_of_id) {
+        append_number(text, particles.x[k]);
+        text += ' ';
+        append_number(text, particles.y[k]);
+        text += '\n';
+    }
+    return text;
+}
+
+void PositionsFile::finish(const Simulation& simulation) {
+    const Particles all = simulation.gather();  // collective: every rank takes part
+    if (simulation.comm().rank() != 0) return;
+    const std::string text = positions_text(all);
+    std::ofstream file(path_, std::ios::out | std::ios::trunc);
+    file.write(text.data(), static_cast<std::streamsize>(text.size()));
+    file.close();
+    if (!file) throw std::runtime_error(path_.string() + ": write failed");
+}
+
+}  // namespace sph

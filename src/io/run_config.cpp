@@ -1,0 +1,63 @@
+#include "sph/io/run_config.hpp"
+
+#include "sph/io/case_lookup.hpp"
+#include "sph/io/options.hpp"
+#include "sph/io/scene_reader.hpp"
+#include "sph/io/scene_validation.hpp"
+
+namespace sph {
+namespace {
+
+OptionTable run_options() {
+    OptionTable table{"Run options (command line only)",
+                      {{"help", OptionSpec::flag, "", "print this help and exit"},
+                       {"case", OptionSpec::value, "NAME|PATH", "scene: a name from cases/ or a path to an .ini file"},
+                       {"output", OptionSpec::value, "DIR", "output folder (default: output/<scene name>)"},
+                       {"quiet", OptionSpec::flag, "", "no progress line and no summary"},
+                       {"movie", OptionSpec::flag, "", "assemble the frames into movie.mp4 with ffmpeg at the end"}}};
+    for (const auto& name : coursework_cases()) {
+        table.options.push_back({"ic-" + name, OptionSpec::flag, "", "the coursework's " + name + ": --case " + name});
+    }
+    return table;
+}
+
+std::filesystem::path chosen_case(const Settings& command_line) {
+    std::vector<std::string> chosen;
+    if (const auto it = command_line.find("case"); it != command_line.end()) chosen.push_back(it->second.front().text);
+    for (const auto& name : coursework_cases()) {
+        if (command_line.count("ic-" + name)) chosen.push_back(name);
+    }
+    if (chosen.empty()) throw ConfigError("no scene given: pass --case NAME|PATH or an --ic-* flag (see --help)");
+    if (chosen.size() > 1) throw ConfigError("more than one scene given: pass only one of --case and the --ic-* flags");
+    return find_case(chosen.front());
+}
+
+}  // namespace
+
+RunConfig load_run_config(const std::vector<std::string>& args) {
+    const OptionTable run_table = run_options();
+    const Settings command_line = parse_command_line(args, {run_table, scene_keys()});
+    RunConfig config;
+    if (command_line.count("help")) {
+        config.help = true;
+        config.help_text = "Usage: sph-vis --case NAME|PATH [options]\n"
+                           "Smoothed particle hydrodynamics in a box with walls.\n\n" +
+                           help_text({run_table, scene_keys()});
+        return config;
+    }
+    const auto file = chosen_case(command_line);
+    Settings settings = parse_case_file(file, scene_keys());
+    for (const OptionSpec& key : scene_keys().options) {
+        if (const auto given = command_line.find(key.name); given != command_line.end()) settings[key.name] = given->second;
+    }
+    config.scene = read_scene(settings, file);
+    validate_scene(config.scene, [&](const std::string& key) { return origin_of(settings, key, file); });
+    const auto output = command_line.find("output");
+    config.output_dir = output != command_line.end() ? std::filesystem::path(output->second.front().text)
+                                                     : std::filesystem::path("output") / config.scene.name;
+    config.quiet = command_line.count("quiet") > 0;
+    config.movie = command_line.count("movie") > 0;
+    return config;
+}
+
+}  // namespace sph

@@ -1,0 +1,116 @@
+#include "sph/io/run_report.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "sph/data/names.hpp"
+
+namespace sph {
+
+void RunReport::start(const Simulation&) {
+    started_ = std::chrono::steady_clock::now();
+}
+
+void RunReport::finish(const Simulation& simulation) {
+    const ErrorProxies proxies = simulation.error_proxies();  // collective
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    // Every rank's stage times (collective), to see where ranks wait for each other.
+    const auto& mine = simulation.timers().seconds();
+    const auto* raw = reinterpret_cast<const std::byte*>(mine.data());
+    const auto per_rank = simulation.comm().gather_to_root(Bytes(raw, raw + mine.size() * sizeof(double)));
+    if (simulation.comm().rank() != 0) return;
+    const Scene& scene = simulation.scene();
+    const ModelParams& p = scene.params;
+    const double particle_steps = static_cast<double>(simulation.global_count()) * simulation.steps_done();
+
+    nlohmann::ordered_json report;
+    report["scene"] = scene.name;
+    report["case_file"] = scene.source_file;
+    report["parameters"] = {{"k", p.k}, {"rho0", p.rho0}, {"mu", p.mu}, {"g", p.g},
+                            {"h", p.h}, {"e", p.e},       {"dt", p.dt}, {"T", p.T}};
+    report["walls"] = std::string(to_string(scene.walls));
+    report["dt_mode"] = std::string(to_string(scene.stepping.mode));
+    report["dt_max"] = scene.stepping.dt_max;
+    report["scheme"] = std::string(to_string(scene.stepping.scheme));
+    auto terms = nlohmann::json::array();
+    for (const auto& [term, word] : Names<Term>::words) {
+        if (scene.terms.has(term)) terms.push_back(word);
+    }
+    report["terms"] = terms;
+    report["particles"] = simulation.global_count();
+    report["mass"] = simulation.mass();
+    report["ranks"] = simulation.comm().size();
+    const LoadBalance& balance = simulation.load_balance();
+    report["load_imbalance"] = {{"mean", balance.mean_imbalance},
+                                {"last", balance.last_imbalance},
+                                {"rebalances", balance.rebalances},
+                                {"column_cuts", simulation.decomposition().cuts()}};
+    report["outcome"] = simulation.went_unstable() ? "unstable" : "completed";
+    if (simulation.went_unstable()) report["instability"] = simulation.instability();
+    report["steps"] = simulation.steps_done();
+    report["simulated_time_s"] = simulation.time();
+    report["wall_time_s"] = wall;
+    report["particle_steps_per_second"] = wall > 0 ? particle_steps / wall : 0.0;
+    auto stages = nlohmann::ordered_json::object();
+    const auto& names = simulation.timers().names();
+    for (std::size_t s = 0; s < names.size(); ++s) stages[names[s]] = simulation.timers().seconds()[s];
+    report["stage_seconds"] = stages;
+    if (per_rank.size() > 1) {
+        auto ranks = nlohmann::ordered_json::array();
+        for (const Bytes& bytes : per_rank) {
+            std::vector<double> seconds(bytes.size() / sizeof(double));
+            std::memcpy(seconds.data(), bytes.data(), seconds.size() * sizeof(double));
+            auto row = nlohmann::ordered_json::object();
+            for (std::size_t s = 0; s < names.size() && s < seconds.size(); ++s) row[names[s]] = seconds[s];
+            ranks.push_back(row);
+        }
+        report["stage_seconds_per_rank"] = ranks;
+    }
+    const StepRecord& record = simulation.step_record();
+    const auto range = [&](const StepRecord::Range& r) {
+        nlohmann::ordered_json out;
+        if (r.min == no_limit) return nlohmann::ordered_json(nullptr);
+        out["min"] = r.min;
+        out["max"] = r.max;
+        out["mean"] = r.mean();
+        return out;
+    };
+    auto limits = nlohmann::ordered_json::object();
+    for (int which = 0; which < 3; ++which) {
+        limits[limit_names[which]] = {{"coefficient", stability_coefficients.of(which)},
+                                      {"limit_s", range(record.limit_range(which))},
+                                      {"largest_dt_over_limit", record.largest_number(which)},
+                                      {"steps_it_set_dt", record.binding_steps(which)}};
+    }
+    limits["dt_s"] = range(record.dt_range());
+    if (simulation.first_excess().step >= 0) limits["first_excess"] = simulation.first_excess().message();
+    report["time_step_limits"] = limits;
+    report["error_proxies"] = {{"max_density_deviation", proxies.max_density_deviation},
+                               {"mean_density_deviation", proxies.mean_density_deviation},
+                               {"wall_energy_removed", proxies.wall_energy_removed},
+                               {"max_speed", proxies.max_speed},
+                               {"max_mach_number", p.k > 0 ? proxies.max_speed / std::sqrt(p.k) : 0.0}};
+    const Energies& e = simulation.energies();
+    report["initial_elastic_energy"] = simulation.initial_elastic_energy();
+    report["energy_check"] = {{"baseline_total", simulation.energy_baseline().total},
+                              {"baseline_elastic", simulation.energy_baseline().elastic},
+                              {"energy_scale", simulation.energy_scale()},
+                              {"tolerance", energy_growth_tolerance}};
+    report["final_energies"] = {{"kinetic", e.kinetic}, {"potential", e.potential}, {"total", e.total}};
+    auto rendering = nlohmann::ordered_json::object();
+    rendering["mode"] = visuals_.render_mode();
+    for (const auto& [name, value] : visuals_.statistics()) rendering[name] = value;
+    report["rendering"] = rendering;
+    report["build_type"] = SPH_BUILD_TYPE;
+
+    std::ofstream file(path_, std::ios::out | std::ios::trunc);
+    file << report.dump(2) << '\n';
+    file.close();
+    if (!file) throw std::runtime_error(path_.string() + ": write failed");
+}
+
+}  // namespace sph

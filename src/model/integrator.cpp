@@ -1,0 +1,123 @@
+#include "sph/model/integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+void kick(Particles& particles, double dt) {
+    const std::size_t n = particles.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        particles.vx[i] += particles.ax[i] * dt;
+        particles.vy[i] += particles.ay[i] * dt;
+    }
+}
+
+void drift(Particles& particles, double dt) {
+    const std::size_t n = particles.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        particles.x[i] += particles.vx[i] * dt;
+        particles.y[i] += particles.vy[i] * dt;
+    }
+}
+
+namespace {
+
+// The hits are rare: their energy is added in a second branch that costs nothing otherwise.
+void clamp_axis(std::vector<double>& position, std::vector<double>& velocity, double low, double high, double e,
+                const std::uint8_t* counted, ExactSum& removed) {
+    const std::size_t n = position.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const double x = position[i];
+        if (!(x < low) && !(x > high)) continue;
+        const double u = velocity[i];
+        position[i] = x < low ? low : high;
+        velocity[i] = -e * u;
+        if (!counted || counted[i]) removed.add((1.0 - e * e) * u * u);
+    }
+}
+
+// One bounce in the frame where the wall line is at 0 and the fluid side positive: `depth` is
+// how far beyond the line the drift ended (> 0), `v` the half-step velocity and `a` the step's
+// acceleration, both towards the fluid side. Returns the distance from the line at the step's
+// end and sets v to the new half-step velocity; `impact` gets the speed at the wall.
+double bounce(double depth, double& v, double a, double e, double dt, double& impact) {
+    const double v_start = v - 0.5 * a * dt;  // the velocity at the start of the step
+    const double start = -depth - v * dt;     // the distance from the line then
+    // start + v_start s + a s^2 / 2 = 0, the first root in (0, dt], in the form that keeps its
+    // precision when a is small.
+    double s = -1.0;
+    const double discriminant = v_start * v_start - 2.0 * a * start;
+    if (start >= 0 && discriminant >= 0) {
+        if (v_start < 0) {
+            s = start / (0.5 * (std::sqrt(discriminant) - v_start));
+        } else if (a < 0) {  // moving away at the start, pulled back across by the acceleration
+            s = -(v_start + std::sqrt(discriminant)) / a;
+        }
+    }
+    if (!(s >= 0 && s <= dt)) {
+        // Started beyond the line or met it in no way the quadratic sees: mirror and damp.
+        impact = std::abs(v);
+        v = -e * v;
+        return std::min(e * depth, 1.0);
+    }
+    const double v_wall = v_start + a * s;
+    impact = std::abs(v_wall);
+    const double u = -e * v_wall, rest = dt - s;
+    v = u + a * rest - 0.5 * a * dt;
+    return std::max(u * rest + 0.5 * a * rest * rest, 0.0);
+}
+
+void reflect_axis(std::vector<double>& position, std::vector<double>& velocity, const std::vector<double>& acceleration,
+                  double low, double high, double e, double dt, const std::uint8_t* counted, ExactSum& removed) {
+    const std::size_t n = position.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const double x = position[i];
+        if (!(x < low) && !(x > high)) continue;
+        double impact = 0.0;
+        if (x < low) {
+            position[i] = std::min(low + bounce(low - x, velocity[i], acceleration[i], e, dt, impact), high);
+        } else {
+            double v = -velocity[i];
+            position[i] = std::max(high - bounce(x - high, v, -acceleration[i], e, dt, impact), low);
+            velocity[i] = -v;
+        }
+        if (!counted || counted[i]) removed.add((1.0 - e * e) * impact * impact);
+    }
+}
+
+void reflect_approaching_axis(const std::vector<double>& position, std::vector<double>& velocity, double low,
+                              double high, double e, const std::uint8_t* counted, ExactSum& removed) {
+    const std::size_t n = position.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const double u = velocity[i];
+        if ((position[i] < low && u < 0.0) || (position[i] > high && u > 0.0)) {
+            velocity[i] = -e * u;
+            if (!counted || counted[i]) removed.add((1.0 - e * e) * u * u);
+        }
+    }
+}
+
+}  // namespace
+
+void Walls::before_drift(Particles& particles, ExactSum& removed, const std::vector<std::uint8_t>* counted) const {
+    if (mode != WallMode::approach) return;
+    const std::uint8_t* mask = counted ? counted->data() : nullptr;
+    reflect_approaching_axis(particles.x, particles.vx, box.x0 + h, box.x1 - h, e, mask, removed);
+    reflect_approaching_axis(particles.y, particles.vy, box.y0 + h, box.y1 - h, e, mask, removed);
+}
+
+void Walls::after_drift(Particles& particles, double dt, ExactSum& removed,
+                        const std::vector<std::uint8_t>* counted) const {
+    if (mode != WallMode::clamp) return;
+    const std::uint8_t* mask = counted ? counted->data() : nullptr;
+    if (reflect_at_crossing) {
+        reflect_axis(particles.x, particles.vx, particles.ax, box.x0 + h, box.x1 - h, e, dt, mask, removed);
+        reflect_axis(particles.y, particles.vy, particles.ay, box.y0 + h, box.y1 - h, e, dt, mask, removed);
+        return;
+    }
+    clamp_axis(particles.x, particles.vx, box.x0 + h, box.x1 - h, e, mask, removed);
+    clamp_axis(particles.y, particles.vy, box.y0 + h, box.y1 - h, e, mask, removed);
+}
+
+}  // namespace sph

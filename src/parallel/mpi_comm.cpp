@@ -1,0 +1,120 @@
+// The only translation unit that talks to MPI.
+
+#include "sph/parallel/mpi_comm.hpp"
+
+#include <mpi.h>
+
+#include <cstdlib>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace sph {
+namespace {
+
+// MPI counts are int: refuse rather than overflow.
+int as_count(std::size_t n) {
+    if (n > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+        throw std::runtime_error("message of " + std::to_string(n) + " bytes exceeds MPI's int counts");
+    }
+    return static_cast<int>(n);
+}
+
+class MpiComm final : public Comm {
+public:
+    MpiComm(int& argc, char**& argv) {
+        MPI_Init(&argc, &argv);
+        MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+        MPI_Comm_size(MPI_COMM_WORLD, &size_);
+    }
+    ~MpiComm() override { MPI_Finalize(); }
+    MpiComm(const MpiComm&) = delete;
+    MpiComm& operator=(const MpiComm&) = delete;
+
+    int rank() const override { return rank_; }
+    int size() const override { return size_; }
+
+    void sum_all(std::span<std::int64_t> values) override {
+        MPI_Allreduce(MPI_IN_PLACE, values.data(), as_count(values.size()), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+    }
+
+    void max_all(std::span<double> values) override {
+        MPI_Allreduce(MPI_IN_PLACE, values.data(), as_count(values.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    }
+    using Comm::max_all;
+
+    bool any(bool flag) override {
+        int value = flag ? 1 : 0;
+        MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);
+        return value != 0;
+    }
+
+    std::vector<Bytes> exchange(const std::vector<Bytes>& to_rank) override {
+        std::vector<int> send_counts(size_), recv_counts(size_), send_displs(size_), recv_displs(size_);
+        std::size_t send_total = 0;
+        for (int d = 0; d < size_; ++d) {
+            send_counts[d] = as_count(to_rank[d].size());
+            send_displs[d] = as_count(send_total);
+            send_total += to_rank[d].size();
+        }
+        MPI_Alltoall(send_counts.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
+        std::size_t recv_total = 0;
+        for (int s = 0; s < size_; ++s) {
+            recv_displs[s] = as_count(recv_total);
+            recv_total += static_cast<std::size_t>(recv_counts[s]);
+        }
+        Bytes send(send_total), recv(recv_total);
+        for (int d = 0; d < size_; ++d) std::copy(to_rank[d].begin(), to_rank[d].end(), send.begin() + send_displs[d]);
+        MPI_Alltoallv(send.data(), send_counts.data(), send_displs.data(), MPI_BYTE, recv.data(), recv_counts.data(),
+                      recv_displs.data(), MPI_BYTE, MPI_COMM_WORLD);
+        std::vector<Bytes> from_rank(size_);
+        for (int s = 0; s < size_; ++s) {
+            from_rank[s].assign(recv.begin() + recv_displs[s], recv.begin() + recv_displs[s] + recv_counts[s]);
+        }
+        return from_rank;
+    }
+
+    std::vector<Bytes> gather_to_root(const Bytes& bytes) override {
+        int count = as_count(bytes.size());
+        std::vector<int> counts(rank_ == 0 ? size_ : 0), displs(rank_ == 0 ? size_ : 0);
+        MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+        std::size_t total = 0;
+        for (int s = 0; s < static_cast<int>(counts.size()); ++s) {
+            displs[s] = as_count(total);
+            total += static_cast<std::size_t>(counts[s]);
+        }
+        Bytes all(total);
+        MPI_Gatherv(bytes.data(), count, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE, 0,
+                    MPI_COMM_WORLD);
+        std::vector<Bytes> from_rank(counts.size());
+        for (std::size_t s = 0; s < counts.size(); ++s) {
+            from_rank[s].assign(all.begin() + displs[s], all.begin() + displs[s] + counts[s]);
+        }
+        return from_rank;
+    }
+
+    [[noreturn]] void abort(int exit_code) override {
+        MPI_Abort(MPI_COMM_WORLD, exit_code);
+        std::abort();  // MPI_Abort does not return; this tells the compiler so
+    }
+
+private:
+    int rank_ = 0, size_ = 1;
+};
+
+// Launchers set these in every process they start: Open MPI, PMIx, MPICH/Hydra, Slurm.
+bool started_by_launcher() {
+    for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE", "SLURM_PROCID"}) {
+        if (std::getenv(name) != nullptr) return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+std::unique_ptr<Comm> make_world_comm(int& argc, char**& argv) {
+    if (!started_by_launcher()) return std::make_unique<SerialComm>();
+    return std::make_unique<MpiComm>(argc, argv);
+}
+
+}  // namespace sph

@@ -1,0 +1,289 @@
+// Error against run time: how close each scheme and time-step mode gets to a converged answer or
+// to measurements, and what that costs. Writes docs/accuracy/ (CSV, plots) and the generated part
+// of docs/accuracy.md.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "sph/render/chart.hpp"
+#include "sph/study/study.hpp"
+
+namespace sph::study {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Point {
+    std::string study, scene, scheme, mode;
+    double resolution;  ///< dt (time studies) or h (resolution studies)
+    RunResult result;
+    double error;       ///< NaN when the run did not complete
+};
+
+const char* scheme_names[] = {"coursework", "second-order"};
+
+std::vector<std::string> with(std::vector<std::string> overrides, const std::vector<std::string>& more) {
+    overrides.insert(overrides.end(), more.begin(), more.end());
+    return overrides;
+}
+
+void log_point(const Point& p) {
+    std::fprintf(stderr, "  %-22s %-13s %-9s %-12s %-9.4g error %-10.4g %8.2f s %s\n", p.study.c_str(), p.scheme.c_str(),
+                 p.mode.c_str(), p.scene.c_str(), p.resolution, p.error, p.result.wall_seconds,
+                 p.result.stable ? "" : p.result.failure.substr(0, 60).c_str());
+}
+
+// Time convergence: RMS position error at T against a run with the smallest dt / 64.
+void time_convergence(const std::string& scene_name, double T, const std::vector<double>& steps,
+                      std::vector<Point>& points) {
+    const std::string study = "time: " + scene_name;
+    for (const char* scheme : scheme_names) {
+        const std::vector<std::string> common = {"--T", number(T, 17), "--scheme", scheme};
+        const double reference_dt = steps.back() / 64;
+        const RunResult reference = run_scene(load_scene(scene_name, with(common, {"--dt", number(reference_dt, 17)})));
+        if (!reference.stable) throw std::runtime_error(study + ": the reference run failed: " + reference.failure);
+        for (const char* mode : {"fixed", "adaptive"}) {
+            for (const double dt : steps) {
+                Point p{study, scene_name, scheme, mode, dt, {}, NAN};
+                p.result = run_scene(load_scene(scene_name, with(common, {"--dt", number(dt, 17), "--dt-mode", mode})));
+                if (p.result.stable) p.error = rms_distance(p.result.final_state, reference.final_state);
+                log_point(p);
+                points.push_back(std::move(p));
+            }
+        }
+    }
+}
+
+struct SurgeData {
+    std::vector<double> T, Z;
+};
+
+SurgeData read_surge_front(const fs::path& file) {
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error(file.string() + ": cannot be read");
+    SurgeData data;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#' || line[0] == 'T') continue;
+        double T = 0, Z = 0;
+        char comma = 0;
+        std::istringstream fields(line);
+        if (fields >> T >> comma >> Z && comma == ',') {
+            data.T.push_back(T);
+            data.Z.push_back(Z);
+        }
+    }
+    if (data.T.empty()) throw std::runtime_error(file.string() + ": no T,Z rows");
+    return data;
+}
+
+// A water column of width a and height 2a in the corner: the front x_max / a against Martin &
+// Moyce (1952) at the same T = t sqrt(2 g / a), RMS over the measured points. The particles of a
+// column of width a sit at x = h, 2h, ..., a, each standing for a share of width h, so the fluid
+// spans [h/2, a + h/2]: measured from its wall side, the front is x_max + h/2 - h/2 = x_max.
+// The dam break's noise (5 % of the spacing) breaks the lattice's symmetry, without which a
+// column at spacing h never spreads: its horizontal neighbours stay at q = 1, outside the kernel.
+void surge_front(const SurgeData& data, const std::vector<double>& resolutions, std::vector<Point>& points) {
+    const double a = 0.1, g = 9.81;
+    const double time_scale = std::sqrt(2 * g / a);
+    const double T = std::ceil(data.T.back() / time_scale * 1000) / 1000;
+    // The coursework's fluid (mu = 1 Pa s) with both schemes, and water's viscosity (1e-3 Pa s).
+    const std::pair<const char*, const char*> variants[] = {
+        {scheme_names[0], "1"}, {scheme_names[1], "1"}, {scheme_names[0], "0.001"}};
+    for (const auto& [scheme, mu] : variants) {
+        for (const char* mode : {"fixed", "adaptive"}) {
+            for (const double h : resolutions) {
+                // Fixed mode keeps the coursework's acoustic number (dt = 1e-4 at h = 0.01).
+                const double dt = std::string(mode) == "fixed" ? 1e-4 * h / 0.01 : 1e-3;
+                std::vector<double> times, fronts;
+                const auto track = [&](const Simulation& s) {
+                    const Particles all = s.gather();
+                    times.push_back(s.time() * time_scale);
+                    fronts.push_back(*std::max_element(all.x.begin(), all.x.end()) / a);
+                };
+                const Scene scene = load_scene("dam-break", {"--block", "0 0.1 0 0.2", "--h", number(h, 17), "--dt",
+                                                             number(dt, 17), "--T", number(T, 17), "--dt-mode", mode,
+                                                             "--scheme", scheme, "--mu", mu});
+                Point p{"resolution: surge front", std::string("column, mu = ") + mu, scheme, mode, h, {}, NAN};
+                p.result = run_scene(scene, track);
+                if (p.result.stable) {
+                    double sum = 0;
+                    for (std::size_t i = 0; i < data.T.size(); ++i) {
+                        const auto at = std::lower_bound(times.begin(), times.end(), data.T[i]) - times.begin();
+                        const auto k = std::clamp<std::ptrdiff_t>(at, 1, static_cast<std::ptrdiff_t>(times.size()) - 1);
+                        const double w = (data.T[i] - times[k - 1]) / (times[k] - times[k - 1]);
+                        const double Z = fronts[k - 1] + w * (fronts[k] - fronts[k - 1]);
+                        sum += (Z - data.Z[i]) * (Z - data.Z[i]);
+                    }
+                    p.error = std::sqrt(sum / static_cast<double>(data.T.size()));
+                }
+                log_point(p);
+                points.push_back(std::move(p));
+            }
+        }
+    }
+}
+
+// A resting layer of depth 0.2 m, settled for 1 s: the pressure averaged over each layer of
+// particles against rho0 g (H - y), RMS over the layers relative to rho0 g H, where H is the top
+// of the top layer's share (max y + s / 2). Also the interior pressure gradient (a least-squares
+// line through the layers) over -rho0 g: 1 for a hydrostatic profile. Both at the coursework's
+// spacing s = h for three h, and at s = h / 2 and h / 3 (more neighbours in the kernel).
+struct TankCase {
+    double h, spacing;
+};
+
+void resting_tank(const std::vector<TankCase>& cases, std::vector<Point>& points, std::vector<Row>& gradients) {
+    for (const auto& [h, spacing] : cases) {
+        const std::string label = "tank, h/s = " + number(h / spacing, 2);
+        const Scene scene = load_scene("dam-break", {"--block", "0 1 0 0.2", "--h", number(h, 17), "--spacing",
+                                                     number(spacing, 17), "--noise", "0", "--dt", "0.01", "--T", "1",
+                                                     "--dt-mode", "adaptive"});
+        Point p{"resolution: resting tank", label, "coursework", "adaptive", h, {}, NAN};
+        p.result = run_scene(scene);
+        double gradient_ratio = NAN;
+        if (p.result.stable) {
+            const Particles& all = p.result.final_state;
+            const double rho0 = scene.params.rho0, g = scene.params.g;
+            std::map<long, std::pair<double, double>> layers;  // layer -> (sum of p, count)
+            double top = 0;
+            for (std::size_t i = 0; i < all.size(); ++i) {
+                auto& layer = layers[std::lround(all.y[i] / spacing)];
+                layer.first += all.p[i];
+                layer.second += 1;
+                top = std::max(top, all.y[i]);
+            }
+            const double H = top + spacing / 2;
+            double sum = 0, sy = 0, sp = 0, syy = 0, syp = 0, n = 0;
+            for (const auto& [index, layer] : layers) {
+                const double y = static_cast<double>(index) * spacing, mean = layer.first / layer.second;
+                sum += std::pow(mean - rho0 * g * (H - y), 2);
+                // The interior: away from the floor and the free surface by two layers.
+                if (y < 2.5 * spacing || y > H - 2.5 * spacing) continue;
+                sy += y, sp += mean, syy += y * y, syp += y * mean, n += 1;
+            }
+            p.error = std::sqrt(sum / static_cast<double>(layers.size())) / (rho0 * g * H);
+            if (n >= 2) gradient_ratio = (n * syp - sy * sp) / (n * syy - sy * sy) / (-rho0 * g);
+        }
+        gradients.push_back({label, number(h, 3), number(spacing, 3), std::to_string(p.result.final_state.size()),
+                             number(p.error, 3), number(gradient_ratio, 3), number(p.result.wall_seconds, 3)});
+        log_point(p);
+        points.push_back(std::move(p));
+    }
+}
+
+render::Colour colour_of(std::size_t index) {
+    static const render::Colour palette[] = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44},  {148, 103, 189},
+                                             {255, 127, 14}, {23, 190, 207}, {140, 86, 75}, {127, 127, 127}};
+    return palette[index % 8];
+}
+
+void draw_error_against_time(const std::vector<Point>& points, const std::string& prefix, const std::string& title,
+                             const std::string& error_title, const fs::path& file) {
+    render::Chart chart;
+    chart.title = title;
+    chart.x_title = "wall time [s]";
+    chart.y_title = error_title;
+    chart.log_x = chart.log_y = true;
+    std::map<std::string, render::Series> series;
+    std::vector<std::string> order;
+    for (const Point& p : points) {
+        if (p.study.rfind(prefix, 0) != 0 || !std::isfinite(p.error) || p.error <= 0) continue;
+        const std::string name = p.scene + ", " + p.scheme + ", " + p.mode;
+        if (!series.count(name)) {
+            order.push_back(name);
+            series[name] = {name, {}, {}, colour_of(order.size() - 1), render::Series::line_and_points,
+                            p.mode == "fixed" ? render::Series::circle : render::Series::square, 2.0f};
+        }
+        series[name].x.push_back(std::max(p.result.wall_seconds, 1e-4));
+        series[name].y.push_back(p.error);
+    }
+    for (const auto& name : order) {
+        auto& s = series[name];
+        // Lines join the points in order of cost.
+        std::vector<std::size_t> by_cost(s.x.size());
+        for (std::size_t i = 0; i < by_cost.size(); ++i) by_cost[i] = i;
+        std::sort(by_cost.begin(), by_cost.end(), [&](auto a, auto b) { return s.x[a] < s.x[b]; });
+        render::Series sorted = s;
+        for (std::size_t i = 0; i < by_cost.size(); ++i) {
+            sorted.x[i] = s.x[by_cost[i]];
+            sorted.y[i] = s.y[by_cost[i]];
+        }
+        chart.series.push_back(sorted);
+    }
+    render::draw_chart(chart, file);
+}
+
+// Observed orders of the time studies: slope over the completed fixed-mode runs with dt <= 2.5e-4.
+std::vector<Row> order_rows(const std::vector<Point>& points) {
+    std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> fits;
+    std::vector<std::string> order;
+    for (const Point& p : points) {
+        if (p.study.rfind("time", 0) != 0 || p.mode != "fixed" || !std::isfinite(p.error) || p.resolution > 2.5e-4)
+            continue;
+        const std::string key = p.scene + " | " + p.scheme;
+        if (!fits.count(key)) order.push_back(key);
+        fits[key].first.push_back(p.resolution);
+        fits[key].second.push_back(p.error);
+    }
+    std::vector<Row> rows;
+    for (const auto& key : order) {
+        const auto bar = key.find(" | ");
+        rows.push_back({key.substr(0, bar), key.substr(bar + 3), number(observed_order(fits[key].first, fits[key].second), 3),
+                        std::to_string(fits[key].first.size())});
+    }
+    return rows;
+}
+
+}  // namespace
+
+int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
+    std::vector<Point> points;
+    const std::vector<double> steps = {1e-3, 5e-4, 2.5e-4, 1.25e-4, 6.25e-5, 3.125e-5, 1.5625e-5};
+    std::fprintf(stderr, "time convergence\n");
+    time_convergence("four-particles", 0.4, steps, points);
+    time_convergence("dam-break", 0.1, steps, points);
+    std::fprintf(stderr, "resolution convergence\n");
+    surge_front(read_surge_front(data_dir / "martin_moyce_1952_surge_front.csv"), {0.02, 0.01, 0.005, 0.0025}, points);
+    std::vector<Row> tank_rows;
+    resting_tank({{0.02, 0.02}, {0.01, 0.01}, {0.005, 0.005}, {0.02, 0.01}, {0.02, 0.02 / 3}}, points, tank_rows);
+    const double fall[] = {free_fall_deviation(scheme_names[0]), free_fall_deviation(scheme_names[1])};  // T = 0.3 s
+
+    fs::create_directories(docs / "accuracy");
+    std::vector<Row> rows;
+    for (const Point& p : points) {
+        rows.push_back({p.study, p.scene, p.scheme, p.mode, number(p.resolution, 4), std::to_string(p.result.steps),
+                        number(p.result.wall_seconds, 3), std::isfinite(p.error) ? number(p.error, 3) : "-",
+                        number(p.result.record.largest_number(0), 3), number(p.result.proxies.max_density_deviation, 3),
+                        p.result.stable ? "completed" : "unstable"});
+    }
+    const Row header = {"study", "scene", "scheme", "dt mode", "dt or h", "steps", "wall [s]", "error", "max acoustic number",
+                        "max density deviation", "outcome"};
+    write_csv(docs / "accuracy" / "accuracy.csv", header, rows);
+    draw_error_against_time(points, "time", "time convergence: RMS position error against cost", "RMS position error [m]",
+                            docs / "accuracy" / "time_convergence.png");
+    draw_error_against_time(points, "resolution: surge", "surge front against Martin & Moyce (1952)",
+                            "RMS error of x_front / a", docs / "accuracy" / "surge_front.png");
+
+    std::string page = machine_note() + "\n\n";
+    page += "Free fall of one particle to t = 0.3 s (before its bounce), largest |y - (y0 - g dt^2 n^2 / 2)|: coursework " +
+            number(fall[0], 3) + " m, second-order " + number(fall[1], 3) + " m.\n\n";
+    page += "Observed orders (fixed dt, runs with dt <= 2.5e-4 s):\n\n" +
+            markdown_table({"scene", "scheme", "observed order", "runs"}, order_rows(points)) + "\n";
+    page += "![time convergence](accuracy/time_convergence.png)\n\n![surge front](accuracy/surge_front.png)\n\n";
+    page += "Resting tank after 1 s (adaptive steps): layer-averaged pressure against rho0 g (H - y), and the "
+            "interior pressure gradient over -rho0 g:\n\n" +
+            markdown_table({"case", "h [m]", "spacing [m]", "particles", "RMS error / (rho0 g H)",
+                            "gradient / (-rho0 g)", "wall [s]"},
+                           tank_rows) +
+            "\n";
+    page += "Every run (also in accuracy/accuracy.csv):\n\n" + markdown_table(header, rows);
+    replace_generated(docs / "accuracy.md", "accuracy-study", page);
+    std::fprintf(stderr, "wrote %s\n", (docs / "accuracy.md").c_str());
+    return 0;
+}
+
+}  // namespace sph::study

@@ -1,0 +1,91 @@
+// sph-study: the studies behind docs/stability.md and docs/accuracy.md. Each runs many short
+// simulations in this process on one rank and writes tables and VTK charts.
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "sph/io/options.hpp"
+#include "sph/render/headless_display.hpp"
+
+namespace sph::study {
+int stability_map(const std::string& case_name, double T, const std::filesystem::path& docs);
+int accuracy_study(const std::filesystem::path& docs, const std::filesystem::path& data_dir);
+}  // namespace sph::study
+
+namespace {
+
+// What sph-study is asked to do: which study, and where its files come from and go.
+struct StudyConfig {
+    std::string study;                    ///< "stability-map" or "accuracy"; empty when none was given
+    std::string case_name = "dam-break";  ///< stability map: the scene
+    double T = 0.25;                      ///< stability map: simulated time per run [s]
+    std::filesystem::path docs = std::filesystem::path(SPH_SOURCE_DIR) / "docs";  ///< reports
+    std::filesystem::path data = std::filesystem::path(SPH_SOURCE_DIR) / "tests" / "data";  ///< measured data
+    bool help = false;
+};
+
+const sph::OptionTable study_options{
+    "Usage: sph-study stability-map|accuracy [options]",
+    {{"help", sph::OptionSpec::flag, "", "print this help"},
+     {"study", sph::OptionSpec::value, "NAME", "stability-map or accuracy"},
+     {"case", sph::OptionSpec::value, "NAME", "stability map: the scene (dam-break)"},
+     {"T", sph::OptionSpec::value, "SECONDS", "stability map: simulated time per run (0.25)"},
+     {"docs", sph::OptionSpec::value, "DIR", "where the reports go (the source tree's docs/)"},
+     {"data", sph::OptionSpec::value, "DIR",
+      "accuracy: the folder with martin_moyce_1952_surge_front.csv (the source tree's tests/data/)"}}};
+
+StudyConfig load_study_config(const std::vector<std::string>& args) {
+    const sph::Settings settings = sph::parse_command_line(args, {study_options}, "study");
+    StudyConfig config;
+    const auto word = [&](const char* key) -> const sph::Token* {
+        const auto it = settings.find(key);
+        return it == settings.end() ? nullptr : &it->second.front();
+    };
+    config.help = word("help") != nullptr;
+    if (const auto* study = word("study")) config.study = study->text;
+    if (!config.study.empty() && config.study != "stability-map" && config.study != "accuracy") {
+        throw sph::ConfigError("'" + config.study + "' is not a study (expected stability-map or accuracy)");
+    }
+    if (const auto* name = word("case")) config.case_name = name->text;
+    if (const auto* T = word("T")) {
+        std::size_t used = 0;
+        try {
+            config.T = std::stod(T->text, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != T->text.size() || !(config.T > 0)) {
+            throw sph::ConfigError(T->origin + ": '" + T->text + "' is not a time > 0 [s]");
+        }
+    }
+    if (const auto* docs = word("docs")) config.docs = docs->text;
+    if (const auto* data = word("data")) config.data = data->text;
+    return config;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    StudyConfig config;
+    try {
+        config = load_study_config(std::vector<std::string>(argv + 1, argv + argc));
+    } catch (const sph::ConfigError& error) {
+        std::fprintf(stderr, "sph-study: %s\n", error.what());
+        return 2;
+    }
+    if (config.help || config.study.empty()) {
+        std::fputs(sph::help_text({study_options}).c_str(), stdout);
+        return config.help ? 0 : 2;
+    }
+    try {
+        // The charts render like frames do: through OSMesa, the display, or a private Xvfb.
+        const auto display = sph::render::HeadlessDisplay::prepare(1024, 768);
+        if (config.study == "stability-map") return sph::study::stability_map(config.case_name, config.T, config.docs);
+        return sph::study::accuracy_study(config.docs, config.data);
+    } catch (const std::exception& error) {
+        std::fprintf(stderr, "sph-study: %s\n", error.what());
+        return 1;
+    }
+}
