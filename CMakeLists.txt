@@ -11,6 +11,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(SPH_WITH_VTK "Build the VTK outputs (frames, .vtp series, energy plot) in render/" ON)
+option(SPH_WITH_MPI "Build the MPI communicator (runs on several ranks under mpirun)" ON)
 option(SPH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SPH_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
 
@@ -18,8 +19,11 @@ include(GNUInstallDirs)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
-# Before VTK: VTK's package looks for MPI itself and fails unless it was found first.
-find_package(MPI REQUIRED COMPONENTS CXX)
+# MPI for the communicator, and before VTK: Debian's VTK package looks for MPI itself and fails
+# unless it was found first. A core-only build (both off) needs no MPI at all.
+if(SPH_WITH_MPI OR SPH_WITH_VTK)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt need not set errno: lets the compiler drop a branch from the pair loop. Results are unchanged.

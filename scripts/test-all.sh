@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Builds and tests every configuration this machine can: with VTK (Debian's, rendering through a
-# private Xvfb), without VTK (the core alone), and against the OSMesa VTK of
-# scripts/build-osmesa-vtk.sh when it has been built.
+# private Xvfb), without VTK (the core and MPI), the core alone (no VTK, no MPI), and against the
+# OSMesa VTK of scripts/build-osmesa-vtk.sh when it has been built.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-presets=(release release-novtk)
+presets=(release release-novtk release-core)
 # This clone's own build of it, or the one another clone on this machine made (the build script
 # leaves a link in the user's cache folder).
 osmesa_vtk=""

@@ -14,10 +14,17 @@ add_library(sph_core
   # parallel: the communication interface and the decomposition into strips
   parallel/comm.cpp
   parallel/decomposition.cpp
+  parallel/halo_exchange.cpp
+  parallel/load_balancer.cpp
   # run: the step as a list of stages, and the observers' loop
+  run/diagnosis.cpp
   run/observer.cpp
+  run/run_tally.cpp
   run/simulation.cpp
+  run/snapshot.cpp
+  run/stability_guard.cpp
   run/stage_timers.cpp
+  run/step_controller.cpp
   # io: options and case files, text outputs, the run report, progress
   io/case_lookup.cpp
   io/energy_log.cpp
@@ -37,12 +44,18 @@ target_compile_definitions(sph_core PRIVATE
   SPH_INSTALLED_CASES_DIR="${CMAKE_INSTALL_FULLDATADIR}/sph-vis/cases"
   SPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
-# The MPI communicator: its own library, so that the core and its tests never need MPI.
-add_library(sph_mpi parallel/mpi_comm.cpp)
-target_link_libraries(sph_mpi PUBLIC sph_core PRIVATE MPI::MPI_CXX)
+# The world communicator: MPI in its own library, so that the core and its tests never need MPI;
+# a build without MPI runs on one rank.
+if(SPH_WITH_MPI)
+  add_library(sph_world parallel/mpi_comm.cpp)
+  target_link_libraries(sph_world PUBLIC sph_core PRIVATE MPI::MPI_CXX)
+else()
+  add_library(sph_world parallel/serial_world.cpp)
+  target_link_libraries(sph_world PUBLIC sph_core)
+endif()
 
 add_executable(sph-vis main.cpp)
-target_link_libraries(sph-vis PRIVATE sph_core sph_mpi)
+target_link_libraries(sph-vis PRIVATE sph_core sph_world)
 if(SPH_WITH_VTK)
   target_link_libraries(sph-vis PRIVATE sph_render)
 else()

@@ -22,12 +22,12 @@ constexpr int exit_bad_input = 2;
 constexpr int exit_cannot_render = 3;
 constexpr int exit_unstable = 4;
 
-sph::Observers make_observers(const sph::RunConfig& config, sph::Simulation& simulation, sph::VisualOutputs& visuals) {
+sph::Observers make_observers(const sph::RunConfig& config, sph::VisualOutputs& visuals) {
     sph::Observers observers;
     const auto& dir = config.output_dir;
     if (config.scene.outputs.has(sph::Output::energy)) observers.push_back(std::make_unique<sph::EnergyLog>(dir / "energy.txt"));
     if (config.scene.outputs.has(sph::Output::positions)) observers.push_back(std::make_unique<sph::PositionsFile>(dir / "output.txt"));
-    visuals.add_observers(simulation, observers);
+    visuals.add_observers(observers);
     // After the others: it reports what they did.
     observers.push_back(std::make_unique<sph::RunReport>(dir / "run.json", visuals));
     observers.push_back(std::make_unique<sph::LimitWarning>());
@@ -71,7 +71,7 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
             if (comm.rank() == 0) std::filesystem::create_directories(config.output_dir);
         });
         sph::Simulation simulation(config.scene, comm);
-        auto observers = make_observers(config, simulation, *visuals);
+        auto observers = make_observers(config, *visuals);
         sph::run_to_end(simulation, observers);
     } catch (const sph::Unstable& unstable) {
         if (*unstable.what() != '\0') std::fprintf(stderr, "sph-vis: %s\n", unstable.what());

@@ -5,12 +5,17 @@ include(GoogleTest)
 add_executable(sph_unit_tests
   test_cell_grid.cpp
   test_config.cpp
+  test_domain.cpp
   test_exact_sum.cpp
   test_initial_conditions.cpp
   test_kernels.cpp
   test_accuracy.cpp
+  test_observers.cpp
   test_physics.cpp
   test_regression.cpp
+  test_snapshot.cpp
+  test_stability_guard.cpp
+  test_step_controller.cpp
 )
 target_link_libraries(sph_unit_tests PRIVATE sph_core sph_study GTest::gtest_main)
 target_compile_definitions(sph_unit_tests PRIVATE SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -20,7 +25,7 @@ gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit)
 add_executable(sph_cli_tests test_cli.cpp)
 target_link_libraries(sph_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sph_cli_tests PRIVATE SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>"
-  SPH_BUILT_WITH_VTK=$<BOOL:${SPH_WITH_VTK}>)
+  SPH_BUILT_WITH_VTK=$<BOOL:${SPH_WITH_VTK}> SPH_BUILT_WITH_MPI=$<BOOL:${SPH_WITH_MPI}>)
 add_dependencies(sph_cli_tests sph-vis)
 gtest_discover_tests(sph_cli_tests PROPERTIES LABELS cli)
 
@@ -33,22 +38,24 @@ add_dependencies(sph_scene_tests sph-vis)
 gtest_discover_tests(sph_scene_tests PROPERTIES LABELS scenes TIMEOUT 300)
 
 # MPI: the in-process checks on 1 to 4 ranks, and sph-vis under mpirun.
-add_executable(sph_mpi_tests test_mpi.cpp)
-target_link_libraries(sph_mpi_tests PRIVATE sph_core sph_mpi GTest::gtest)
-foreach(ranks 1 2 3 4)
-  add_test(NAME mpi_ranks_${ranks}
-           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe $<TARGET_FILE:sph_mpi_tests>)
-  set_tests_properties(mpi_ranks_${ranks} PROPERTIES
-    LABELS mpi TIMEOUT 300
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-endforeach()
+if(SPH_WITH_MPI)
+  add_executable(sph_mpi_tests test_mpi.cpp)
+  target_link_libraries(sph_mpi_tests PRIVATE sph_core sph_world GTest::gtest)
+  foreach(ranks 1 2 3 4)
+    add_test(NAME mpi_ranks_${ranks}
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe $<TARGET_FILE:sph_mpi_tests>)
+    set_tests_properties(mpi_ranks_${ranks} PROPERTIES
+      LABELS mpi TIMEOUT 300
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  endforeach()
 
-add_executable(sph_mpi_cli_tests test_mpi_cli.cpp)
-target_link_libraries(sph_mpi_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(sph_mpi_cli_tests PRIVATE
-  SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>" SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
-add_dependencies(sph_mpi_cli_tests sph-vis)
-gtest_discover_tests(sph_mpi_cli_tests PROPERTIES LABELS mpi TIMEOUT 300)
+  add_executable(sph_mpi_cli_tests test_mpi_cli.cpp)
+  target_link_libraries(sph_mpi_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_compile_definitions(sph_mpi_cli_tests PRIVATE
+    SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>" SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(sph_mpi_cli_tests sph-vis)
+  gtest_discover_tests(sph_mpi_cli_tests PROPERTIES LABELS mpi TIMEOUT 300)
+endif()
 
 # Headless render checks (build with VTK only).
 if(SPH_WITH_VTK)

@@ -19,6 +19,7 @@ using sph::testing::Result;
 
 class Cli : public sph::testing::CommandTest {
 protected:
+    using CommandTest::run;
     Result run(const std::vector<std::string>& args) const { return CommandTest::run(SPH_VIS_EXECUTABLE, args); }
 };
 
@@ -101,7 +102,9 @@ TEST_F(Cli, EveryScenesWritesWellFormedFiles) {
         for (std::size_t n = 0; n < energy.size(); ++n) {
             EXPECT_NEAR(energy[n][0], 1e-4 * static_cast<double>(n), 1e-15) << name;
             for (const double v : energy[n]) EXPECT_TRUE(std::isfinite(v)) << name;
-            EXPECT_GE(energy[n][1], 0.0);
+            if (n > 0) {
+                EXPECT_GT(energy[n][1], 0.0) << name << ": everything falls from rest";
+            }
             EXPECT_NEAR(energy[n][3], energy[n][1] + energy[n][2], 1e-14 * std::abs(energy[n][3])) << name;
         }
         EXPECT_EQ(energy[0][1], 0.0) << "the initial state is at rest";
@@ -116,6 +119,11 @@ TEST_F(Cli, EveryScenesWritesWellFormedFiles) {
         }
 
         const auto report = nlohmann::json::parse(read_file(out / "run.json"));
+        // The files agree with each other: E_p of the last line is m g sum y of output.txt.
+        double height = 0.0;
+        for (const auto& p : positions) height += p[1];
+        const double mass = report["mass"], g = report["parameters"]["g"];
+        EXPECT_NEAR(energy.back()[2], mass * g * height, 1e-12 * energy.back()[2]) << name;
         EXPECT_EQ(report["scene"], name);
         EXPECT_EQ(report["particles"], count);
         EXPECT_EQ(report["steps"], 200);
@@ -168,4 +176,20 @@ TEST_F(Cli, FramesInABuildWithoutVtkAreRefusedAtStartUp) {
     EXPECT_EQ(plain.exit_code, 0) << plain.err;
     EXPECT_NE(plain.err.find("energy.png skipped"), std::string::npos) << plain.err;
 }
+TEST_F(Cli, ABuildWithoutMpiRefusesToRunAsSeveralProcesses) {
+    if (SPH_BUILT_WITH_MPI) GTEST_SKIP() << "this build has MPI: the MPI tests cover several ranks";
+    // What mpirun -np 2 tells each process it starts: both would write the same files.
+    const fs::path out = dir_ / "out";
+    const Result result = run("OMPI_COMM_WORLD_SIZE=2 OMPI_COMM_WORLD_RANK=0 " SPH_VIS_EXECUTABLE,
+                              {"--case", "one-particle", "--T", "0.01", "--output", out.string()});
+    EXPECT_EQ(result.exit_code, 1) << result.err;
+    EXPECT_NE(result.err.find("this build has no MPI"), std::string::npos) << result.err;
+    EXPECT_FALSE(fs::exists(out));
+    // Alone, or as the only process of a launcher, it runs.
+    EXPECT_EQ(run("OMPI_COMM_WORLD_SIZE=1 " SPH_VIS_EXECUTABLE, {"--case", "one-particle", "--T", "0.01", "--output",
+                                                              out.string(), "--quiet"})
+                  .exit_code,
+              0);
+}
+
 }  // namespace

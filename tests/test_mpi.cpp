@@ -1,15 +1,18 @@
 // The decomposition on the ranks this program was started on (CTest runs it on 1 to 4), checked
-// against a one-rank run of the same scene inside each process and against brute force.
+// against brute force and against a one-rank run of the same scene inside each process.
 // Collective tests: EXPECT, never ASSERT, wherever a return would leave other ranks waiting.
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <map>
 #include <memory>
-#include <set>
+#include <random>
 
 #include "sph/io/run_config.hpp"
-#include "sph/model/initial_conditions.hpp"
+#include "sph/model/density.hpp"
+#include "sph/parallel/halo_exchange.hpp"
+#include "sph/parallel/load_balancer.hpp"
 #include "sph/parallel/mpi_comm.hpp"
 #include "sph/run/simulation.hpp"
 
@@ -26,90 +29,151 @@ Scene scene(const std::string& name, std::vector<std::string> extra = {}) {
 
 std::uint64_t bits(double value) { return std::bit_cast<std::uint64_t>(value); }
 
-// This rank's particles by id, with whether it owns them.
-struct Local {
-    double x, y, rho, p;
-    bool owned;
-};
-std::map<std::int64_t, Local> by_id(const Simulation& simulation) {
-    std::map<std::int64_t, Local> local;
-    const Particles& p = simulation.particles();
-    for (std::size_t k = 0; k < p.size(); ++k) local[p.id[k]] = {p.x[k], p.y[k], p.rho[k], p.p[k], simulation.owned(k)};
-    return local;
+// The same random particles on every rank, every field distinct, clustered so that strips differ
+// in width: the global truth the exchange is checked against.
+Particles random_particles(std::size_t n) {
+    std::mt19937_64 random(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Particles all;
+    all.resize(n);
+    for (std::size_t id = 0; id < n; ++id) {
+        all.x[id] = std::pow(unit(random), 2.0);
+        all.y[id] = unit(random);
+        all.vx[id] = unit(random) - 0.5;
+        all.vy[id] = unit(random) - 0.5;
+        all.ax[id] = 100 * unit(random);
+        all.ay[id] = -100 * unit(random);
+        all.id[id] = static_cast<std::int64_t>(id);
+    }
+    return all;
 }
 
-// A scene whose particles are `state`'s, as explicit points in id order.
-Scene snapshot(const Scene& original, const Particles& state) {
-    Scene scene = original;
-    scene.particles = {};
-    for (std::size_t id = 0; id < state.size(); ++id) scene.particles.points.push_back({state.x[id], state.y[id]});
-    return scene;
-}
+TEST(Mpi, HaloExchangeGivesEveryRankItsStripAndWholeHaloColumnsWithTheOwnersValues) {
+    const std::size_t n = 3000;
+    const Particles all = random_particles(n);
+    const double h = 0.02;
+    CellGrid grid(h);
+    const int rank = world->rank(), ranks = world->size();
+    Particles mine;
+    for (std::size_t id = rank; id < n; id += ranks) {
+        for (auto [from, to] : {std::pair{&all.x, &mine.x}, {&all.y, &mine.y}, {&all.vx, &mine.vx},
+                                {&all.vy, &mine.vy}, {&all.ax, &mine.ax}, {&all.ay, &mine.ay}}) {
+            to->push_back((*from)[id]);
+        }
+        mine.id.push_back(static_cast<std::int64_t>(id));
+    }
+    mine.rho.assign(mine.size(), 0.0);
+    mine.p.assign(mine.size(), 0.0);
+    HaloExchange halo(*world, /*carry_accelerations=*/true);
+    halo.own_all(mine.size());
+    LoadBalancer balancer(*world, grid.domain_columns());
+    balancer.place(mine, halo.owned_slots(), grid);
+    const StripDecomposition& strips = balancer.strips();
+    halo.exchange_particles(mine, strips, grid);
+    grid.bin(mine, halo.kept_slots());
+    halo.plan(mine.size(), grid, strips);
 
-TEST(Mpi, HaloHoldsEveryNeighbourWithTheOwnersDensity) {
-    // Halo copies are fresh right after the exchange, which a Simulation's construction ends
-    // with: build one from snapshots of a one-rank run at several moments of it.
-    SerialComm serial;
-    for (const std::string name : {"dam-break", "droplet", "block-drop"}) {
-        Simulation run(scene(name), serial);
-        for (int round = 0; round < 3; ++round) {
-            const Scene moment = snapshot(run.scene(), run.gather());
-            Simulation parallel(moment, *world);
-            Simulation reference(moment, serial);
-            const auto local = by_id(parallel);
-            const auto truth = by_id(reference);
-            const double h = parallel.params().h;
-            std::size_t halo = 0;
-            for (const auto& [id, mine] : local) {
-                // Halo copies carry their owner's position and density, to the bit.
-                const Local& want = truth.at(id);
-                EXPECT_EQ(bits(mine.x), bits(want.x)) << name << " id " << id;
-                EXPECT_EQ(bits(mine.rho), bits(want.rho)) << name << " id " << id;
-                EXPECT_EQ(bits(mine.p), bits(want.p)) << name << " id " << id;
-                if (!mine.owned) {
-                    ++halo;
-                    continue;
-                }
-                // Brute force: every particle closer than h to an owned one is here.
-                for (const auto& [other, state] : truth) {
-                    const double dx = state.x - mine.x, dy = state.y - mine.y;
-                    if (dx * dx + dy * dy < h * h) {
-                        EXPECT_TRUE(local.count(other)) << name << ": neighbour " << other << " of " << id << " missing";
-                    }
-                }
-            }
-            // Nothing beyond one column past the strip: the halo is whole cells, no more.
-            const auto& cuts = parallel.decomposition().cuts();
-            const CellGrid grid(h);
-            for (const auto& [id, mine] : local) {
-                const int column = grid.column_of(mine.x);
-                EXPECT_GE(column, cuts[world->rank()] - 1) << name;
-                EXPECT_LE(column, cuts[world->rank() + 1]) << name;
-            }
-            if (world->size() > 1 && parallel.owned_count() > 0) {
-                EXPECT_GT(halo, 0u) << name;
-            }
-            for (int s = 0; s < 1500; ++s) run.step();
+    // Each copy carries its particle's values, to the bit, and sits where the cuts say.
+    const int first = strips.cut(rank), last = strips.cut(rank + 1);  // owned columns [first, last)
+    std::vector<std::int64_t> owners(n, 0);
+    std::size_t copies = 0;
+    std::vector<bool> present(n, false);
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+        const auto id = static_cast<std::size_t>(mine.id[k]);
+        present[id] = true;
+        EXPECT_EQ(bits(mine.x[k]), bits(all.x[id]));
+        EXPECT_EQ(bits(mine.y[k]), bits(all.y[id]));
+        EXPECT_EQ(bits(mine.vx[k]), bits(all.vx[id]));
+        EXPECT_EQ(bits(mine.vy[k]), bits(all.vy[id]));
+        EXPECT_EQ(bits(mine.ax[k]), bits(all.ax[id]));
+        EXPECT_EQ(bits(mine.ay[k]), bits(all.ay[id]));
+        const int column = grid.column_of(mine.x[k]);
+        const bool inside = column >= first && column < last;
+        EXPECT_EQ(halo.owned(k), inside) << "id " << id << " in column " << column;
+        if (inside) ++owners[id];
+        if (!inside) {
+            ++copies;
+            EXPECT_TRUE(column == first - 1 || column == last) << "a copy beyond the halo columns";
         }
     }
+    // Brute force: every particle of the strip and of the columns next to it is here.
+    if (last > first) {
+        for (std::size_t id = 0; id < n; ++id) {
+            const int column = grid.column_of(all.x[id]);
+            if (column >= first - 1 && column <= last) {
+                EXPECT_TRUE(present[id]) << "id " << id << " missing";
+            }
+        }
+    }
+    world->sum_all(owners);
+    for (std::size_t id = 0; id < n; ++id) EXPECT_EQ(owners[id], 1) << "id " << id << " owned by several ranks or none";
+    if (ranks > 1 && last > first) {
+        EXPECT_GT(copies, 0u);
+    }
+
+    // A field crosses with no ids: each halo slot gets its owner's value.
+    std::vector<double> field(mine.size());
+    for (std::size_t k = 0; k < mine.size(); ++k) field[k] = halo.owned(k) ? 1.0 + mine.y[k] : -1.0;
+    halo.exchange_field(field);
+    for (std::size_t k = 0; k < mine.size(); ++k) EXPECT_EQ(bits(field[k]), bits(1.0 + mine.y[k]));
+
+    // And rank 0 gathers each particle once.
+    const Particles gathered = halo.gather(mine, n);
+    if (rank == 0) {
+        ASSERT_EQ(gathered.size(), n);
+        for (std::size_t id = 0; id < n; ++id) EXPECT_EQ(bits(gathered.vy[id]), bits(all.vy[id]));
+    }
 }
 
-TEST(Mpi, MigrationKeepsEveryParticleExactlyOnce) {
-    Simulation simulation(scene("dam-break"), *world);
-    const auto cuts_before = simulation.decomposition().cuts();
-    for (int s = 0; s < 2000; ++s) simulation.step();
-    std::vector<std::int64_t> owned = {static_cast<std::int64_t>(simulation.owned_count())};
-    world->sum_all(owned);
-    EXPECT_EQ(owned[0], 400);
-    const Particles all = simulation.gather();
-    if (world->rank() == 0) {
-        std::set<std::int64_t> ids(all.id.begin(), all.id.end());
-        EXPECT_EQ(ids.size(), 400u);
-        EXPECT_EQ(*ids.begin(), 0);
-        EXPECT_EQ(*ids.rbegin(), 399);
+TEST(Mpi, BalancedCutsLeaveTheBusiestRankWithinOneColumnOfTheMean) {
+    // Cuts at count quantiles: each strip is off the ideal N / P by at most the largest column.
+    // Checked on states of the dam break as it spreads, rebuilt from their positions.
+    SerialComm serial;
+    Simulation run(scene("dam-break"), serial);
+    for (int round = 0; round < 4; ++round) {
+        const Particles state = run.gather();
+        Scene moment = run.scene();
+        moment.particles = {};
+        for (std::size_t id = 0; id < state.size(); ++id) moment.particles.points.push_back({state.x[id], state.y[id]});
+        Simulation parallel(moment, *world);
+        const CellGrid grid(moment.params.h);
+        std::vector<long> per_column(grid.domain_columns(), 0);
+        for (const double x : state.x) ++per_column[grid.column_of(x)];
+        const long largest = *std::max_element(per_column.begin(), per_column.end());
+        const double busiest = world->max_all(static_cast<double>(parallel.owned_count()));
+        EXPECT_LE(busiest, std::ceil(400.0 / world->size()) + largest) << "round " << round;
+        for (int s = 0; s < 1500; ++s) run.step();
     }
+}
+
+TEST(Mpi, MigrationMovesParticlesBetweenRanksAndKeepsEachOnceOwned) {
+    Simulation simulation(scene("dam-break"), *world);
+    const auto owner_by_id = [&] {
+        std::vector<std::int64_t> owner(simulation.global_count(), 0);
+        for (std::size_t k = 0; k < simulation.particles().size(); ++k) {
+            if (simulation.owned(k)) owner[static_cast<std::size_t>(simulation.particles().id[k])] += world->rank() + 1;
+        }
+        world->sum_all(owner);
+        return owner;
+    };
+    const auto before = owner_by_id();
+    for (int s = 0; s < 2000; ++s) simulation.step();
+    const auto after = owner_by_id();
+    std::size_t moved = 0;
+    std::vector<std::int64_t> count(after.size(), 0);
+    for (std::size_t k = 0; k < simulation.particles().size(); ++k) {
+        if (simulation.owned(k)) ++count[static_cast<std::size_t>(simulation.particles().id[k])];
+    }
+    world->sum_all(count);
+    for (std::size_t id = 0; id < after.size(); ++id) {
+        EXPECT_EQ(count[id], 1) << "id " << id;
+        if (after[id] != before[id]) ++moved;
+    }
+    // The fluid runs across the strips: on several ranks, particles change owner.
     if (world->size() > 1) {
-        EXPECT_NE(simulation.decomposition().cuts(), cuts_before) << "nothing migrated";
+        EXPECT_GT(moved, 10u);
+    } else {
+        EXPECT_EQ(moved, 0u);
     }
 }
 
@@ -140,9 +204,29 @@ TEST(Mpi, EnergiesAndStatesAreBitwiseThoseOfOneRank) {
     }
 }
 
+TEST(Mpi, ARestoredStateContinuesAsOnOneRank) {
+    // The kept state holds only owned particles: put back on several ranks, the run continues to
+    // the bits of an uninterrupted one-rank run (second-order scheme: accelerations kept too).
+    SerialComm serial;
+    const Scene dam = scene("dam-break", {"--T", "0.1", "--scheme", "second-order"});
+    Simulation parallel(dam, *world), reference(dam, serial);
+    for (int s = 0; s < 300; ++s) parallel.step();
+    const Snapshot kept = parallel.last_good_state();
+    for (int s = 0; s < 100; ++s) parallel.step();
+    parallel.restore(kept);
+    while (!parallel.finished()) parallel.step();
+    while (!reference.finished()) reference.step();
+    EXPECT_EQ(bits(parallel.energies().total), bits(reference.energies().total));
+    const Particles all = parallel.gather();
+    if (world->rank() == 0) {
+        const Particles one = reference.gather();
+        for (std::size_t id = 0; id < one.size(); ++id) EXPECT_EQ(bits(all.y[id]), bits(one.y[id])) << id;
+    }
+}
+
 TEST(Mpi, RebalanceMovesTheCutsAsTheColumnCollapses) {
     // The dam break starts in the left fifth of the box and runs to the far wall: cuts by count
-    // must follow it, keeping the busiest rank within 10 % of the mean (to a column's worth).
+    // must follow it.
     Simulation simulation(scene("dam-break", {"--T", "0.6"}), *world);
     const auto start = simulation.decomposition().cuts();
     while (!simulation.finished()) simulation.step();
@@ -152,11 +236,6 @@ TEST(Mpi, RebalanceMovesTheCutsAsTheColumnCollapses) {
         EXPECT_GT(end[1], start[1]) << "the first cut should move right with the fluid";
         EXPECT_LT(simulation.load_balance().mean_imbalance, 1.15);
     }
-    std::vector<std::int64_t> most = {static_cast<std::int64_t>(simulation.owned_count())};
-    const double busiest = world->max_all(static_cast<double>(most[0]));
-    const double mean = 400.0 / world->size();
-    // One column of the spread-out fluid holds a few particles: allow that much above 10 %.
-    EXPECT_LE(busiest, 1.1 * mean + 12) << "busiest rank owns " << busiest;
 }
 
 }  // namespace

@@ -100,15 +100,31 @@ TEST(Physics, ApproachWallsReverseWithoutMovingTheParticle) {
     EXPECT_DOUBLE_EQ(b.y, 0.009 + v_reflected * dt);  // still below h: not put back on the wall
 }
 
-TEST(Physics, TwoParticlesStayOnTheirVerticalLine) {
+TEST(Physics, TwoParticlesStayOnTheirVerticalLineAndThePressureBouncesTheUpperOne) {
+    // The upper particle falls from 0.5 m onto the one resting on the floor. The pressure force
+    // turns it before it reaches the floor and throws it back up higher than the floor could: a
+    // wall bounce with e = 0.5 keeps a quarter of the fall, 0.01 + 0.49 / 4 = 0.1325 m at most.
     SerialComm comm;
     Simulation simulation(coursework("two-particles", {"--T", "1"}), comm);
-    while (!simulation.finished()) simulation.step();
-    for (const std::int64_t id : {0, 1}) {
-        EXPECT_EQ(body(simulation, id).x, 0.5);
-        EXPECT_EQ(body(simulation, id).vx, 0.0);
+    const double h = simulation.params().h;
+    double lowest = 1.0, highest_after = 0.0;
+    while (!simulation.finished()) {
+        simulation.step();
+        const double y = body(simulation, 0).y;
+        if (y < lowest) {
+            lowest = y;
+            highest_after = 0.0;
+        }
+        highest_after = std::max(highest_after, y);
+        for (const std::int64_t id : {0, 1}) {
+            ASSERT_EQ(body(simulation, id).x, 0.5);
+            ASSERT_EQ(body(simulation, id).vx, 0.0);
+        }
     }
-    EXPECT_LT(body(simulation, 0).y - body(simulation, 1).y, 0.5);  // they did interact and fall
+    EXPECT_EQ(body(simulation, 1).y, h);            // the lower one never left the floor
+    EXPECT_GT(lowest, h);                            // the upper one never reached it,
+    EXPECT_LT(lowest - h, h);                        // coming within the kernel's reach,
+    EXPECT_GT(highest_after, 0.3);                   // and went back up beyond any wall bounce
 }
 
 TEST(Physics, ThreeParticlesKeepTheirMirrorSymmetry) {

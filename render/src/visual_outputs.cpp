@@ -83,23 +83,19 @@ int run_program(const std::vector<std::string>& args) {
 struct Statistics {
     long frames = 0, vtp_files = 0, plots = 0;
     double render_seconds = 0, png_seconds = 0, vtp_seconds = 0, plot_seconds = 0;
+    double waiting_seconds = 0;  ///< the solver's wait for the worker (on the ranks' side)
 };
 
 struct Wanted {
     bool frames, vtp, plot, movie;
 };
 
-class SnapshotObserver final : public Observer {
+// What the visual observers share on rank 0: the thread that owns every VTK object and writes the
+// files, at most two snapshots in flight, and what it measured.
+class VisualPipeline {
 public:
-    SnapshotObserver(const RunConfig& config, Wanted wanted, Simulation& simulation,
-                     std::shared_ptr<Statistics> statistics)
-        : config_(config),
-          wanted_(wanted),
-          statistics_(std::move(statistics)),
-          wait_stage_(simulation.timers().add("wait for output")),
-          timers_(simulation.timers()),
-          pvd_(config.output_dir / "particles.pvd") {
-        if (simulation.comm().rank() != 0) return;
+    VisualPipeline(const RunConfig& config, Wanted wanted)
+        : config_(config), wanted_(wanted), pvd_(config.output_dir / "particles.pvd") {
         if (wanted_.frames) {
             fs::create_directories(config_.output_dir / "frames");
             remove_old_series(config_.output_dir / "frames", std::regex(R"(frame_\d{6}\.png)"));
@@ -111,84 +107,58 @@ public:
         worker_ = std::make_unique<render::OutputWorker>(2);
     }
 
-    ~SnapshotObserver() override {
+    ~VisualPipeline() {
         // The frame pipeline holds a GL context made on the worker: release it there too.
-        if (!worker_) return;
         try {
             worker_->submit([this] { renderer_.reset(); });
         } catch (...) {  // the worker failed earlier; the renderer then goes with this object
         }
     }
+    VisualPipeline(const VisualPipeline&) = delete;
+    VisualPipeline& operator=(const VisualPipeline&) = delete;
 
-    void start(const Simulation& simulation) override {
-        record_energies(simulation);
-        if (snapshots()) snapshot(simulation);
-    }
+    const Statistics& statistics() const { return statistics_; }
 
-    void after_step(const Simulation& simulation) override {
-        if (!simulation.at_sample()) return;  // adaptive mode: between output times
-        record_energies(simulation);
-        if (snapshots() && simulation.samples_done() % config_.scene.visuals.frame_every == 0) snapshot(simulation);
-    }
+    void record(double time, const Energies& e) { samples_.push_back({time, e.kinetic, e.potential, e.total}); }
 
-    void finish(const Simulation& simulation) override {
-        if (simulation.comm().rank() != 0) return;
-        if (wanted_.plot) {
-            auto timer = timers_.time(wait_stage_);
-            worker_->submit([this, samples = samples_] { plot(samples); });
-        }
-        {
-            auto timer = timers_.time(wait_stage_);
-            worker_->finish();
-        }
-        if (!wanted_.frames) return;
-        const fs::path pattern = config_.output_dir / "frames" / "frame_%06d.png";
-        const fs::path movie = config_.output_dir / "movie.mp4";
-        if (!config_.quiet) {
-            std::fprintf(stderr, "frames: ffmpeg -framerate 30 -i '%s' -pix_fmt yuv420p '%s'\n", pattern.c_str(),
-                         movie.c_str());
-        }
-        if (!config_.movie) return;
-        if (render::find_program("ffmpeg").empty()) {
-            throw std::runtime_error("--movie: ffmpeg is not on the PATH (install the ffmpeg package)");
-        }
-        const int status = run_program({"ffmpeg", "-y", "-v", "error", "-framerate", "30", "-i", pattern.string(),
-                                        "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", movie.string()});
-        if (status != 0) throw std::runtime_error("--movie: ffmpeg failed with exit code " + std::to_string(status));
-    }
-
-private:
-    bool snapshots() const { return config_.scene.visuals.snapshots() && (wanted_.frames || wanted_.vtp); }
-
-    void record_energies(const Simulation& simulation) {
-        if (simulation.comm().rank() != 0 || !wanted_.plot) return;
-        const Energies& e = simulation.energies();
-        samples_.push_back({simulation.time(), e.kinetic, e.potential, e.total});
-    }
-
-    void snapshot(const Simulation& simulation) {
-        Particles all = simulation.gather();  // collective
-        if (simulation.comm().rank() != 0) return;
+    // A .vtp file and a frame of the gathered particles, and the energy plot so far when the scene
+    // redraws it at every frame.
+    void snapshot(Particles all, double time) {
         if (frame_ == 0) {
-            style_ = {config_.scene.visuals.color_by, config_.scene.visuals.color_range,
-                      config_.scene.visuals.width,    config_.scene.visuals.height,
-                      config_.scene.params.h,         config_.scene.name,
-                      config_.scene.box};
-            if (style_.range[0] == style_.range[1]) style_.range = default_range(config_.scene, all);
+            const Scene& scene = config_.scene;
+            style_ = {scene.visuals.color_by, scene.visuals.color_range, scene.visuals.width, scene.visuals.height,
+                      scene.params.h,         scene.name,                scene.box};
+            if (style_.range[0] == style_.range[1]) style_.range = default_range(scene, all);
         }
         auto samples =
             config_.scene.visuals.refresh_energy_plot && wanted_.plot ? samples_ : std::vector<render::EnergySample>{};
-        auto timer = timers_.time(wait_stage_);
-        worker_->submit(
-            [this, all = std::move(all), time = simulation.time(), frame = frame_++, samples = std::move(samples)] {
-                write(all, time, frame);
-                if (!samples.empty()) plot(samples);
-            });
+        submit([this, all = std::move(all), time, frame = frame_++, samples = std::move(samples)] {
+            write(all, time, frame);
+            if (!samples.empty()) plot(samples);
+        });
+    }
+
+    void submit_plot() {
+        submit([this, samples = samples_] { plot(samples); });
+    }
+
+    // Waits until every file is written; rethrows the worker's first failure.
+    void drain() {
+        const auto start = Clock::now();
+        worker_->finish();
+        statistics_.waiting_seconds += seconds_since(start);
+    }
+
+private:
+    void submit(render::OutputWorker::Job job) {
+        const auto start = Clock::now();
+        worker_->submit(std::move(job));
+        statistics_.waiting_seconds += seconds_since(start);
     }
 
     // On the worker thread: the only thread that touches VTK.
     void write(const Particles& all, double time, long frame) {
-        Statistics& s = *statistics_;
+        Statistics& s = statistics_;
         if (wanted_.vtp) {
             const auto start = Clock::now();
             const std::string name = numbered("particles", frame, "vtp");
@@ -214,15 +184,13 @@ private:
         const auto start = Clock::now();
         render::draw_energy_plot(samples, config_.scene.name, config_.scene.visuals.width, config_.scene.visuals.height,
                                  config_.output_dir / "energy.png");
-        statistics_->plot_seconds += seconds_since(start);
-        ++statistics_->plots;
+        statistics_.plot_seconds += seconds_since(start);
+        ++statistics_.plots;
     }
 
     const RunConfig& config_;
     Wanted wanted_;
-    std::shared_ptr<Statistics> statistics_;
-    int wait_stage_;
-    StageTimers& timers_;
+    Statistics statistics_;
     render::PvdCollection pvd_;
     render::FrameStyle style_;
     std::vector<render::EnergySample> samples_;
@@ -231,18 +199,77 @@ private:
     std::unique_ptr<render::OutputWorker> worker_;  // last: joined first, while the rest still exists
 };
 
+// energy.png: a sample at every output time, drawn at the end (and, with refresh-energy-plot,
+// at every frame by the snapshot series, which comes after this observer).
+class EnergyPlot final : public Observer {
+public:
+    explicit EnergyPlot(std::shared_ptr<VisualPipeline> pipeline)
+        : Observer({.at_start = true, .every_output = 1}), pipeline_(std::move(pipeline)) {}
+    void observe(const RunView& run) override {
+        if (pipeline_) pipeline_->record(run.clock().time, run.energies());
+    }
+    void finish(const RunView&) override {
+        if (!pipeline_) return;
+        pipeline_->submit_plot();
+        pipeline_->drain();
+    }
+
+private:
+    std::shared_ptr<VisualPipeline> pipeline_;  // null on the ranks that do not write
+};
+
+// The .vtp series and the frames: at the start, every frame-every output times, and at the end of
+// a completed run whose T is not a multiple of the frame interval.
+class SnapshotSeries final : public Observer {
+public:
+    SnapshotSeries(const RunConfig& config, Wanted wanted, std::shared_ptr<VisualPipeline> pipeline)
+        : Observer({.at_start = true, .every_output = config.scene.visuals.frame_every, .at_final_state = true}),
+          config_(config),
+          wanted_(wanted),
+          pipeline_(std::move(pipeline)) {}
+
+    void observe(const RunView& run) override {
+        Particles all = run.gather();  // collective
+        if (pipeline_) pipeline_->snapshot(std::move(all), run.clock().time);
+    }
+
+    void finish(const RunView&) override {
+        if (!pipeline_) return;
+        pipeline_->drain();
+        if (!wanted_.frames) return;
+        const fs::path pattern = config_.output_dir / "frames" / "frame_%06d.png";
+        const fs::path movie = config_.output_dir / "movie.mp4";
+        if (!config_.quiet) {
+            std::fprintf(stderr, "frames: ffmpeg -framerate 30 -i '%s' -pix_fmt yuv420p '%s'\n", pattern.c_str(),
+                         movie.c_str());
+        }
+        if (!config_.movie) return;
+        if (render::find_program("ffmpeg").empty()) {
+            throw std::runtime_error("--movie: ffmpeg is not on the PATH (install the ffmpeg package)");
+        }
+        const int status = run_program({"ffmpeg", "-y", "-v", "error", "-framerate", "30", "-i", pattern.string(),
+                                        "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", movie.string()});
+        if (status != 0) throw std::runtime_error("--movie: ffmpeg failed with exit code " + std::to_string(status));
+    }
+
+private:
+    const RunConfig& config_;
+    Wanted wanted_;
+    std::shared_ptr<VisualPipeline> pipeline_;  // null on the ranks that do not write
+};
+
 // A run that went unstable stops at its last good state: this writes it as last_good_state.vtp,
 // whatever the frame settings, so that the state before the blow-up can be looked at.
 class LastGoodState final : public Observer {
 public:
-    explicit LastGoodState(fs::path file) : file_(std::move(file)) {}
-    void start(const Simulation& simulation) override {
-        if (simulation.comm().rank() == 0) fs::remove(file_);  // a previous run's
+    explicit LastGoodState(fs::path file) : Observer({.at_start = true}), file_(std::move(file)) {}
+    void observe(const RunView& run) override {
+        if (run.writes_files()) fs::remove(file_);  // a previous run's
     }
-    void finish(const Simulation& simulation) override {
-        if (!simulation.went_unstable()) return;
-        const Particles all = simulation.gather();  // collective
-        if (simulation.comm().rank() == 0) render::write_vtp(all, file_);
+    void finish(const RunView& run) override {
+        if (!run.went_unstable()) return;
+        const Particles all = run.gather();  // collective
+        if (run.writes_files()) render::write_vtp(all, file_);
     }
 
 private:
@@ -251,13 +278,18 @@ private:
 
 class VtkVisualOutputs final : public VisualOutputs {
 public:
-    VtkVisualOutputs(const RunConfig& config, Wanted wanted, std::unique_ptr<render::HeadlessDisplay> display)
-        : config_(config), wanted_(wanted), display_(std::move(display)), statistics_(std::make_shared<Statistics>()) {}
+    VtkVisualOutputs(const RunConfig& config, Wanted wanted, std::unique_ptr<render::HeadlessDisplay> display,
+                     bool writes_files)
+        : config_(config), wanted_(wanted), writes_files_(writes_files), display_(std::move(display)) {}
 
-    void add_observers(Simulation& simulation, Observers& observers) override {
+    void add_observers(Observers& observers) override {
         observers.push_back(std::make_unique<LastGoodState>(config_.output_dir / "last_good_state.vtp"));
-        if (!wanted_.frames && !wanted_.vtp && !wanted_.plot) return;
-        observers.push_back(std::make_unique<SnapshotObserver>(config_, wanted_, simulation, statistics_));
+        const bool snapshots = wanted_.frames || wanted_.vtp;
+        if (!snapshots && !wanted_.plot) return;
+        if (writes_files_) pipeline_ = std::make_shared<VisualPipeline>(config_, wanted_);
+        // The plot's sample of a moment is recorded before that moment's snapshot, which may redraw it.
+        if (wanted_.plot) observers.push_back(std::make_unique<EnergyPlot>(pipeline_));
+        if (snapshots) observers.push_back(std::make_unique<SnapshotSeries>(config_, wanted_, pipeline_));
     }
 
     std::string render_mode() const override {
@@ -266,7 +298,7 @@ public:
     }
 
     std::vector<std::pair<std::string, double>> statistics() const override {
-        const Statistics& s = *statistics_;
+        const Statistics s = pipeline_ ? pipeline_->statistics() : Statistics{};
         const auto per = [](double seconds, long count) { return count > 0 ? seconds / count : 0.0; };
         return {{"frames", s.frames},
                 {"vtp_files", s.vtp_files},
@@ -275,14 +307,16 @@ public:
                 {"seconds_per_frame_png", per(s.png_seconds, s.frames)},
                 {"seconds_per_vtp", per(s.vtp_seconds, s.vtp_files)},
                 {"seconds_per_energy_plot", per(s.plot_seconds, s.plots)},
+                {"seconds_waiting_for_output", s.waiting_seconds},
                 {"xvfb_pid", display_ ? static_cast<double>(display_->server()) : 0.0}};
     }
 
 private:
     RunConfig config_;
     Wanted wanted_;
+    bool writes_files_;
     std::unique_ptr<render::HeadlessDisplay> display_;
-    std::shared_ptr<Statistics> statistics_;
+    std::shared_ptr<VisualPipeline> pipeline_;  // after the display: goes first
 };
 
 }  // namespace
@@ -310,7 +344,7 @@ std::unique_ptr<VisualOutputs> prepare_visual_outputs(const RunConfig& config, C
     }
     // Every rank learns whether rank 0 can render, before anything is written.
     if (comm.size() == 1 ? !failure.empty() : comm.any(!failure.empty())) throw CannotRender(failure);
-    return std::make_unique<VtkVisualOutputs>(config, wanted, std::move(display));
+    return std::make_unique<VtkVisualOutputs>(config, wanted, std::move(display), comm.rank() == 0);
 }
 
 }  // namespace sph

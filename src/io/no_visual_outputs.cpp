@@ -9,7 +9,7 @@ namespace {
 
 class WithoutVtk final : public VisualOutputs {
 public:
-    void add_observers(Simulation&, Observers&) override {}
+    void add_observers(Observers&) override {}
     std::string render_mode() const override { return "none (built without VTK)"; }
     std::vector<std::pair<std::string, double>> statistics() const override { return {}; }
 };

@@ -23,9 +23,9 @@ std::string positions_text(const Particles& particles) {
     return text;
 }
 
-void PositionsFile::finish(const Simulation& simulation) {
-    const Particles all = simulation.gather();  // collective: every rank takes part
-    if (simulation.comm().rank() != 0) return;
+void PositionsFile::finish(const RunView& run) {
+    const Particles all = run.gather();  // collective: every rank takes part
+    if (!run.writes_files()) return;
     const std::string text = positions_text(all);
     std::ofstream file(path_, std::ios::out | std::ios::trunc);
     file.write(text.data(), static_cast<std::streamsize>(text.size()));

@@ -1,7 +1,6 @@
 #include "sph/io/run_report.hpp"
 
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -11,21 +10,15 @@
 
 namespace sph {
 
-void RunReport::start(const Simulation&) {
-    started_ = std::chrono::steady_clock::now();
-}
-
-void RunReport::finish(const Simulation& simulation) {
-    const ErrorProxies proxies = simulation.error_proxies();  // collective
+void RunReport::finish(const RunView& run) {
+    const ErrorProxies proxies = run.error_proxies();  // collective
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     // Every rank's stage times (collective), to see where ranks wait for each other.
-    const auto& mine = simulation.timers().seconds();
-    const auto* raw = reinterpret_cast<const std::byte*>(mine.data());
-    const auto per_rank = simulation.comm().gather_to_root(Bytes(raw, raw + mine.size() * sizeof(double)));
-    if (simulation.comm().rank() != 0) return;
-    const Scene& scene = simulation.scene();
+    const auto per_rank = run.stage_seconds_per_rank();
+    if (!run.writes_files()) return;
+    const Scene& scene = run.scene();
     const ModelParams& p = scene.params;
-    const double particle_steps = static_cast<double>(simulation.global_count()) * simulation.steps_done();
+    const double particle_steps = static_cast<double>(run.particle_count()) * run.clock().steps;
 
     nlohmann::ordered_json report;
     report["scene"] = scene.name;
@@ -41,36 +34,32 @@ void RunReport::finish(const Simulation& simulation) {
         if (scene.terms.has(term)) terms.push_back(word);
     }
     report["terms"] = terms;
-    report["particles"] = simulation.global_count();
-    report["mass"] = simulation.mass();
-    report["ranks"] = simulation.comm().size();
-    const LoadBalance& balance = simulation.load_balance();
+    report["particles"] = run.particle_count();
+    report["mass"] = run.mass();
+    report["ranks"] = run.ranks();
+    const LoadBalance& balance = run.load_balance();
     report["load_imbalance"] = {{"mean", balance.mean_imbalance},
                                 {"last", balance.last_imbalance},
                                 {"rebalances", balance.rebalances},
-                                {"column_cuts", simulation.decomposition().cuts()}};
-    report["outcome"] = simulation.went_unstable() ? "unstable" : "completed";
-    if (simulation.went_unstable()) report["instability"] = simulation.instability();
-    report["steps"] = simulation.steps_done();
-    report["simulated_time_s"] = simulation.time();
+                                {"column_cuts", run.strip_cuts()}};
+    report["outcome"] = run.went_unstable() ? "unstable" : "completed";
+    if (run.went_unstable()) report["instability"] = run.instability();
+    report["steps"] = run.clock().steps;
+    report["simulated_time_s"] = run.clock().time;
     report["wall_time_s"] = wall;
     report["particle_steps_per_second"] = wall > 0 ? particle_steps / wall : 0.0;
-    auto stages = nlohmann::ordered_json::object();
-    const auto& names = simulation.timers().names();
-    for (std::size_t s = 0; s < names.size(); ++s) stages[names[s]] = simulation.timers().seconds()[s];
-    report["stage_seconds"] = stages;
+    const auto stage_table = [](const std::vector<std::pair<std::string, double>>& stages) {
+        auto table = nlohmann::ordered_json::object();
+        for (const auto& [name, seconds] : stages) table[name] = seconds;
+        return table;
+    };
+    report["stage_seconds"] = stage_table(run.stage_seconds());
     if (per_rank.size() > 1) {
         auto ranks = nlohmann::ordered_json::array();
-        for (const Bytes& bytes : per_rank) {
-            std::vector<double> seconds(bytes.size() / sizeof(double));
-            std::memcpy(seconds.data(), bytes.data(), seconds.size() * sizeof(double));
-            auto row = nlohmann::ordered_json::object();
-            for (std::size_t s = 0; s < names.size() && s < seconds.size(); ++s) row[names[s]] = seconds[s];
-            ranks.push_back(row);
-        }
+        for (const auto& stages : per_rank) ranks.push_back(stage_table(stages));
         report["stage_seconds_per_rank"] = ranks;
     }
-    const StepRecord& record = simulation.step_record();
+    const StepRecord& record = run.step_record();
     const auto range = [&](const StepRecord::Range& r) {
         nlohmann::ordered_json out;
         if (r.min == no_limit) return nlohmann::ordered_json(nullptr);
@@ -87,18 +76,18 @@ void RunReport::finish(const Simulation& simulation) {
                                       {"steps_it_set_dt", record.binding_steps(which)}};
     }
     limits["dt_s"] = range(record.dt_range());
-    if (simulation.first_excess().step >= 0) limits["first_excess"] = simulation.first_excess().message();
+    if (run.first_excess().step >= 0) limits["first_excess"] = run.first_excess().message();
     report["time_step_limits"] = limits;
     report["error_proxies"] = {{"max_density_deviation", proxies.max_density_deviation},
                                {"mean_density_deviation", proxies.mean_density_deviation},
                                {"wall_energy_removed", proxies.wall_energy_removed},
                                {"max_speed", proxies.max_speed},
                                {"max_mach_number", p.k > 0 ? proxies.max_speed / std::sqrt(p.k) : 0.0}};
-    const Energies& e = simulation.energies();
-    report["initial_elastic_energy"] = simulation.initial_elastic_energy();
-    report["energy_check"] = {{"baseline_total", simulation.energy_baseline().total},
-                              {"baseline_elastic", simulation.energy_baseline().elastic},
-                              {"energy_scale", simulation.energy_scale()},
+    const Energies& e = run.energies();
+    report["initial_elastic_energy"] = run.initial_elastic_energy();
+    report["energy_check"] = {{"baseline_total", run.energy_baseline().total},
+                              {"baseline_elastic", run.energy_baseline().elastic},
+                              {"energy_scale", run.energy_scale()},
                               {"tolerance", energy_growth_tolerance}};
     report["final_energies"] = {{"kinetic", e.kinetic}, {"potential", e.potential}, {"total", e.total}};
     auto rendering = nlohmann::ordered_json::object();

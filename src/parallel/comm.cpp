@@ -1,6 +1,9 @@
 #include "sph/parallel/comm.hpp"
 
+#include <algorithm>
 #include <cstdlib>
+
+#include "sph/parallel/mpi_comm.hpp"
 
 namespace sph {
 
@@ -22,6 +25,20 @@ void sum_all(Comm& comm, std::initializer_list<ExactSum*> sums) {
         at += ExactSum::limb_count;
         *sum = ExactSum::from_raw(limbs, *at++ != 0);
     }
+}
+
+bool started_by_launcher() {
+    for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE", "SLURM_PROCID"}) {
+        if (std::getenv(name) != nullptr) return true;
+    }
+    return false;
+}
+
+int launcher_world_size() {
+    for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "SLURM_NTASKS"}) {
+        if (const char* value = std::getenv(name)) return std::max(1, std::atoi(value));
+    }
+    return 1;
 }
 
 void SerialComm::abort(int exit_code) {

@@ -102,14 +102,6 @@ private:
     int rank_ = 0, size_ = 1;
 };
 
-// Launchers set these in every process they start: Open MPI, PMIx, MPICH/Hydra, Slurm.
-bool started_by_launcher() {
-    for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_SIZE", "SLURM_PROCID"}) {
-        if (std::getenv(name) != nullptr) return true;
-    }
-    return false;
-}
-
 }  // namespace
 
 std::unique_ptr<Comm> make_world_comm(int& argc, char**& argv) {

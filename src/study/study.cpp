@@ -38,7 +38,7 @@ RunResult run_scene(const Scene& scene, const SampleHook& at_sample) {
     try {
         while (!simulation.finished()) {
             simulation.step();
-            if (!simulation.at_sample()) continue;
+            if (!simulation.clock().at_output) continue;
             // Measured as the blow-up test does: above the baseline after step 1 and its elastic energy.
             const auto& baseline = simulation.energy_baseline();
             const double reference = baseline.set ? baseline.total + baseline.elastic : initial;

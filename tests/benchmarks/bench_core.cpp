@@ -3,7 +3,14 @@
 // particle-steps per second for BM_Step.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <numeric>
+#include <random>
+
 #include "sph/io/run_config.hpp"
+#include "sph/model/density.hpp"
+#include "sph/model/integrator.hpp"
+#include "sph/model/pair_loop.hpp"
 #include "sph/run/simulation.hpp"
 
 namespace {
@@ -27,14 +34,38 @@ Developed& developed() {
     return state;
 }
 
-void BM_GridBin(benchmark::State& state) {
-    sph::Particles particles = developed().simulation.particles();
+// Binning as a step meets it: last step's cell order with the positions one step on (nearly
+// sorted), and, for the worst case, a random order. Each iteration bins a fresh copy; the copy
+// is not timed.
+void bin_benchmark(benchmark::State& state, const sph::Particles& unsorted) {
     sph::CellGrid grid(developed().simulation.params().h);
+    sph::Particles particles;
     for (auto _ : state) {
+        state.PauseTiming();
+        particles = unsorted;
+        state.ResumeTiming();
         grid.bin(particles);
         benchmark::DoNotOptimize(particles.x.data());
     }
-    state.SetItemsProcessed(state.iterations() * static_cast<long>(particles.size()));
+    state.SetItemsProcessed(state.iterations() * static_cast<long>(unsorted.size()));
+}
+
+void BM_GridBin(benchmark::State& state) {
+    sph::Particles moved = developed().simulation.particles();
+    sph::drift(moved, developed().simulation.params().dt);  // one step on
+    bin_benchmark(state, moved);
+}
+
+void BM_GridBinShuffled(benchmark::State& state) {
+    const sph::Particles& sorted = developed().simulation.particles();
+    std::vector<std::uint32_t> order(sorted.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::shuffle(order.begin(), order.end(), std::mt19937(3));
+    sph::Particles shuffled = sorted;
+    std::vector<double> scratch;
+    std::vector<std::int64_t> id_scratch;
+    shuffled.permute(order, scratch, id_scratch);
+    bin_benchmark(state, shuffled);
 }
 
 void BM_Density(benchmark::State& state) {
@@ -96,6 +127,7 @@ void BM_BlockDropWholeRun(benchmark::State& state) {
 }
 
 BENCHMARK(BM_GridBin)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GridBinShuffled)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Density)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Forces)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Step)->Unit(benchmark::kMillisecond);

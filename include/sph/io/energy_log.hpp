@@ -8,16 +8,14 @@
 
 namespace sph {
 
-/// energy.txt (model.md, "Energies"): `t Ek Ep Et` at t = 0 and after every step, 17 digits.
+/// energy.txt (model.md, "Energies"): `t Ek Ep Et` at t = 0 and at every output time, 17 digits.
 class EnergyLog final : public Observer {
 public:
     explicit EnergyLog(std::filesystem::path file);
-    void start(const Simulation& simulation) override;
-    void after_step(const Simulation& simulation) override;
-    void finish(const Simulation& simulation) override;
+    void observe(const RunView& run) override;
+    void finish(const RunView& run) override;
 
 private:
-    void append(const Simulation& simulation);
     void flush();
 
     std::filesystem::path path_;

@@ -9,8 +9,8 @@ namespace sph {
 /// output.txt (model.md): the final positions, `x y` per line, in particle id order, 17 digits.
 class PositionsFile final : public Observer {
 public:
-    explicit PositionsFile(std::filesystem::path file) : path_(std::move(file)) {}
-    void finish(const Simulation& simulation) override;
+    explicit PositionsFile(std::filesystem::path file) : Observer({}), path_(std::move(file)) {}
+    void finish(const RunView& run) override;
 
 private:
     std::filesystem::path path_;

@@ -8,13 +8,12 @@
 namespace sph {
 
 /// The progress line on stderr (only when stderr is a terminal) and the summary at the end: what
-/// the run cost and the proxies of its accuracy.
+/// the run cost and the proxies of its accuracy. The run's clock starts at construction.
 class Progress final : public Observer {
 public:
-    Progress(bool live_line, std::string output_dir) : live_line_(live_line), output_dir_(std::move(output_dir)) {}
-    void start(const Simulation& simulation) override;
-    void after_step(const Simulation& simulation) override;
-    void finish(const Simulation& simulation) override;
+    Progress(bool live_line, std::string output_dir);
+    void observe(const RunView& run) override;
+    void finish(const RunView& run) override;
 
 private:
     using Clock = std::chrono::steady_clock;
@@ -26,7 +25,8 @@ private:
 /// Fixed mode: says once, on stderr, when dt first exceeds a stability bound (even with --quiet).
 class LimitWarning final : public Observer {
 public:
-    void after_step(const Simulation& simulation) override;
+    LimitWarning() : Observer({.every_step = 1}) {}
+    void observe(const RunView& run) override;
 
 private:
     bool said_ = false;

@@ -3,17 +3,18 @@
 #include <chrono>
 #include <filesystem>
 
-#include "sph/run/observer.hpp"
 #include "sph/io/visual_outputs.hpp"
+#include "sph/run/observer.hpp"
 
 namespace sph {
 
 /// run.json: the resolved parameters, the size and cost of the run and the time of every stage.
+/// The run's wall time counts from this observer's construction, just before the first step.
 class RunReport final : public Observer {
 public:
-    RunReport(std::filesystem::path file, const VisualOutputs& visuals) : path_(std::move(file)), visuals_(visuals) {}
-    void start(const Simulation& simulation) override;
-    void finish(const Simulation& simulation) override;
+    RunReport(std::filesystem::path file, const VisualOutputs& visuals)
+        : Observer({}), path_(std::move(file)), visuals_(visuals), started_(std::chrono::steady_clock::now()) {}
+    void finish(const RunView& run) override;
 
 private:
     std::filesystem::path path_;

@@ -1,27 +1,48 @@
 #pragma once
-// Observers turn a run into files and messages. The solver calls each one at the start, after
-// every step and at the end on every rank; each decides for itself when it acts (every k steps,
-// at the end) and gets read-only access to the simulation. Observers that need the whole set call
-// the collective Simulation::gather at the same steps on every rank; only rank 0 writes files.
-// The one rule: an observer makes its collective calls before anything that can fail on one rank
-// only (a write), so that a failure never leaves the ranks in different collectives.
+// Observers turn a run into files and messages. Each says when it wants to act with a Trigger,
+// which the loop (run_to_end) evaluates, and sees the run through a read-only RunView. Observers
+// that need the whole set call the collective RunView::gather at the same moments on every rank
+// (their triggers are the same everywhere); only rank 0 writes files. The one rule: an observer
+// makes its collective calls before anything that can fail on one rank only (a write), so that
+// a failure never leaves the ranks in different collectives.
 // A scene that asks for no output constructs no observer.
 
 #include <memory>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
+#include "sph/run/run_view.hpp"
 #include "sph/run/simulation.hpp"
 
 namespace sph {
 
+/// When an observer acts.
+struct Trigger {
+    bool at_start = false;        ///< the initial state, after mass rescaling
+    long every_output = 0;        ///< at every K-th output time t = K dt, 2K dt, ...; 0: never
+    long every_step = 0;          ///< after every K-th step; 0: never
+    bool at_final_state = false;  ///< the final state of a completed run, unless it acted there already
+
+    /// Whether it fires for the state after a step.
+    bool fires_after(const StepClock& clock) const {
+        return (every_step > 0 && clock.steps % every_step == 0) ||
+               (every_output > 0 && clock.at_output && clock.outputs % every_output == 0);
+    }
+};
+
 class Observer {
 public:
+    explicit Observer(Trigger trigger) : trigger_(trigger) {}
     virtual ~Observer() = default;
-    /// The initial state, after mass rescaling.
-    virtual void start(const Simulation&) {}
-    virtual void after_step(const Simulation&) {}
-    virtual void finish(const Simulation&) {}
+    const Trigger& trigger() const { return trigger_; }
+    /// The state, whenever the trigger fires.
+    virtual void observe(const RunView&) {}
+    /// Once at the end, completed or not (then with the last good state): close, write, report.
+    virtual void finish(const RunView&) {}
+
+private:
+    Trigger trigger_;
 };
 
 using Observers = std::vector<std::unique_ptr<Observer>>;
@@ -48,9 +69,9 @@ void on_all_ranks(Comm& comm, Action&& action) {
     if (comm.size() == 1 ? failed : comm.any(failed)) throw RankFailure(failure);
 }
 
-/// Runs the simulation to its last step, calling the observers; their time counts as the stage
-/// "observe" in the simulation's timers. Throws RankFailure on every rank if an observer failed
-/// on any. When the run goes unstable the observers still finish, with the last good state, and
+/// Runs the simulation to its last step, calling the observers when their triggers fire; their
+/// time counts as the stage "observe". Throws RankFailure on every rank if an observer failed on
+/// any. When the run goes unstable the observers still finish, with the last good state, and
 /// then Unstable is rethrown.
 void run_to_end(Simulation& simulation, Observers& observers);
 

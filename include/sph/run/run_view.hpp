@@ -1,0 +1,53 @@
+#pragma once
+// What observers see of a run: its figures and its particles, read-only. No communicator, no halo
+// slots, no timers to write to: the collective calls an observer may make are named here.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sph/run/simulation.hpp"
+
+namespace sph {
+
+class RunView {
+public:
+    /// `loop_timers`: the stages the loop times itself ("observe"), reported after the solver's.
+    RunView(const Simulation& simulation, const StageTimers& loop_timers)
+        : simulation_(simulation), loop_timers_(loop_timers) {}
+
+    const Scene& scene() const { return simulation_.scene(); }
+    const ModelParams& params() const { return simulation_.params(); }
+    const StepClock& clock() const { return simulation_.clock(); }
+    const Energies& energies() const { return simulation_.energies(); }
+    double mass() const { return simulation_.mass(); }
+    std::size_t particle_count() const { return simulation_.global_count(); }
+    bool went_unstable() const { return simulation_.went_unstable(); }
+    const std::string& instability() const { return simulation_.instability(); }
+    const StepRecord& step_record() const { return simulation_.step_record(); }
+    const LimitExcess& first_excess() const { return simulation_.first_excess(); }
+    double initial_elastic_energy() const { return simulation_.initial_elastic_energy(); }
+    double energy_scale() const { return simulation_.energy_scale(); }
+    const EnergyBaseline& energy_baseline() const { return simulation_.energy_baseline(); }
+    const LoadBalance& load_balance() const { return simulation_.load_balance(); }
+    const std::vector<int>& strip_cuts() const { return simulation_.decomposition().cuts(); }
+
+    /// Whether this rank writes the files (rank 0).
+    bool writes_files() const { return simulation_.comm().rank() == 0; }
+    int ranks() const { return simulation_.comm().size(); }
+
+    /// Every particle, in id order, on the rank that writes files; empty elsewhere. Collective.
+    Particles gather() const { return simulation_.gather(); }
+    /// Collective.
+    ErrorProxies error_proxies() const { return simulation_.error_proxies(); }
+    /// Seconds per stage on this rank: the step's, then the loop's.
+    std::vector<std::pair<std::string, double>> stage_seconds() const;
+    /// Every rank's stage_seconds(), indexed by rank, on the rank that writes files. Collective.
+    std::vector<std::vector<std::pair<std::string, double>>> stage_seconds_per_rank() const;
+
+private:
+    const Simulation& simulation_;
+    const StageTimers& loop_timers_;
+};
+
+}  // namespace sph

@@ -1,0 +1,208 @@
+#include "sph/parallel/halo_exchange.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include "sph/parallel/records.hpp"
+
+namespace sph {
+namespace {
+
+// What crosses between ranks for a particle that moves or is copied as halo.
+struct MovingParticle {
+    double x, y, vx, vy;
+    std::int64_t id;
+};
+
+// The second-order scheme's prediction also needs the last step's acceleration.
+struct AcceleratedParticle {
+    MovingParticle motion;
+    double ax, ay;
+};
+
+// What rank 0 gathers for observers that need the whole set.
+struct GatheredParticle {
+    double x, y, vx, vy, rho, p;
+    std::int64_t id;
+};
+
+template <typename Record>
+Record record_of(const Particles& p, std::size_t i) {
+    const MovingParticle motion{p.x[i], p.y[i], p.vx[i], p.vy[i], p.id[i]};
+    if constexpr (std::is_same_v<Record, MovingParticle>) {
+        return motion;
+    } else {
+        return {motion, p.ax[i], p.ay[i]};
+    }
+}
+
+void append_particle(Particles& p, const MovingParticle& m, double ax = 0.0, double ay = 0.0) {
+    p.x.push_back(m.x);
+    p.y.push_back(m.y);
+    p.vx.push_back(m.vx);
+    p.vy.push_back(m.vy);
+    p.ax.push_back(ax);
+    p.ay.push_back(ay);
+    p.id.push_back(m.id);
+    for (auto* field : {&p.rho, &p.p}) field->push_back(0.0);
+}
+
+void append_particle(Particles& p, const AcceleratedParticle& m) {
+    append_particle(p, m.motion, m.ax, m.ay);
+}
+
+}  // namespace
+
+HaloExchange::HaloExchange(Comm& comm, bool carry_accelerations)
+    : comm_(comm), carry_accelerations_(carry_accelerations), send_slots_(comm.size()), recv_slots_(comm.size()) {}
+
+void HaloExchange::own_all(std::size_t slots) {
+    owned_.assign(slots, 1);
+    owned_count_ = slots;
+}
+
+void HaloExchange::exchange_particles(Particles& particles, const StripDecomposition& strips, const CellGrid& grid) {
+    if (comm_.size() == 1) return;
+    if (carry_accelerations_) {
+        exchange_as<AcceleratedParticle>(particles, strips, grid);
+    } else {
+        exchange_as<MovingParticle>(particles, strips, grid);
+    }
+}
+
+template <typename Record>
+void HaloExchange::exchange_as(Particles& particles, const StripDecomposition& strips, const CellGrid& grid) {
+    // Receivers tell owned from halo by the column, with the same cuts as everyone.
+    const int self = comm_.rank();
+    std::vector<Bytes> outgoing(comm_.size());
+    keep_.assign(particles.size(), 0);
+    // Columns strictly inside this rank's strip: their particles stay and nobody needs them.
+    const int inner_begin = strips.cut(self) + 1, inner_end = strips.cut(self + 1) - 1;
+    for (std::size_t k = 0; k < particles.size(); ++k) {
+        if (!owned_[k]) continue;  // last step's halo copy: its owner sends a fresh one
+        const int column = grid.column_of(particles.x[k]);
+        if (column >= inner_begin && column < inner_end) {
+            keep_[k] = 1;
+            continue;
+        }
+        const int owner = strips.owner_of_column(column);
+        if (owner == self) {
+            keep_[k] = 1;
+        } else {
+            append_record(outgoing[owner], record_of<Record>(particles, k));
+        }
+        for (const int r : strips.halo_ranks(column)) {
+            if (r == self) {
+                keep_[k] = 1;  // leaving, but this rank still needs it as halo
+            } else {
+                append_record(outgoing[r], record_of<Record>(particles, k));
+            }
+        }
+    }
+    const auto incoming = comm_.exchange(outgoing);
+    for (const Bytes& from : incoming) {
+        for (const auto& m : records_of<Record>(from)) {
+            append_particle(particles, m);
+            keep_.push_back(1);
+        }
+    }
+}
+
+void HaloExchange::plan(std::size_t slots, const CellGrid& grid, const StripDecomposition& strips) {
+    own_all(slots);
+    if (comm_.size() == 1) return;
+    const int self = comm_.rank();
+    // Both sides walk the same global (cell, id) order, so the k-th value a rank sends to a
+    // neighbour is the k-th halo slot that neighbour fills with values from it.
+    for (int r = 0; r < comm_.size(); ++r) {
+        send_slots_[r].clear();
+        recv_slots_[r].clear();
+    }
+    // Only columns that another rank owns or needs as halo have slots to list: the strip's edges.
+    std::vector<int> edge_columns;
+    for (int column = 0; column < grid.columns(); ++column) {
+        const int global = grid.first_column() + column;
+        if (strips.owner_of_column(global) != self || !strips.halo_ranks(global).empty()) {
+            edge_columns.push_back(column);
+        }
+    }
+    // Rows outer, columns inner: slots come out in ascending (cell, id) order.
+    for (int row = 0; row < grid.rows(); ++row) {
+        for (const int column : edge_columns) {
+            const IndexRange cell = grid.cell(column, row);
+            const int global = grid.first_column() + column;
+            const int owner = strips.owner_of_column(global);
+            if (owner == self) {
+                for (const int r : strips.halo_ranks(global)) {
+                    for (std::uint32_t k = cell.begin; k < cell.end; ++k) send_slots_[r].push_back(k);
+                }
+            } else {
+                for (std::uint32_t k = cell.begin; k < cell.end; ++k) recv_slots_[owner].push_back(k);
+                std::fill(owned_.begin() + cell.begin, owned_.begin() + cell.end, 0);
+                owned_count_ -= cell.end - cell.begin;
+            }
+        }
+    }
+}
+
+void HaloExchange::exchange_field(std::vector<double>& field) {
+    if (comm_.size() == 1) return;
+    std::vector<Bytes> outgoing(comm_.size());
+    for (int r = 0; r < comm_.size(); ++r) {
+        for (const std::uint32_t k : send_slots_[r]) append_record(outgoing[r], field[k]);
+    }
+    const auto received = comm_.exchange(outgoing);
+    for (int s = 0; s < comm_.size(); ++s) {
+        const auto values = records_of<double>(received[s]);
+        if (values.size() != recv_slots_[s].size()) {
+            throw std::logic_error("halo values from rank " + std::to_string(s) + " do not match its halo");
+        }
+        for (std::size_t n = 0; n < values.size(); ++n) field[recv_slots_[s][n]] = values[n];
+    }
+}
+
+Particles HaloExchange::gather(const Particles& particles, std::size_t global_count) const {
+    Particles gathered;
+    const auto place = [&gathered](const GatheredParticle& g) {
+        const auto slot = static_cast<std::size_t>(g.id);
+        gathered.x[slot] = g.x;
+        gathered.y[slot] = g.y;
+        gathered.vx[slot] = g.vx;
+        gathered.vy[slot] = g.vy;
+        gathered.rho[slot] = g.rho;
+        gathered.p[slot] = g.p;
+        gathered.id[slot] = g.id;
+    };
+    const auto record = [&particles](std::size_t i) {
+        return GatheredParticle{particles.x[i],   particles.y[i], particles.vx[i], particles.vy[i],
+                                particles.rho[i], particles.p[i], particles.id[i]};
+    };
+    if (comm_.size() == 1) {  // no bytes to pack for a rank that gathers from itself
+        gathered.resize(global_count);
+        for (std::size_t i = 0; i < particles.size(); ++i) place(record(i));
+        return gathered;
+    }
+    std::vector<GatheredParticle> mine;
+    mine.reserve(owned_count_);
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+        if (owned_[i]) mine.push_back(record(i));
+    }
+    const auto all = gather_records<GatheredParticle>(comm_, mine);
+    if (comm_.rank() != 0) return gathered;
+    gathered.resize(global_count);
+    std::size_t count = 0;
+    for (const auto& from : all) {
+        for (const GatheredParticle& g : from) {
+            place(g);
+            ++count;
+        }
+    }
+    if (count != global_count) {
+        throw std::logic_error("gathered " + std::to_string(count) + " particles of " + std::to_string(global_count));
+    }
+    return gathered;
+}
+
+}  // namespace sph

@@ -1,0 +1,90 @@
+#include "sph/run/stability_guard.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sph/data/exact_sum.hpp"
+#include "sph/model/time_step.hpp"
+
+namespace sph {
+
+MotionSurvey survey_motion(const Particles& particles, const std::vector<std::uint8_t>& owned, double mass, double g,
+                           Comm& comm) {
+    ExactSum speed_squared, height;
+    double fastest2 = 0.0;
+    bool non_finite = false;
+    const std::size_t n = particles.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!owned[i]) continue;
+        const double speed2 = particles.vx[i] * particles.vx[i] + particles.vy[i] * particles.vy[i];
+        speed_squared.add(speed2);
+        height.add(particles.y[i]);
+        fastest2 = std::max(fastest2, speed2);
+        non_finite |= !std::isfinite(particles.x[i] + particles.y[i] + speed2);
+    }
+    sum_all(comm, {&speed_squared, &height});
+    double reduced[] = {fastest2, non_finite ? 1.0 : 0.0};
+    comm.max_all(reduced);
+    MotionSurvey survey;
+    survey.max_speed = std::sqrt(reduced[0]);
+    survey.non_finite = reduced[1] != 0.0 || !std::isfinite(reduced[0]);
+    survey.energies.kinetic = 0.5 * mass * speed_squared.value();
+    survey.energies.potential = mass * g * height.value();
+    survey.energies.total = survey.energies.kinetic + survey.energies.potential;
+    return survey;
+}
+
+ForceSurvey survey_forces(const Particles& p, const std::vector<std::uint8_t>& owned, double rho0, Comm& comm) {
+    ForceSurvey survey;
+    double max_acceleration2 = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!owned[i]) continue;
+        const double acceleration2 = p.ax[i] * p.ax[i] + p.ay[i] * p.ay[i];
+        survey.non_finite |= !std::isfinite(acceleration2 + p.rho[i]);
+        max_acceleration2 = std::max(max_acceleration2, acceleration2);
+        survey.max_density = std::max(survey.max_density, p.rho[i]);
+        survey.min_density = std::min(survey.min_density, p.rho[i]);
+        survey.deviation_units +=
+            static_cast<std::int64_t>(std::min(std::abs(p.rho[i] - rho0) / rho0, 64.0) * 0x1p30);
+    }
+    double reduced[] = {max_acceleration2, survey.max_density, -survey.min_density, survey.non_finite ? 1.0 : 0.0};
+    comm.max_all(reduced);
+    survey.max_acceleration = std::sqrt(reduced[0]);
+    survey.max_density = reduced[1];
+    survey.min_density = -reduced[2];
+    survey.non_finite = reduced[3] != 0.0;
+    return survey;
+}
+
+double elastic_energy(const Particles& particles, const std::vector<std::uint8_t>& owned, double mass,
+                      const Scene& scene, Comm& comm) {
+    // Per unit mass, the integral of p / rho^2 from rho0 to rho with p = k (rho - rho0).
+    if (!scene.terms.has(Term::pressure)) return 0.0;
+    ExactSum elastic;
+    const double rho0 = scene.params.rho0;
+    for (std::size_t k = 0; k < particles.size(); ++k) {
+        const double ratio = particles.rho[k] / rho0;
+        if (owned[k]) elastic.add(std::log(ratio) + 1.0 / ratio - 1.0);
+    }
+    sum_all(comm, {&elastic});
+    return mass * scene.params.k * elastic.value();
+}
+
+StabilityGuard::StabilityGuard(const Scene& scene, double energy_scale)
+    : speed_limit_(scene.stepping.blow_up_speed * reference_speed(scene)),
+      blow_up_density_(scene.stepping.blow_up_density * scene.params.rho0),
+      energy_scale_(energy_scale) {}
+
+std::optional<Problem> StabilityGuard::check_motion(const MotionSurvey& survey) const {
+    if (survey.non_finite || !std::isfinite(survey.energies.total)) return Problem::non_finite;
+    if (survey.max_speed > speed_limit_) return Problem::speed;
+    // Walls and viscosity only take energy, and pressure can only give back what compression
+    // stored: more than that, beyond the discretisation error, is energy made by the scheme.
+    if (baseline_.set &&
+        survey.energies.total - baseline_.total > baseline_.elastic + energy_growth_tolerance * energy_scale_) {
+        return Problem::energy;
+    }
+    return std::nullopt;
+}
+
+}  // namespace sph

@@ -1,0 +1,130 @@
+// The stability guard's surveys against sums and maxima computed here, and its verdicts on states
+// made to break each check; the diagnosis names the particle that broke it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "sph/io/run_config.hpp"
+#include "sph/run/simulation.hpp"
+#include "sph/run/stability_guard.hpp"
+
+namespace sph {
+namespace {
+
+Particles three_particles() {
+    Particles p;
+    p.resize(3);
+    p.x = {0.2, 0.5, 0.8};
+    p.y = {0.1, 0.4, 0.7};
+    p.vx = {1.0, -2.0, 0.5};
+    p.vy = {0.0, 2.0, -0.5};
+    p.rho = {1000.0, 1200.0, 900.0};
+    p.ax = {0.0, 30.0, -4.0};
+    p.ay = {-9.81, 40.0, 0.0};
+    p.id = {0, 1, 2};
+    return p;
+}
+
+TEST(StabilityGuard, SurveysMeasureWhatTheirFormulasSay) {
+    SerialComm comm;
+    const Particles p = three_particles();
+    const std::vector<std::uint8_t> all(3, 1), first_two = {1, 1, 0};
+    const MotionSurvey motion = survey_motion(p, all, 0.5, 9.81, comm);
+    EXPECT_DOUBLE_EQ(motion.energies.kinetic, 0.5 * 0.5 * (1.0 + 8.0 + 0.5));
+    EXPECT_DOUBLE_EQ(motion.energies.potential, 0.5 * 9.81 * (0.1 + 0.4 + 0.7));
+    EXPECT_DOUBLE_EQ(motion.energies.total, motion.energies.kinetic + motion.energies.potential);
+    EXPECT_DOUBLE_EQ(motion.max_speed, std::sqrt(8.0));
+    EXPECT_FALSE(motion.non_finite);
+    // Only the slots marked as owned count.
+    EXPECT_DOUBLE_EQ(survey_motion(p, first_two, 0.5, 9.81, comm).energies.potential, 0.5 * 9.81 * (0.1 + 0.4));
+
+    const ForceSurvey forces = survey_forces(p, all, 1000.0, comm);
+    EXPECT_DOUBLE_EQ(forces.max_acceleration, 50.0);
+    EXPECT_EQ(forces.max_density, 1200.0);
+    EXPECT_EQ(forces.min_density, 900.0);
+    EXPECT_EQ(forces.deviation_units, static_cast<std::int64_t>(0.2 * 0x1p30) + static_cast<std::int64_t>(0.1 * 0x1p30));
+}
+
+TEST(StabilityGuard, EachCheckFiresOnTheStateThatBreaksIt) {
+    SerialComm comm;
+    Scene scene;  // reference speed sqrt(2000) = 44.7 m/s; blow-up at 3 x that, and at 50 rho0
+    StabilityGuard guard(scene, 10.0);
+    Particles p = three_particles();
+    const std::vector<std::uint8_t> all(3, 1);
+    EXPECT_FALSE(guard.check_motion(survey_motion(p, all, 1.0, 9.81, comm)));
+
+    Particles fast = p;
+    fast.vx[2] = 3.01 * std::sqrt(2000.0);
+    EXPECT_EQ(guard.check_motion(survey_motion(fast, all, 1.0, 9.81, comm)), Problem::speed);
+    Particles lost = p;
+    lost.y[1] = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(guard.check_motion(survey_motion(lost, all, 1.0, 9.81, comm)), Problem::non_finite);
+
+    // No energy check before the baseline, which the survey after the first step sets.
+    MotionSurvey rising = survey_motion(p, all, 1.0, 9.81, comm);
+    const double base = rising.energies.total;
+    int elastic_calls = 0;
+    const auto elastic = [&] {
+        ++elastic_calls;
+        return 0.5;
+    };
+    const ForceSurvey calm = survey_forces(p, all, 1000.0, comm);
+    EXPECT_FALSE(guard.check_forces(calm, 0, rising.energies, elastic));
+    EXPECT_FALSE(guard.check_forces(calm, 1, rising.energies, elastic));
+    EXPECT_FALSE(guard.check_forces(calm, 2, rising.energies, elastic));
+    EXPECT_EQ(elastic_calls, 1);
+    EXPECT_TRUE(guard.baseline().set);
+    EXPECT_EQ(guard.baseline().total, base);
+    // Allowed: the baseline, its elastic energy and 2 % of the energy scale (10 J/m).
+    rising.energies.total = base + 0.5 + 0.19;
+    EXPECT_FALSE(guard.check_motion(rising));
+    rising.energies.total = base + 0.5 + 0.21;
+    EXPECT_EQ(guard.check_motion(rising), Problem::energy);
+
+    Particles packed = p;
+    packed.rho[0] = 50.01 * 1000.0;
+    EXPECT_EQ(guard.check_forces(survey_forces(packed, all, 1000.0, comm), 5, rising.energies, elastic),
+              Problem::density);
+    Particles broken = p;
+    broken.ax[2] = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(guard.check_forces(survey_forces(broken, all, 1000.0, comm), 5, rising.energies, elastic),
+              Problem::non_finite);
+}
+
+TEST(StabilityGuard, TheDiagnosisNamesTheFastestParticle) {
+    // A speed threshold no fall can keep under: the first step fails. The particle it names is
+    // the fastest of that step, found here by a twin run without the threshold.
+    const auto scene = [](const char* threshold) {
+        return load_run_config({"--case", "dam-break", "--g", "50", "--blow-up-speed", threshold}).scene;
+    };
+    SerialComm comm;
+    Simulation twin(scene("inf"), comm);
+    twin.step();
+    std::int64_t fastest = -1;
+    double top = 0.0;
+    const Particles& p = twin.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (std::hypot(p.vx[i], p.vy[i]) > top) {
+            top = std::hypot(p.vx[i], p.vy[i]);
+            fastest = p.id[i];
+        }
+    }
+    Simulation failing(scene("1e-5"), comm);
+    try {
+        failing.step();
+        FAIL() << "the step should have stopped the run";
+    } catch (const Unstable& stop) {
+        const std::string message = stop.what();
+        EXPECT_NE(message.find("unstable at step 1 (t = 0.0001 s): particle " + std::to_string(fastest) + " moves at"),
+                  std::string::npos)
+            << message;
+        EXPECT_NE(message.find("stopped with the last good state, step 0 (t = 0 s)"), std::string::npos) << message;
+    }
+    EXPECT_TRUE(failing.went_unstable());
+    EXPECT_EQ(failing.steps_done(), 0);  // back at the state it started the step from
+    EXPECT_EQ(failing.energies().kinetic, 0.0);
+}
+
+}  // namespace
+}  // namespace sph
