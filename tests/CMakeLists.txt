@@ -21,6 +21,11 @@ target_link_libraries(sph_unit_tests PRIVATE sph_core sph_study GTest::gtest_mai
 target_compile_definitions(sph_unit_tests PRIVATE SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit)
 
+# The layers of ARCHITECTURE.md hold in the sources (and MPI, VTK and Boost stay in their files).
+add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+set_tests_properties(layers PROPERTIES LABELS unit)
+
 # End-to-end tests: they run the sph-vis executable as a user would.
 add_executable(sph_cli_tests test_cli.cpp)
 target_link_libraries(sph_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)

@@ -70,7 +70,7 @@ TEST(Accuracy, AdaptiveStepsAreTheFixedOnesWhereNoLimitBinds) {
     EXPECT_TRUE(adaptive.final_state.x == fixed.final_state.x && adaptive.final_state.y == fixed.final_state.y);
     const auto bound = study::run_scene(study::load_scene("dam-break", {"--T", "0.2", "--dt", "1e-3", "--dt-mode", "adaptive"}));
     EXPECT_GT(bound.steps, 200);
-    EXPECT_LE(bound.record.largest_number(0), stability_coefficients.acoustic * (1 + 1e-12));
+    EXPECT_LE(bound.record.largest_number(0), stability_coefficients.of(0) * (1 + 1e-12));
 }
 
 TEST(Accuracy, FreeFallIsExactToRoundOffUntilTheBounce) {

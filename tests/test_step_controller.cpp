@@ -21,7 +21,7 @@ Scene scene_with(DtMode mode, double dt, double T) {
 // Limits whose stable step (coefficients applied) is `stable` [s], set by the force limit.
 StepLimits limits_allowing(double stable) {
     StepLimits limits;
-    limits.force = stable / stability_coefficients.force;
+    limits.force = stable / stability_coefficients.of(2);
     return limits;
 }
 

@@ -1,6 +1,7 @@
 #include "sph/io/progress.hpp"
 
 #include <cstdio>
+#include <string>
 
 namespace sph {
 
@@ -46,12 +47,15 @@ void Progress::finish(const RunView& run) {
                  elapsed > 0 ? particle_steps / elapsed : 0.0, run.ranks(), run.ranks() == 1 ? "" : "s",
                  output_dir_.c_str());
     const StepRecord& record = run.step_record();
-    std::fprintf(stderr,
-                 "  accuracy: |rho - rho0| / rho0 max %.3g mean %.3g; dt / limit max: acoustic %.3g viscous %.3g "
-                 "force %.3g; walls took %.3g J/m%s\n",
-                 proxies.max_density_deviation, proxies.mean_density_deviation, record.largest_number(0),
-                 record.largest_number(1), record.largest_number(2), proxies.wall_energy_removed,
-                 run.went_unstable() ? "; STOPPED: the run went unstable" : "");
+    std::string numbers;
+    for (int which = 0; which < limit_count; ++which) {
+        char number[64];
+        std::snprintf(number, sizeof number, " %s %.3g", limit_names[which], record.largest_number(which));
+        numbers += number;
+    }
+    std::fprintf(stderr, "  accuracy: |rho - rho0| / rho0 max %.3g mean %.3g; dt / limit max:%s; walls took %.3g J/m%s\n",
+                 proxies.max_density_deviation, proxies.mean_density_deviation, numbers.c_str(),
+                 proxies.wall_energy_removed, run.went_unstable() ? "; STOPPED: the run went unstable" : "");
 }
 
 void LimitWarning::observe(const RunView& run) {

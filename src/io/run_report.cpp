@@ -41,6 +41,7 @@ void RunReport::finish(const RunView& run) {
     report["load_imbalance"] = {{"mean", balance.mean_imbalance},
                                 {"last", balance.last_imbalance},
                                 {"rebalances", balance.rebalances},
+                                {"halo_fraction", balance.halo_fraction},
                                 {"column_cuts", run.strip_cuts()}};
     report["outcome"] = run.went_unstable() ? "unstable" : "completed";
     if (run.went_unstable()) report["instability"] = run.instability();
@@ -69,7 +70,7 @@ void RunReport::finish(const RunView& run) {
         return out;
     };
     auto limits = nlohmann::ordered_json::object();
-    for (int which = 0; which < 3; ++which) {
+    for (int which = 0; which < limit_count; ++which) {
         limits[limit_names[which]] = {{"coefficient", stability_coefficients.of(which)},
                                       {"limit_s", range(record.limit_range(which))},
                                       {"largest_dt_over_limit", record.largest_number(which)},

@@ -17,7 +17,7 @@ StepLimits step_limits(const ModelParams& params, const Terms& terms, double max
 
 double stable_step(const StepLimits& limits, int* binding) {
     double best = no_limit;
-    for (int which = 0; which < 3; ++which) {
+    for (int which = 0; which < limit_count; ++which) {
         const double bound = stability_coefficients.of(which) * limit_of(limits, which);
         if (bound < best) {
             best = bound;
@@ -43,7 +43,7 @@ void StepRecord::add(double dt, const StepLimits& limits, int binding) {
         ++range.count;
     };
     note(dt_, dt);
-    for (int which = 0; which < 3; ++which) {
+    for (int which = 0; which < limit_count; ++which) {
         const double limit = limit_of(limits, which);
         if (limit == no_limit) continue;
         note(limits_[which], limit);

@@ -17,7 +17,14 @@ void LoadBalancer::check(long step, std::size_t owned_count, std::size_t global_
     const double mean = static_cast<double>(global_count) / comm_.size();
     balance_.last_imbalance = mean > 0 ? most / mean : 1.0;
     imbalance_sum_ += balance_.last_imbalance;
-    balance_.mean_imbalance = imbalance_sum_ / static_cast<double>(++checks_);
+    // The store holds last step's owned particles and halo copies.
+    std::int64_t slots[] = {static_cast<std::int64_t>(particles.size() - owned_count),
+                            static_cast<std::int64_t>(particles.size())};
+    comm_.sum_all(slots);
+    halo_sum_ += slots[1] > 0 ? static_cast<double>(slots[0]) / static_cast<double>(slots[1]) : 0.0;
+    ++checks_;
+    balance_.mean_imbalance = imbalance_sum_ / static_cast<double>(checks_);
+    balance_.halo_fraction = halo_sum_ / static_cast<double>(checks_);
     // No cut can do better than ceil(N / P) on the busiest rank.
     const double ideal = std::ceil(mean);
     if (balance_.last_imbalance > threshold && most > ideal && rebalance(particles, owned, grid)) ++balance_.rebalances;

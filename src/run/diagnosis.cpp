@@ -97,7 +97,7 @@ std::string which_bound(const FailedState& state) {
     const double dt = state.clock.dt;
     int broken = 0;
     double worst_ratio = 0.0;
-    for (int which = 0; which < 3; ++which) {
+    for (int which = 0; which < limit_count; ++which) {
         const double ratio = dt / (stability_coefficients.of(which) * limit_of(limits, which));
         if (ratio > worst_ratio) {
             worst_ratio = ratio;

@@ -92,7 +92,7 @@ Particles four_particles() {
     return p;
 }
 
-const FrameStyle four_style{ColorField::speed, {0.0, 3.0}, 400, 400, 0.05, "four particles"};
+const FrameStyle four_style{ColorField::speed, {0.0, 3.0}, 400, 400, 0.05, "four particles", Domain{}};
 
 fs::path render_four(FrameRenderer& renderer) {
     renderer.render(four_particles(), 0.25);
@@ -146,6 +146,40 @@ TEST(Render, ParticlesHaveTheirColourMapColourAndWallsAndBackgroundAreInPlace) {
     }
     const auto [outside_column, outside_row] = renderer.pixel_of(-0.02, 0.5);
     EXPECT_LE(distance(image.at(outside_column, outside_row), background), 3) << "outside the box";
+}
+
+TEST(Render, AWideBoxIsFramedWholeWithItsWalls) {
+    // [-1, 3] x [0, 1]: four times as wide as high, on a frame of the same aspect. The walls are
+    // where the box is, particles inside it keep their colours, and the frame's edge is not the box.
+    FrameStyle style = four_style;
+    style.width = 800;
+    style.height = 300;
+    style.box = {-1.0, 3.0, 0.0, 1.0};
+    FrameRenderer renderer(style);
+    Particles p = four_particles();
+    p.x = {-0.8, 0.5, 2.0, 2.9};
+    renderer.render(p, 0.0);
+    const fs::path file = scratch("wide.png");
+    renderer.write_png(file);
+    const Image image = read_png(file);
+    ASSERT_EQ(image.width, 800);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        double rgb[3];
+        renderer.lookup_table()->GetColor(field_value(p, i, ColorField::speed), rgb);
+        const auto [column, row] = renderer.pixel_of(p.x[i], p.y[i]);
+        EXPECT_LE(distance(image.at(column, row), to_bytes(rgb)), 3) << "particle " << i;
+    }
+    const auto wall = to_bytes(FrameRenderer::wall_colour.data());
+    const auto background = to_bytes(FrameRenderer::background.data());
+    for (const auto& [x, y] : {std::pair{-1.0, 0.5}, {3.0, 0.5}, {1.0, 0.0}, {1.0, 1.0}, {-0.5, 1.0}, {2.5, 0.0}}) {
+        const auto [column, row] = renderer.pixel_of(x, y);
+        ASSERT_TRUE(column >= 0 && column < image.width && row >= 0 && row < image.height) << x << ", " << y;
+        EXPECT_LE(distance(image.at(column, row), wall), 40) << "wall at " << x << ", " << y;
+    }
+    for (const auto& [x, y] : {std::pair{1.0, 0.5}, {-1.05, 0.5}, {3.05, 0.5}}) {
+        const auto [column, row] = renderer.pixel_of(x, y);
+        EXPECT_LE(distance(image.at(column, row), background), 3) << "no wall at " << x << ", " << y;
+    }
 }
 
 TEST(Render, EnergyPlotHasItsSizeAndThreeCurves) {

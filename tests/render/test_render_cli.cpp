@@ -92,6 +92,27 @@ TEST_F(RenderCli, AdaptiveStepsGiveFramesAtTheRequestedTimes) {
     for (std::size_t i = 0; i < times.size(); ++i) EXPECT_NEAR(times[i], 1e-3 * static_cast<double>(i), 1e-15);
 }
 
+TEST_F(RenderCli, TheFinalStateGetsAFrameWhenTIsNotAMultipleOfTheInterval) {
+    // 125 steps with frames every 50: frames at steps 0, 50, 100 and, for the end, 125.
+    const fs::path out = dir_ / "droplet";
+    const Result result = run(SPH_VIS_EXECUTABLE, {"--case", "droplet", "--T", "0.0125", "--frame-every", "50",
+                                                   "--frame-size", "256x256", "--outputs", "vtp", "frames", "--quiet",
+                                                   "--output", out.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_EQ(count_files(out / "frames", std::regex(R"(frame_\d{6}\.png)")), 4u);
+    EXPECT_TRUE(fs::exists(out / "frames" / "frame_000003.png"));
+    const std::vector<double> times = pvd_times(out / "particles.pvd");
+    ASSERT_EQ(times.size(), 4u);
+    EXPECT_DOUBLE_EQ(times[2], 0.01);
+    EXPECT_DOUBLE_EQ(times[3], 0.0125);
+    // When T is a multiple, the last interval's frame is the final state's: no second one.
+    const Result whole = run(SPH_VIS_EXECUTABLE, {"--case", "droplet", "--T", "0.01", "--frame-every", "50",
+                                                  "--frame-size", "256x256", "--outputs", "vtp", "--quiet", "--output",
+                                                  (dir_ / "whole").string()});
+    ASSERT_EQ(whole.exit_code, 0) << whole.err;
+    EXPECT_EQ(pvd_times(dir_ / "whole" / "particles.pvd").size(), 3u);
+}
+
 TEST_F(RenderCli, AFailedWriteOnRankZeroDoesNotLeaveTheOthersInAGather) {
     // energy.txt fails on rank 0 mid-run while snapshots keep gathering from every rank: the
     // ranks must still meet in the same collectives and stop together (a hang would hit timeout).

@@ -3,6 +3,7 @@
 // that tell a run that went unstable, and the record of both over a run. The coefficients and
 // thresholds come from the stability map (`sph-study stability-map`, docs/stability.md).
 
+#include <array>
 #include <limits>
 #include <string>
 
@@ -12,33 +13,32 @@ namespace sph {
 
 constexpr double no_limit = std::numeric_limits<double>::infinity();
 
-/// The three limits [s], each without its coefficient; no_limit where nothing sets one (no
-/// viscosity, no acceleration, no pressure and no motion).
+/// The limits [s], each without its coefficient; no_limit where nothing sets one (no viscosity,
+/// no acceleration, no pressure and no motion). Every table lists them in this order.
 struct StepLimits {
     double acoustic = no_limit;  ///< h / (c + |v|max), c = sqrt(k)
     double viscous = no_limit;   ///< rho0 h^2 / mu
     double force = no_limit;     ///< sqrt(h / |a|max)
 };
-
-/// The limits' names, in the order used by every table: acoustic, viscous, force.
-constexpr const char* limit_names[3] = {"acoustic", "viscous", "force"};
+constexpr int limit_count = 3;
+constexpr std::array<const char*, limit_count> limit_names = {"acoustic", "viscous", "force"};
+inline double limit_of(const StepLimits& limits, int which) {
+    return which == 0 ? limits.acoustic : which == 1 ? limits.viscous : limits.force;
+}
 
 /// The dt / limit each limit allows, chosen from the stability map (docs/stability.md) with a
 /// margin below the smallest dt / limit at which its runs went unstable.
 struct StabilityCoefficients {
-    double acoustic, viscous, force;
-    double of(int limit) const { return limit == 0 ? acoustic : limit == 1 ? viscous : force; }
+    std::array<double, limit_count> values;
+    double of(int limit) const { return values[static_cast<std::size_t>(limit)]; }
 };
-constexpr StabilityCoefficients stability_coefficients{2.5, 0.15, 0.25};
+constexpr StabilityCoefficients stability_coefficients{{2.5, 0.15, 0.25}};
 
 /// E_k + E_p rising above its value after the first step plus the elastic energy then stored by
 /// more than this fraction of Simulation::energy_scale() is a blow-up (see docs/stability.md).
 constexpr double energy_growth_tolerance = 0.02;
 
 StepLimits step_limits(const ModelParams& params, const Terms& terms, double max_speed, double max_acceleration);
-inline double limit_of(const StepLimits& limits, int which) {
-    return which == 0 ? limits.acoustic : which == 1 ? limits.viscous : limits.force;
-}
 
 /// The largest step the limits allow, coefficients applied; `binding` gets which limit sets it.
 double stable_step(const StepLimits& limits, int* binding = nullptr);
@@ -67,9 +67,9 @@ public:
     long steps() const { return steps_; }
 
 private:
-    Range limits_[3], dt_;
-    double largest_number_[3] = {0.0, 0.0, 0.0};
-    long binding_[3] = {0, 0, 0};
+    Range limits_[limit_count], dt_;
+    double largest_number_[limit_count] = {};
+    long binding_[limit_count] = {};
     long steps_ = 0;
 };
 

@@ -19,6 +19,9 @@ struct LoadBalance {
     double mean_imbalance = 1.0;  ///< average over checks of (most owned on a rank) / (mean owned)
     double last_imbalance = 1.0;
     long rebalances = 0;  ///< times the cuts moved after the start
+    /// Average over checks of the halo copies' share of every rank's particles: the work spent on
+    /// copies, whose densities and forces are computed but not kept.
+    double halo_fraction = 0.0;
 };
 
 class LoadBalancer {
@@ -48,7 +51,7 @@ private:
     Comm& comm_;
     StripDecomposition strips_;
     LoadBalance balance_;
-    double imbalance_sum_ = 0.0;
+    double imbalance_sum_ = 0.0, halo_sum_ = 0.0;
     long checks_ = 0;
 };
 

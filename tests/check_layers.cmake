@@ -1,0 +1,50 @@
+# The layers of ARCHITECTURE.md, checked on the sources: each folder includes only the folders
+# below it, mpi.h appears in one file, VTK only in render/, Boost.Program_options in one file.
+#   cmake -DSOURCE_DIR=<top folder> -P tests/check_layers.cmake
+cmake_minimum_required(VERSION 3.25)
+
+# The folders each layer may include from (besides itself).
+set(below_data "")
+set(below_model "data")
+set(below_parallel "data")
+set(below_run "data;model;parallel")
+set(below_io "data;model;parallel;run")
+set(below_render "data;model;parallel;run;io")
+set(below_study "data;model;parallel;run;io;render")
+
+set(problems "")
+file(GLOB_RECURSE sources RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/src/*.[ch]pp ${SOURCE_DIR}/include/*.hpp
+     ${SOURCE_DIR}/render/*.[ch]pp)
+foreach(source IN LISTS sources)
+  if(source MATCHES "^(src|include/sph)/([a-z]+)/")
+    set(layer ${CMAKE_MATCH_2})
+  elseif(source MATCHES "^render/")
+    set(layer render)
+  else()
+    continue()  # src/main.cpp sits on top of everything
+  endif()
+  file(STRINGS ${SOURCE_DIR}/${source} includes REGEX "^#include ")
+  foreach(line IN LISTS includes)
+    if(line MATCHES "#include \"sph/([a-z]+)/")
+      set(used ${CMAKE_MATCH_1})
+      if(NOT used STREQUAL layer AND NOT used IN_LIST below_${layer})
+        string(APPEND problems "${source}: ${layer} includes ${used} (${line})\n")
+      endif()
+    endif()
+    if(line MATCHES "<mpi\\.h>" AND NOT source STREQUAL "src/parallel/mpi_comm.cpp")
+      string(APPEND problems "${source}: mpi.h outside src/parallel/mpi_comm.cpp\n")
+    endif()
+    if(line MATCHES "<vtk[A-Za-z0-9_]*\\.h>" AND NOT layer STREQUAL render)
+      string(APPEND problems "${source}: a VTK header outside render/\n")
+    endif()
+    if(line MATCHES "boost/program_options" AND NOT source STREQUAL "src/io/options.cpp")
+      string(APPEND problems "${source}: Boost.Program_options outside src/io/options.cpp\n")
+    endif()
+  endforeach()
+endforeach()
+
+list(LENGTH sources count)
+if(problems)
+  message(FATAL_ERROR "layers broken:\n${problems}")
+endif()
+message(STATUS "layers hold in ${count} files")
