@@ -12,6 +12,7 @@ add_executable(sph_unit_tests
   test_accuracy.cpp
   test_observers.cpp
   test_physics.cpp
+  test_oracle_references.cpp
   test_regression.cpp
   test_snapshot.cpp
   test_stability_guard.cpp
@@ -25,6 +26,11 @@ gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit)
 add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
 set_tests_properties(layers PROPERTIES LABELS unit)
+
+# Writes tests/data/oracle_energies.txt from the all-pairs oracle run (about 15 s); built with
+# the tests so that it stays compilable, run by hand only (its file's header has the command).
+add_executable(sph-oracle-references make_oracle_references.cpp)
+target_link_libraries(sph-oracle-references PRIVATE sph_core)
 
 # End-to-end tests: they run the sph-vis executable as a user would.
 add_executable(sph_cli_tests test_cli.cpp)
