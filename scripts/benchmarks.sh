@@ -40,6 +40,17 @@ done
 python3 - "$work" "$out" <<'PY'
 import json, platform, statistics, subprocess, sys
 work, out = sys.argv[1], sys.argv[2]
+
+
+def compared(with_values, without_values, unit, digits=3):
+    """The difference of two sets of runs, or why there is none to quote: on this shared machine a
+    difference of medians smaller than the spread of either set is noise."""
+    difference = statistics.median(with_values) - statistics.median(without_values)
+    spread = max(max(with_values) - min(with_values), max(without_values) - min(without_values))
+    if abs(difference) <= spread:
+        return (f"not measurable here ({difference:+.{digits}f} {unit} between the medians, "
+                f"runs spread over {spread:.{digits}f} {unit})")
+    return f"{difference:+.{digits}f} {unit} ({100 * difference / statistics.median(without_values):+.1f} %)"
 bench = json.load(open(f"{work}/bench.json"))
 runs = json.load(open(f"{work}/runs.json"))
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
@@ -56,36 +67,37 @@ for b in bench["benchmarks"]:
     lines.append(f"| {b['run_name']} | {b['real_time']:.4g} {b['time_unit']} | {b.get('items_per_second', 0):.3g} |")
 lines += ["", "items are particles for one pass (grid build, density, forces), particle-steps for a step or a run.", "",
           "## Whole runs (hyperfine, `sph-vis` with its output files)", "",
-          "| run | median wall time | particle-steps per second |", "| --- | --- | --- |"]
+          "| run | median wall time (range) | particle-steps per second |", "| --- | --- | --- |"]
 for r, particle_steps in zip(runs["results"], [651 * 20000, 102400 * 200]):
-    lines.append(f"| {r['command']} | {r['median']:.3f} s | {particle_steps / r['median']:.3g} |")
+    lines.append(f"| {r['command']} | {r['median']:.3f} s ({min(r['times']):.3f} to {max(r['times']):.3f}) | "
+                 f"{particle_steps / r['median']:.3g} |")
 lines += ["", "## Scaling on ranks (`mpirun -np P sph-vis`, dam break refined to 102,400 particles, 400 steps)", "",
           "Five runs of each, alternated; particle-steps per second as `run.json` reports it (MPI start-up excluded).", "",
-          "| ranks | median particle-steps per second | speed-up | mean load imbalance (max / mean owned) |",
+          "| ranks | median particle-steps per second (range) | speed-up | mean load imbalance (max / mean owned) |",
           "| --- | --- | --- | --- |"]
-median = {}
+median, rates = {}, {}
 for ranks in (1, 2):
     reports = [json.load(open(f"{work}/scaling-{ranks}-{t}/run.json")) for t in range(1, 6)]
-    median[ranks] = statistics.median(r["particle_steps_per_second"] for r in reports)
+    rates[ranks] = [r["particle_steps_per_second"] for r in reports]
+    median[ranks] = statistics.median(rates[ranks])
     imbalance = statistics.median(r["load_imbalance"]["mean"] for r in reports)
-    lines.append(f"| {ranks} | {median[ranks]:.3g} | {median[ranks] / median[1]:.2f} | {imbalance:.4f} |")
+    lines.append(f"| {ranks} | {median[ranks]:.3g} ({min(rates[ranks]):.3g} to {max(rates[ranks]):.3g}) | "
+                 f"{median[ranks] / median[1]:.2f} | {imbalance:.4f} |")
+lines += ["", "2 ranks against 1, particle-steps per second: " + compared(rates[2], rates[1], "per second", 0) + "."]
 off = [json.load(open(f"{work}/insitu-off-{t}/run.json")) for t in range(1, 6)]
 on = [json.load(open(f"{work}/insitu-on-{t}/run.json")) for t in range(1, 6)]
-wall_off = statistics.median(r["wall_time_s"] for r in off)
-wall_on = statistics.median(r["wall_time_s"] for r in on)
-best_off = min(r["wall_time_s"] for r in off)
-best_on = min(r["wall_time_s"] for r in on)
+walls_off = [r["wall_time_s"] for r in off]
+walls_on = [r["wall_time_s"] for r in on]
 rendering = lambda key: statistics.median(r["rendering"][key] for r in on)
 lines += ["", "## In-situ output (1 rank, dam break refined to 102,400 particles, 400 steps, 1024 x 1024)", "",
           "`--frame-every 50` (9 snapshots: frame, `.vtp`, and `energy.png` at the end) against the same run writing only",
-          "`energy.txt` and `output.txt`; five runs each, alternated, `run.json` figures. This machine swings between",
-          "two speeds about 1.5x apart, so the best runs are given beside the medians.", "",
+          "`energy.txt` and `output.txt`; five runs each, alternated, `run.json` figures.", "",
           f"Rendering mode: {on[0]['rendering']['mode']}.", "",
           "| figure | value |", "| --- | --- |",
-          f"| run without frames (median, best) | {wall_off:.3f} s, {best_off:.3f} s |",
-          f"| run with frames every 50 steps (median, best) | {wall_on:.3f} s, {best_on:.3f} s |",
-          f"| in-situ overhead (of medians, of best runs) | {100 * (wall_on / wall_off - 1):.1f} %, {100 * (best_on / best_off - 1):.1f} % |",
-          f"| solver's wait for output (stage) | {statistics.median(r['stage_seconds']['wait for output'] for r in on):.3f} s |",
+          f"| run without frames (median, range) | {statistics.median(walls_off):.3f} s ({min(walls_off):.3f} to {max(walls_off):.3f}) |",
+          f"| run with frames every 50 steps (median, range) | {statistics.median(walls_on):.3f} s ({min(walls_on):.3f} to {max(walls_on):.3f}) |",
+          f"| in-situ overhead | {compared(walls_on, walls_off, 's')} |",
+          f"| solver's wait for the output thread | {rendering('seconds_waiting_for_output'):.3f} s |",
           f"| one frame: render | {1000 * rendering('seconds_per_frame_render'):.1f} ms |",
           f"| one frame: PNG write | {1000 * rendering('seconds_per_frame_png'):.1f} ms |",
           f"| one `.vtp` write | {1000 * rendering('seconds_per_vtp'):.1f} ms |",

@@ -21,9 +21,14 @@ work=$dir
 mkdir -p "$work"
 
 # run NAME RANKS ARGS...: one run into $work/NAME; an unstable run (exit 4) still writes its files.
+# In check mode a run that was not recorded (a scene added since) is skipped, and said so.
 run() {
   local name=$1 ranks=$2
   shift 2
+  if [ "$mode" = check ] && [ ! -d "$dir/$name" ]; then
+    echo "compare-outputs: $name was not recorded: not compared" >&2
+    return 0
+  fi
   local launcher=()
   [ "$ranks" -eq 1 ] || launcher=(mpirun --oversubscribe -np "$ranks")
   local status=0

@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev
   libvtk9-dev xvfb ffmpeg
+  hyperfine
 )
 
 missing=()

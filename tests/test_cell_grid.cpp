@@ -9,6 +9,7 @@
 
 #include "oracle.hpp"
 #include "sph/data/cell_grid.hpp"
+#include "sph/data/names.hpp"
 #include "sph/model/density.hpp"
 #include "sph/model/pair_loop.hpp"
 
@@ -136,27 +137,34 @@ TEST(CellGrid, OrdersParticlesByCellThenId) {
     }
 }
 
-TEST(CellGrid, DensityAndAccelerationsMatchTheAllPairsOracle) {
+TEST(CellGrid, DensityAndAccelerationsMatchTheAllPairsOracleForEverySubsetOfTheTerms) {
     ModelParams params;
-    const Terms terms;
     const Kernels kernels(params.h);
-    for (const auto& set : point_sets()) {
-        Particles particles = make_particles(set.points, 13);
-        CellGrid grid(params.h);
-        grid.bin(particles);
-        const double mass = 0.07;
-        compute_density(particles, grid, kernels, mass);
-        std::vector<double> volume;
-        compute_pressure(particles, params.k, params.rho0, mass, volume);
-        Accelerations(params, terms).compute(particles, grid, volume);
-        const auto truth = oracle::evaluate(particles, params, terms, mass);
-        for (std::size_t i = 0; i < particles.size(); ++i) {
-            EXPECT_NEAR(particles.rho[i], truth.rho[i], 1e-12 * truth.rho[i]) << set.name;
-            EXPECT_NEAR(particles.p[i], truth.p[i], 1e-11 * params.k * truth.rho[i]) << set.name;
-            const double scale = 1e-10 * (std::abs(truth.ax[i]) + std::abs(truth.ay[i]) + params.g);
-            EXPECT_NEAR(particles.ax[i], truth.ax[i], scale) << set.name << " slot " << i;
-            EXPECT_NEAR(particles.ay[i], truth.ay[i], scale) << set.name << " slot " << i;
-            EXPECT_TRUE(std::isfinite(particles.ax[i]) && std::isfinite(particles.ay[i])) << set.name;
+    // Every subset of the terms is its own instantiation of the pair loop.
+    for (std::uint32_t bits = 0; bits <= all_of<Term>().bits(); ++bits) {
+        Terms terms;
+        for (const auto& [term, word] : Names<Term>::words) {
+            if ((bits >> static_cast<unsigned>(term)) & 1u) terms.add(term);
+        }
+        SCOPED_TRACE("terms: " + words_of(terms));
+        for (const auto& set : point_sets()) {
+            Particles particles = make_particles(set.points, 13);
+            CellGrid grid(params.h);
+            grid.bin(particles);
+            const double mass = 0.07;
+            compute_density(particles, grid, kernels, mass);
+            std::vector<double> volume;
+            compute_pressure(particles, params.k, params.rho0, mass, volume);
+            Accelerations(params, terms).compute(particles, grid, volume);
+            const auto truth = oracle::evaluate(particles, params, terms, mass);
+            for (std::size_t i = 0; i < particles.size(); ++i) {
+                EXPECT_NEAR(particles.rho[i], truth.rho[i], 1e-12 * truth.rho[i]) << set.name;
+                EXPECT_NEAR(particles.p[i], truth.p[i], 1e-11 * params.k * truth.rho[i]) << set.name;
+                const double scale = 1e-10 * (std::abs(truth.ax[i]) + std::abs(truth.ay[i]) + params.g);
+                EXPECT_NEAR(particles.ax[i], truth.ax[i], scale) << set.name << " slot " << i;
+                EXPECT_NEAR(particles.ay[i], truth.ay[i], scale) << set.name << " slot " << i;
+                EXPECT_TRUE(std::isfinite(particles.ax[i]) && std::isfinite(particles.ay[i])) << set.name;
+            }
         }
     }
 }

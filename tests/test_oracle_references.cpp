@@ -7,40 +7,17 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "energy_table.hpp"
 #include "sph/io/run_config.hpp"
 #include "sph/run/simulation.hpp"
 
 namespace sph {
 namespace {
 
-struct Row {
-    long step;
-    double kinetic, potential, total;
-};
-
-std::map<std::string, std::vector<Row>> oracle_energies() {
-    std::ifstream in(std::string(SPH_TEST_DATA_DIR) + "/oracle_energies.txt");
-    EXPECT_TRUE(in) << "missing tests/data/oracle_energies.txt";
-    std::map<std::string, std::vector<Row>> rows;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream fields(line);
-        std::string scene;
-        Row row{};
-        double t = 0;
-        fields >> scene >> row.step >> t >> row.kinetic >> row.potential >> row.total;
-        EXPECT_TRUE(fields) << "malformed line: " << line;
-        rows[scene].push_back(row);
-    }
-    return rows;
-}
+using testing::EnergyRow;
 
 double relative(double got, double want) {
     return std::abs(got - want) / std::abs(want);
@@ -56,13 +33,13 @@ TEST(OracleReferences, GridCodeMatchesTheAllPairsRunToT01) {
     // step 1000 even without FMA). 1e-13, ten times the worst, leaves room for other compilers'
     // round-off and still catches a viscous coefficient off by 1e-6 relative.
     const double tolerance = 1e-13;
-    const auto scenes = oracle_energies();
+    const auto scenes = testing::read_energy_table(std::string(SPH_TEST_DATA_DIR) + "/oracle_energies.txt");
     ASSERT_EQ(scenes.size(), 3u);
     for (const auto& [name, rows] : scenes) {
         SerialComm comm;
         Simulation simulation(load_run_config({"--case", name, "--T", "0.1"}).scene, comm);
         double worst_kinetic = 0.0, worst_potential = 0.0, worst_total = 0.0;
-        for (const Row& want : rows) {
+        for (const EnergyRow& want : rows) {
             while (simulation.steps_done() < want.step && !simulation.finished()) simulation.step();
             ASSERT_EQ(simulation.steps_done(), want.step) << name;
             const Energies& got = simulation.energies();

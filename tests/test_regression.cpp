@@ -5,40 +5,19 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <map>
-#include <sstream>
 
+#include "energy_table.hpp"
 #include "sph/io/run_config.hpp"
 #include "sph/run/simulation.hpp"
 
 namespace sph {
 namespace {
 
-struct Row {
-    long step;
-    double kinetic, potential, total;
-};
-
-std::map<std::string, std::vector<Row>> reference() {
-    std::ifstream in(std::string(SPH_TEST_DATA_DIR) + "/reference_validation_energies.txt");
-    EXPECT_TRUE(in) << "missing reference data";
-    std::map<std::string, std::vector<Row>> rows;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream fields(line);
-        std::string scene;
-        Row row{};
-        double t = 0;
-        fields >> scene >> row.step >> t >> row.kinetic >> row.potential >> row.total;
-        rows[scene].push_back(row);
-    }
-    return rows;
-}
+using testing::EnergyRow;
 
 TEST(Regression, ValidationScenesMatchTheIndependentImplementation) {
-    const auto scenes = reference();
+    const auto scenes =
+        testing::read_energy_table(std::string(SPH_TEST_DATA_DIR) + "/reference_validation_energies.txt");
     ASSERT_EQ(scenes.size(), 4u);
     double worst = 0.0;
     for (const auto& [name, rows] : scenes) {
@@ -48,7 +27,7 @@ TEST(Regression, ValidationScenesMatchTheIndependentImplementation) {
         while (!simulation.finished() && next < rows.size()) {
             simulation.step();
             if (simulation.steps_done() != rows[next].step) continue;
-            const Row& want = rows[next++];
+            const EnergyRow& want = rows[next++];
             const Energies& got = simulation.energies();
             // They agree to 8.5e-16 relative (the summation orders differ): 1e-13 holds them to
             // the last digits while leaving room for the round-off of 10,000 steps.
