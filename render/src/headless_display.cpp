@@ -43,11 +43,20 @@ bool display_works(const char* name) {
     return true;
 }
 
-// Starts Xvfb, which writes its display number to `ready` once it accepts clients.
-pid_t start_xvfb(const std::string& xvfb, int width, int height, int& display_number) {
+// The displays our Xvfb may take. Not :0 to :9: hwloc, which every mpirun on the machine loads,
+// opens each of those to look for NVIDIA GPUs (its GL plugin). A server of ours there gets such a
+// passing client at any time: when that client leaves, the server resets and drops our clients
+// that are still connecting; and when our server stops while the client is there, Xlib ends that
+// mpirun with "X connection to :0 broken".
+constexpr int first_display = 10, last_display = 99;
+
+// Starts Xvfb on display `number`, which writes the number to `ready` once it accepts clients.
+// Returns its process id, or 0 when it ended without starting: the display is taken.
+pid_t start_xvfb_on(const std::string& xvfb, const std::string& screen, int number) {
     int ready[2];
     if (pipe(ready) != 0) throw CannotRender("cannot start Xvfb: " + std::string(std::strerror(errno)));
-    const std::string screen = std::to_string(width) + "x" + std::to_string(height) + "x24";
+    std::string display(":");  // built in two steps: GCC 12 warns falsely (-Wrestrict) on ":" + string
+    display += std::to_string(number);
     const std::string fd = std::to_string(ready[1]);
     const pid_t parent = getpid();
     const pid_t child = fork();
@@ -60,27 +69,50 @@ pid_t start_xvfb(const std::string& xvfb, int width, int height, int& display_nu
         const int quiet = open("/dev/null", O_WRONLY);
         dup2(quiet, STDOUT_FILENO);
         dup2(quiet, STDERR_FILENO);
-        execl(xvfb.c_str(), "Xvfb", "-displayfd", fd.c_str(), "-nolisten", "tcp", "-screen", "0", screen.c_str(),
-              static_cast<char*>(nullptr));
+        // -noreset: by default the server resets when its last client leaves, and a reset drops
+        // the clients that are still connecting, such as the render thread's while the check in
+        // prepare() closes its own connection.
+        execl(xvfb.c_str(), "Xvfb", display.c_str(), "-displayfd", fd.c_str(), "-noreset", "-nolisten", "tcp",
+              "-screen", "0", screen.c_str(), static_cast<char*>(nullptr));
         _exit(127);
     }
     close(ready[1]);
-    std::string number;
+    std::string written;
+    bool ended = false;
     pollfd wait{ready[0], POLLIN, 0};
     char buffer[16];
-    while (number.find('\n') == std::string::npos && poll(&wait, 1, 10000) > 0) {
+    while (written.find('\n') == std::string::npos && poll(&wait, 1, 10000) > 0) {
         const ssize_t got = read(ready[0], buffer, sizeof buffer);
-        if (got <= 0) break;
-        number.append(buffer, static_cast<std::size_t>(got));
+        if (got <= 0) {
+            ended = got == 0;
+            break;
+        }
+        written.append(buffer, static_cast<std::size_t>(got));
     }
     close(ready[0]);
-    if (number.find('\n') == std::string::npos) {
+    if (written.find('\n') != std::string::npos) return child;
+    if (!ended) {
         kill(child, SIGTERM);
         waitpid(child, nullptr, 0);
         throw CannotRender("Xvfb (" + xvfb + ") did not start within 10 s: pass --frame-every 0 to run without frames");
     }
-    display_number = std::stoi(number);
-    return child;
+    int status = 0;
+    waitpid(child, &status, 0);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 127) throw CannotRender("cannot run Xvfb (" + xvfb + ")");
+    return 0;
+}
+
+// Starts Xvfb on the first free display of ours, given in `display_number`.
+pid_t start_xvfb(const std::string& xvfb, int width, int height, int& display_number) {
+    const std::string screen = std::to_string(width) + "x" + std::to_string(height) + "x24";
+    for (int number = first_display; number <= last_display; ++number) {
+        if (const pid_t server = start_xvfb_on(xvfb, screen, number); server > 0) {
+            display_number = number;
+            return server;
+        }
+    }
+    throw CannotRender("Xvfb (" + xvfb + ") started on none of the displays :" + std::to_string(first_display) +
+                       " to :" + std::to_string(last_display) + ": pass --frame-every 0 to run without frames");
 }
 #endif
 

@@ -26,7 +26,7 @@ public:
     virtual ~VisualOutputs() = default;
     /// Appends the observers that write frames, .vtp files and the energy plot.
     virtual void add_observers(Observers& observers) = 0;
-    /// How this run renders: "none", "osmesa", "x display :0", "xvfb :1", ...
+    /// How this run renders: "none", "osmesa", "x display :0", "xvfb :10", ...
     virtual std::string render_mode() const = 0;
     /// Figures for run.json, read after the run (seconds, counts), in a stable order.
     virtual std::vector<std::pair<std::string, double>> statistics() const = 0;

@@ -1,8 +1,9 @@
 #pragma once
 // Where this process can render. A VTK built with OSMesa renders with no display at all; Debian's
-// VTK renders through X, so without a usable display a private Xvfb is started for the run (on a
-// free display number chosen by Xvfb itself, no TCP) and stopped when this object goes, when the
-// process is interrupted by a signal, or when it dies (the server gets SIGTERM from the kernel).
+// VTK renders through X, so without a usable display a private Xvfb is started for the run (on the
+// first free display from :10, out of the way of hwloc's probe of :0 to :9; no TCP) and stopped
+// when this object goes, when the process is interrupted by a signal, or when it dies (the server
+// gets SIGTERM from the kernel).
 
 #include <sys/types.h>
 #include <memory>
@@ -22,7 +23,7 @@ public:
     HeadlessDisplay(const HeadlessDisplay&) = delete;
     HeadlessDisplay& operator=(const HeadlessDisplay&) = delete;
 
-    /// "osmesa", "x display :0" or "xvfb :1".
+    /// "osmesa", "x display :0" or "xvfb :10".
     const std::string& mode() const { return mode_; }
     /// The process id of the Xvfb this object started, or 0.
     pid_t server() const { return server_; }
