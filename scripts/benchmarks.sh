@@ -20,7 +20,9 @@ hyperfine --warmup 1 --runs 5 --export-json "$work/runs.json" \
   >/dev/null
 
 # Scaling: 1 and 2 ranks alternated, particle-steps per second from run.json (start-up excluded).
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# HWLOC_COMPONENTS=-gl: mpirun's hwloc would open X displays :0 to :9, where a server that goes
+# away ends the job (see tests/command.hpp).
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 HWLOC_COMPONENTS=-gl
 for trial in 1 2 3 4 5; do
   for ranks in 1 2; do
     mpirun --oversubscribe --bind-to core -np $ranks "$build/sph-vis" --case dam-break --h 0.000625 --dt 6.25e-6 \

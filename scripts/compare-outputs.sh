@@ -14,7 +14,9 @@ mode=${1:?record or check}
 dir=${2:?folder of the recorded files}
 binary=$(realpath "${3:?the sph-vis to run}")
 cd "$(dirname "$0")/.."
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# HWLOC_COMPONENTS=-gl: mpirun's hwloc would open X displays :0 to :9, where a server that goes
+# away ends the job (see tests/command.hpp).
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 HWLOC_COMPONENTS=-gl
 work=$dir
 [ "$mode" = record ] || work=$(mktemp -d)
 [ "$mode" = record ] || trap 'rm -rf "$work"' EXIT

@@ -57,7 +57,7 @@ if(SPH_WITH_MPI)
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe $<TARGET_FILE:sph_mpi_tests>)
     set_tests_properties(mpi_ranks_${ranks} PROPERTIES
       LABELS mpi TIMEOUT 300
-      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+      ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;HWLOC_COMPONENTS=-gl")
   endforeach()
 
   add_executable(sph_mpi_cli_tests test_mpi_cli.cpp)

@@ -24,6 +24,16 @@ inline std::string read_file(const std::filesystem::path& path) {
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+/// The command that starts `ranks` processes of `program` under `mpiexec`, as the tests start
+/// them: as root Open MPI wants both variables; on two cores more than two ranks need
+/// oversubscribing; and HWLOC_COMPONENTS=-gl keeps mpirun's hwloc from opening the X displays :0
+/// to :9 (its GL plugin looks for NVIDIA GPUs there), where another process's X server may go
+/// away under it and end the whole job with "X connection to :0 broken".
+inline std::string under_mpirun(const std::string& mpiexec, int ranks, const std::string& program) {
+    return "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 HWLOC_COMPONENTS=-gl " + mpiexec +
+           " --oversubscribe -np " + std::to_string(ranks) + " " + program;
+}
+
 /// A fixture with a fresh folder `dir_` and `run(args)` for commands.
 class CommandTest : public ::testing::Test {
 protected:

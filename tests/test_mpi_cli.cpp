@@ -17,11 +17,7 @@ using sph::testing::Result;
 class MpiCli : public sph::testing::CommandTest {
 protected:
     Result run_on(int ranks, const std::vector<std::string>& args) const {
-        // As root, Open MPI wants both variables; on two cores, more than two ranks need oversubscribing.
-        const std::string launcher = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " SPH_MPIEXEC
-                                     " --oversubscribe -np " +
-                                     std::to_string(ranks) + " " SPH_VIS_EXECUTABLE;
-        return run(launcher, args);
+        return run(sph::testing::under_mpirun(SPH_MPIEXEC, ranks, SPH_VIS_EXECUTABLE), args);
     }
 };
 

@@ -14,6 +14,7 @@ struct Case {
     const char* scheme;
     const char* mode;
 };
+void PrintTo(const Case& c, std::ostream* out) { *out << c.scheme << ", " << c.mode; }
 
 class SnapshotRestore : public ::testing::TestWithParam<Case> {};
 

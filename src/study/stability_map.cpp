@@ -15,6 +15,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// "acoustic 2.5, viscous 0.15, force 0.25".
+std::string coefficients_in_use() {
+    std::string text;
+    for (int which = 0; which < limit_count; ++which) {
+        text += std::string(which > 0 ? ", " : "") + limit_names[which] + " " + number(stability_coefficients.of(which));
+    }
+    return text;
+}
+
 struct MapRun {
     double parameter;  ///< k or mu
     double dt;
@@ -156,8 +165,7 @@ int stability_map(const std::string& case_name, double T, const fs::path& docs) 
             "its value after the first step plus the elastic energy then stored by more than " +
             number(100 * energy_growth_tolerance) + " % of the energy scale. The predicted bound is the acoustic and "
             "viscous one (the force bound depends on each run's accelerations). Coefficients in use: " +
-            "acoustic " + number(stability_coefficients.of(0)) + ", viscous " +
-            number(stability_coefficients.of(1)) + ", force " + number(stability_coefficients.of(2)) + ".\n\n";
+            coefficients_in_use() + ".\n\n";
     double stable_speed = 0, stable_density = 0, stable_growth = 0, unstable_speed = no_limit,
            unstable_density = no_limit;
     for (const Sweep& sweep : sweeps) {

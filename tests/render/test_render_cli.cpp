@@ -44,8 +44,7 @@ class RenderCli : public sph::testing::CommandTest {};
 
 TEST_F(RenderCli, TwoRanksWriteFramesSeriesAndPlot) {
     const fs::path out = dir_ / "block-drop";
-    const Result result = run("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " SPH_MPIEXEC
-                              " --oversubscribe -np 2 " SPH_VIS_EXECUTABLE,
+    const Result result = run(sph::testing::under_mpirun(SPH_MPIEXEC, 2, SPH_VIS_EXECUTABLE),
                               {"--case", "block-drop", "--frame-every", "50", "--T", "0.05", "--output", out.string()});
     ASSERT_EQ(result.exit_code, 0) << result.err;
     // Steps 0, 50, ..., 500: eleven snapshots.
@@ -118,8 +117,7 @@ TEST_F(RenderCli, AFailedWriteOnRankZeroDoesNotLeaveTheOthersInAGather) {
     // ranks must still meet in the same collectives and stop together (a hang would hit timeout).
     fs::create_directories(dir_ / "out");
     fs::create_symlink("/dev/full", dir_ / "out" / "energy.txt");
-    const Result result = run("timeout 120 env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " SPH_MPIEXEC
-                              " --oversubscribe -np 2 " SPH_VIS_EXECUTABLE,
+    const Result result = run("timeout 120 " + sph::testing::under_mpirun(SPH_MPIEXEC, 2, SPH_VIS_EXECUTABLE),
                               {"--case", "block-drop", "--T", "0.3", "--frame-every", "7", "--quiet", "--output",
                                (dir_ / "out").string()});
     EXPECT_EQ(result.exit_code, 1) << result.err;
