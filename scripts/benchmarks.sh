@@ -44,15 +44,15 @@ import json, platform, statistics, subprocess, sys
 work, out = sys.argv[1], sys.argv[2]
 
 
-def compared(with_values, without_values, unit, digits=3):
+def compared(with_values, without_values, unit):
     """The difference of two sets of runs, or why there is none to quote: on this shared machine a
     difference of medians smaller than the spread of either set is noise."""
     difference = statistics.median(with_values) - statistics.median(without_values)
     spread = max(max(with_values) - min(with_values), max(without_values) - min(without_values))
     if abs(difference) <= spread:
-        return (f"not measurable here ({difference:+.{digits}f} {unit} between the medians, "
-                f"runs spread over {spread:.{digits}f} {unit})")
-    return f"{difference:+.{digits}f} {unit} ({100 * difference / statistics.median(without_values):+.1f} %)"
+        return (f"not measurable here ({difference:+.3g} {unit} between the medians, "
+                f"runs spread over {spread:.3g} {unit})")
+    return f"{difference:+.3g} {unit} ({100 * difference / statistics.median(without_values):+.1f} %)"
 bench = json.load(open(f"{work}/bench.json"))
 runs = json.load(open(f"{work}/runs.json"))
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
@@ -85,7 +85,7 @@ for ranks in (1, 2):
     imbalance = statistics.median(r["load_imbalance"]["mean"] for r in reports)
     lines.append(f"| {ranks} | {median[ranks]:.3g} ({min(rates[ranks]):.3g} to {max(rates[ranks]):.3g}) | "
                  f"{median[ranks] / median[1]:.2f} | {imbalance:.4f} |")
-lines += ["", "2 ranks against 1, particle-steps per second: " + compared(rates[2], rates[1], "per second", 0) + "."]
+lines += ["", "2 ranks against 1, particle-steps per second: " + compared(rates[2], rates[1], "per second") + "."]
 off = [json.load(open(f"{work}/insitu-off-{t}/run.json")) for t in range(1, 6)]
 on = [json.load(open(f"{work}/insitu-on-{t}/run.json")) for t in range(1, 6)]
 walls_off = [r["wall_time_s"] for r in off]

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "sph/io/run_config.hpp"
+#include "sph/run/run_tally.hpp"
 #include "sph/run/simulation.hpp"
 #include "sph/run/stability_guard.hpp"
 
@@ -44,6 +45,32 @@ TEST(StabilityGuard, SurveysMeasureWhatTheirFormulasSay) {
     EXPECT_EQ(forces.max_density, 1200.0);
     EXPECT_EQ(forces.min_density, 900.0);
     EXPECT_EQ(forces.deviation_units, static_cast<std::int64_t>(0.2 * 0x1p30) + static_cast<std::int64_t>(0.1 * 0x1p30));
+}
+
+TEST(RunTally, ProxiesAreTheExactMeansAndMaximaOfTheSurveys) {
+    // Two surveys of three particles each: deviations 0.2, 0.1, 0 and 0.5, 0.25, 0.25 of rho0.
+    SerialComm comm;
+    RunTally tally;
+    ForceSurvey first;
+    first.deviation_units = static_cast<std::int64_t>(0.3 * 0x1p30);
+    first.max_density = 1200.0;
+    first.min_density = 900.0;
+    ForceSurvey second = first;
+    second.deviation_units = static_cast<std::int64_t>(1.0 * 0x1p30);
+    second.max_density = 1500.0;
+    second.min_density = 750.0;
+    tally.add(first, 1000.0);
+    tally.add(second, 1000.0);
+    MotionSurvey motion;
+    motion.max_speed = 2.5;
+    tally.add(motion);
+    tally.wall_removed.add(4.0);
+    const ErrorProxies proxies = tally.proxies(comm, 3, 2, 0.5);
+    EXPECT_NEAR(proxies.mean_density_deviation, 1.3 / 6.0, 1e-9);  // units of 2^-30 truncate
+    EXPECT_EQ(proxies.max_density_deviation, 0.5);
+    EXPECT_EQ(proxies.max_density, 1500.0);
+    EXPECT_EQ(proxies.max_speed, 2.5);
+    EXPECT_EQ(proxies.wall_energy_removed, 0.5 * 0.5 * 4.0);
 }
 
 TEST(StabilityGuard, EachCheckFiresOnTheStateThatBreaksIt) {

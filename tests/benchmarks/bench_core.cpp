@@ -100,9 +100,12 @@ void BM_Forces(benchmark::State& state) {
 
 void BM_Step(benchmark::State& state) {
     auto& simulation = developed().simulation;
+    const auto before = simulation.timers().seconds();
     for (auto _ : state) simulation.step();
     state.SetItemsProcessed(state.iterations() * static_cast<long>(simulation.global_count()));
     state.counters["particles"] = static_cast<double>(simulation.global_count());
+    const auto& names = simulation.timers().names();
+    for (std::size_t s = 0; s < names.size(); ++s) state.counters[names[s]] = (simulation.timers().seconds()[s] - before[s]) / state.iterations() * 1e3;
 }
 
 // The same step with the second-order scheme (predicted viscous velocities, reflecting walls).
