@@ -90,10 +90,12 @@ void Simulation::step() {
     measure_and_check();
 }
 
-void Simulation::prepare_neighbours(double mass) {
+void Simulation::prepare_neighbours(double mass, bool balance) {
     {
         auto timer = timers_.time(stage_.exchange_particles);
-        balancer_.check(steps_done(), halo_.owned_count(), global_count_, particles_, halo_.owned_slots(), grid_);
+        if (balance) {
+            balancer_.check(steps_done(), halo_.owned_count(), global_count_, particles_, halo_.owned_slots(), grid_);
+        }
         halo_.exchange_particles(particles_, balancer_.strips(), grid_);
     }
     {
@@ -209,6 +211,9 @@ void Simulation::restore(const Snapshot& state) {
     }
     halo_.own_all(particles_.size());
     mass_ = state.mass;
+    // Densities and pressures follow from the positions: computed again, to the same bits, rather
+    // than copied at every step (the outputs of the restored state show them).
+    prepare_neighbours(mass_, /*balance=*/false);
     controller_.restore(state.stepping);
     motion_ = state.motion;
     limits_ = state.limits;

@@ -9,9 +9,9 @@ void copy_owned(const Particles& from, const std::vector<std::uint8_t>* owned, s
         into.y = from.y;
         into.vx = from.vx;
         into.vy = from.vy;
-        into.rho = from.rho;
-        into.p = from.p;
         into.id = from.id;
+        into.rho.resize(from.size());
+        into.p.resize(from.size());
         if (ax != nullptr) {
             into.ax = *ax;
             into.ay = *ay;
@@ -29,8 +29,6 @@ void copy_owned(const Particles& from, const std::vector<std::uint8_t>* owned, s
         into.y[k] = from.y[i];
         into.vx[k] = from.vx[i];
         into.vy[k] = from.vy[i];
-        into.rho[k] = from.rho[i];
-        into.p[k] = from.p[i];
         into.id[k] = from.id[i];
         if (ax != nullptr) {
             into.ax[k] = (*ax)[i];

@@ -104,7 +104,8 @@ public:
 
 private:
     // The stages, in the order a step runs them.
-    void prepare_neighbours(double mass);  // migrate and halo, bin, density, halo densities, pressure
+    // migrate and halo (with a look at the balance when `balance`), bin, density, halo densities, pressure
+    void prepare_neighbours(double mass, bool balance = true);
     void compute_forces();
     void survey_and_keep();
     void integrate(double dt);

@@ -1,7 +1,8 @@
 #pragma once
-// A run's state at the start of a step, whole: what the step needs to continue from it and what
-// the outputs of that state show. The simulation keeps one at every step and falls back to it when
-// a step goes unstable; a checkpoint is this object on disk.
+// A run's state at the start of a step, whole: what the step needs to continue from it (the
+// outputs of that state also need its densities, which follow from it). The simulation keeps one
+// at every step and falls back to it when a step goes unstable; a checkpoint is this object on
+// disk.
 
 #include <cstdint>
 #include <vector>
@@ -15,9 +16,10 @@
 namespace sph {
 
 struct Snapshot {
-    /// This rank's owned particles, in any order, with their densities and pressures. Their
-    /// accelerations are those of the step before, which the second-order scheme's viscous
-    /// prediction needs; the coursework scheme does not read them and does not keep them.
+    /// This rank's owned particles, in any order: positions, velocities, ids and, in the
+    /// second-order scheme, the step before's accelerations, which its viscous prediction needs.
+    /// Densities and pressures are not kept (their arrays are only sized): they follow from the
+    /// positions, and Simulation::restore computes them again, to the same bits.
     Particles particles;
     double mass = 0.0;             ///< [kg per m of depth]
     StepController::State stepping;
@@ -28,9 +30,9 @@ struct Snapshot {
     bool kept = false;             ///< false until a state was kept
 };
 
-/// Copies the slots `owned` marks (all when null) of `from` into `into`, reusing its memory, with
-/// the accelerations (ax, ay) when given (the slots of `from`); without them into's accelerations
-/// are only sized, not written.
+/// Copies the positions, velocities and ids of the slots `owned` marks (all when null) of `from`
+/// into `into`, reusing its memory, with the accelerations (ax, ay) when given (the slots of
+/// `from`); the other arrays of `into` are only sized, not written.
 void copy_owned(const Particles& from, const std::vector<std::uint8_t>* owned, std::size_t owned_count,
                 const std::vector<double>* ax, const std::vector<double>* ay, Particles& into);
 
