@@ -16,11 +16,25 @@ for prefix in .cache/osmesa-vtk "${XDG_CACHE_HOME:-$HOME/.cache}/sph-vis/osmesa-
   fi
 done
 [ -n "$osmesa_vtk" ] || echo "test-all: no OSMesa VTK (scripts/build-osmesa-vtk.sh builds one): skipping that configuration" >&2
+# Every configuration runs even when one before it failed; the summary at the end says which.
+summary=()
+failed=0
 for preset in "${presets[@]}"; do
   echo "== $preset" >&2
   extra=()
   [ "$preset" != release-osmesa ] || extra=(-DVTK_DIR="$osmesa_vtk/lib/cmake/vtk-9.1")
-  cmake --preset "$preset" "${extra[@]}" >/dev/null
-  cmake --build --preset "$preset"
-  ctest --preset "$preset"
+  if ! cmake --preset "$preset" "${extra[@]}" >/dev/null; then
+    summary+=("$preset: configure failed")
+  elif ! cmake --build --preset "$preset"; then
+    summary+=("$preset: build failed")
+  elif ! ctest --preset "$preset"; then
+    summary+=("$preset: tests failed")
+  else
+    summary+=("$preset: passed")
+    continue
+  fi
+  failed=1
 done
+echo "== test-all" >&2
+printf '  %s\n' "${summary[@]}" >&2
+exit "$failed"

@@ -36,6 +36,7 @@ add_library(sph_core
   io/run_report.cpp
   io/scene_reader.cpp
   io/scene_validation.cpp
+  io/text.cpp
 )
 target_include_directories(sph_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(sph_core PRIVATE Boost::program_options nlohmann_json::nlohmann_json)

@@ -17,6 +17,7 @@ add_executable(sph_unit_tests
   test_snapshot.cpp
   test_stability_guard.cpp
   test_step_controller.cpp
+  test_text.cpp
 )
 target_link_libraries(sph_unit_tests PRIVATE sph_core sph_study GTest::gtest_main)
 target_compile_definitions(sph_unit_tests PRIVATE SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -34,7 +35,7 @@ target_link_libraries(sph-oracle-references PRIVATE sph_core)
 
 # End-to-end tests: they run the sph-vis executable as a user would.
 add_executable(sph_cli_tests test_cli.cpp)
-target_link_libraries(sph_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(sph_cli_tests PRIVATE sph_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sph_cli_tests PRIVATE SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>"
   SPH_BUILT_WITH_VTK=$<BOOL:${SPH_WITH_VTK}> SPH_BUILT_WITH_MPI=$<BOOL:${SPH_WITH_MPI}>)
 add_dependencies(sph_cli_tests sph-vis)
@@ -42,7 +43,7 @@ gtest_discover_tests(sph_cli_tests PROPERTIES LABELS cli)
 
 # The stiff and extreme scenes of cases/, each in adaptive and in fixed mode.
 add_executable(sph_scene_tests test_scenes_cli.cpp)
-target_link_libraries(sph_scene_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(sph_scene_tests PRIVATE sph_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sph_scene_tests PRIVATE SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>"
   SPH_BUILT_WITH_VTK=$<BOOL:${SPH_WITH_VTK}>)
 add_dependencies(sph_scene_tests sph-vis)
@@ -61,7 +62,7 @@ if(SPH_WITH_MPI)
   endforeach()
 
   add_executable(sph_mpi_cli_tests test_mpi_cli.cpp)
-  target_link_libraries(sph_mpi_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+  target_link_libraries(sph_mpi_cli_tests PRIVATE sph_core GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(sph_mpi_cli_tests PRIVATE
     SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>" SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(sph_mpi_cli_tests sph-vis)

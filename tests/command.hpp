@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "sph/io/text.hpp"
+
 namespace sph::testing {
 
 struct Result {
@@ -46,11 +48,19 @@ protected:
     }
     void TearDown() override { std::filesystem::remove_all(dir_); }
 
-    /// Runs `program args...` with no standard input.
+    /// Runs `program args...` with no standard input; `program` may hold words of its own.
     Result run(const std::string& program, const std::vector<std::string>& args) const {
+        // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on " " + string.
         std::string command = program;
-        for (const auto& a : args) command += " '" + a + "'";
-        command += " >'" + (dir_ / "stdout").string() + "' 2>'" + (dir_ / "stderr").string() + "' </dev/null";
+        for (const auto& a : args) {
+            command += ' ';
+            command += shell_quoted(a);
+        }
+        command += " >";
+        command += shell_quoted((dir_ / "stdout").string());
+        command += " 2>";
+        command += shell_quoted((dir_ / "stderr").string());
+        command += " </dev/null";
         const int status = std::system(command.c_str());
         return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(dir_ / "stdout"), read_file(dir_ / "stderr")};
     }

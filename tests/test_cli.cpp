@@ -176,6 +176,35 @@ TEST_F(Cli, FramesInABuildWithoutVtkAreRefusedAtStartUp) {
     EXPECT_EQ(plain.exit_code, 0) << plain.err;
     EXPECT_NE(plain.err.find("energy.png skipped"), std::string::npos) << plain.err;
 }
+TEST_F(Cli, FluidsRestingOnTheFloorCompleteWithoutABlowUp) {
+    // Nothing to fall: the energy check still has a scale (a fall of every particle by h).
+    for (const std::vector<std::string>& scene :
+         {std::vector<std::string>{"--case", "one-particle", "--point", "0.5", "h"},
+          {"--case", "dam-break", "--block", "0", "1", "0", "0.01"}}) {
+        std::vector<std::string> args = scene;
+        args.insert(args.end(), {"--T", "1", "--quiet", "--outputs", "energy", "--output", (dir_ / "out").string()});
+        const Result result = run(args);
+        EXPECT_EQ(result.exit_code, 0) << result.err;
+        const auto report = nlohmann::json::parse(read_file(dir_ / "out" / "run.json"));
+        EXPECT_EQ(report["outcome"], "completed");
+        EXPECT_GT(report["energy_check"]["energy_scale"].get<double>(), 0.0);
+    }
+}
+
+TEST_F(Cli, NamesStayInsideTheOutputFolderAndAnyEncodingGivesValidJson) {
+    for (const char* name : {"../../escaped", "/absolute", "a/b", "..", "tab\there"}) {
+        const Result result = run({"--case", "one-particle", "--T", "0.001", "--name", name, "--quiet"});
+        EXPECT_EQ(result.exit_code, 2) << name << ": " << result.err;
+        EXPECT_NE(result.err.find("key 'name'"), std::string::npos) << result.err;
+    }
+    EXPECT_FALSE(fs::exists(dir_ / ".." / "escaped"));
+    const Result latin1 = run({"--case", "one-particle", "--T", "0.001", "--name", "caf\xe9", "--quiet", "--output",
+                               (dir_ / "latin1").string()});
+    ASSERT_EQ(latin1.exit_code, 0) << latin1.err;
+    const auto report = nlohmann::json::parse(read_file(dir_ / "latin1" / "run.json"));  // throws if invalid
+    EXPECT_EQ(report["scene"], "caf\xef\xbf\xbd");  // U+FFFD for the byte that is not UTF-8
+}
+
 TEST_F(Cli, ABuildWithoutMpiRefusesToRunAsSeveralProcesses) {
     if (SPH_BUILT_WITH_MPI) GTEST_SKIP() << "this build has MPI: the MPI tests cover several ranks";
     // What mpirun -np 2 tells each process it starts: both would write the same files.
@@ -186,8 +215,8 @@ TEST_F(Cli, ABuildWithoutMpiRefusesToRunAsSeveralProcesses) {
     EXPECT_NE(result.err.find("this build has no MPI"), std::string::npos) << result.err;
     EXPECT_FALSE(fs::exists(out));
     // Alone, or as the only process of a launcher, it runs.
-    EXPECT_EQ(run("OMPI_COMM_WORLD_SIZE=1 " SPH_VIS_EXECUTABLE, {"--case", "one-particle", "--T", "0.01", "--output",
-                                                              out.string(), "--quiet"})
+    EXPECT_EQ(run("OMPI_COMM_WORLD_SIZE=1 " SPH_VIS_EXECUTABLE,
+                  {"--case", "one-particle", "--T", "0.01", "--output", out.string(), "--quiet"})
                   .exit_code,
               0);
 }

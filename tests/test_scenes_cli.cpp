@@ -39,6 +39,8 @@ struct SceneCase {
     const char* name;
     bool fixed_dt_completes;  ///< false: stops with the diagnosis (exit 4)
 };
+// Test names and logs show the scene, not the struct's bytes.
+void PrintTo(const SceneCase& scene, std::ostream* out) { *out << scene.name; }
 
 class Scenes : public sph::testing::CommandTest, public ::testing::WithParamInterface<SceneCase> {
 protected:

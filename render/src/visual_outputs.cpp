@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <regex>
 
+#include "sph/io/text.hpp"
 #include "sph/model/integrator.hpp"
 #include "sph/render/energy_plot.hpp"
 #include "sph/render/frame_renderer.hpp"
@@ -62,6 +63,15 @@ std::array<double, 2> default_range(const Scene& scene, const Particles& initial
             return {-p.k * p.rho0 * compression, 2 * p.k * p.rho0 * compression};
     }
     return {0.0, 1.0};
+}
+
+// ffmpeg's arguments that assemble the frames into movie.mp4. yuv420p needs even sizes: odd ones
+// are padded. ffmpeg reads every % of the pattern as its own, so the folder's are doubled.
+std::vector<std::string> movie_arguments(const fs::path& output_dir) {
+    std::string frames;
+    for (const char c : (output_dir / "frames").string()) frames += c == '%' ? std::string("%%") : std::string(1, c);
+    return {"-framerate", "30", "-i", frames + "/frame_%06d.png", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+            "-pix_fmt", "yuv420p", (output_dir / "movie.mp4").string()};
 }
 
 int run_program(const std::vector<std::string>& args) {
@@ -127,7 +137,7 @@ public:
         if (frame_ == 0) {
             const Scene& scene = config_.scene;
             style_ = {scene.visuals.color_by, scene.visuals.color_range, scene.visuals.width, scene.visuals.height,
-                      scene.params.h,         scene.name,                scene.box};
+                      scene.params.h,         valid_utf8(scene.name),    scene.box};
             if (style_.range[0] == style_.range[1]) style_.range = default_range(scene, all);
         }
         auto samples =
@@ -182,7 +192,8 @@ private:
     void plot(const std::vector<render::EnergySample>& samples) {
         if (samples.size() < 2) return;  // a curve needs two points (a run of T = 0 has one)
         const auto start = Clock::now();
-        render::draw_energy_plot(samples, config_.scene.name, config_.scene.visuals.width, config_.scene.visuals.height,
+        render::draw_energy_plot(samples, valid_utf8(config_.scene.name), config_.scene.visuals.width,
+                                 config_.scene.visuals.height,
                                  config_.output_dir / "energy.png");
         statistics_.plot_seconds += seconds_since(start);
         ++statistics_.plots;
@@ -237,18 +248,20 @@ public:
         if (!pipeline_) return;
         pipeline_->drain();
         if (!wanted_.frames) return;
-        const fs::path pattern = config_.output_dir / "frames" / "frame_%06d.png";
-        const fs::path movie = config_.output_dir / "movie.mp4";
+        // The command the user is shown is the one --movie runs.
+        const std::vector<std::string> movie = movie_arguments(config_.output_dir);
         if (!config_.quiet) {
-            std::fprintf(stderr, "frames: ffmpeg -framerate 30 -i '%s' -pix_fmt yuv420p '%s'\n", pattern.c_str(),
-                         movie.c_str());
+            std::string command = "ffmpeg";
+            for (const std::string& argument : movie) command += " " + shell_quoted(argument);
+            std::fprintf(stderr, "frames: %s\n", command.c_str());
         }
         if (!config_.movie) return;
         if (render::find_program("ffmpeg").empty()) {
             throw std::runtime_error("--movie: ffmpeg is not on the PATH (install the ffmpeg package)");
         }
-        const int status = run_program({"ffmpeg", "-y", "-v", "error", "-framerate", "30", "-i", pattern.string(),
-                                        "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", movie.string()});
+        std::vector<std::string> command = {"ffmpeg", "-y", "-v", "error"};
+        command.insert(command.end(), movie.begin(), movie.end());
+        const int status = run_program(command);
         if (status != 0) throw std::runtime_error("--movie: ffmpeg failed with exit code " + std::to_string(status));
     }
 

@@ -98,7 +98,9 @@ void RunReport::finish(const RunView& run) {
     report["build_type"] = SPH_BUILD_TYPE;
 
     std::ofstream file(path_, std::ios::out | std::ios::trunc);
-    file << report.dump(2) << '\n';
+    // Names and paths come from the user and need not be UTF-8: such bytes become U+FFFD (as
+    // valid_utf8 does) rather than end a finished run with a JSON error.
+    file << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     file.close();
     if (!file) throw std::runtime_error(path_.string() + ": write failed");
 }

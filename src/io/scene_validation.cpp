@@ -18,6 +18,16 @@ constexpr std::uint64_t max_particles = 50'000'000;
 void validate_scene(const Scene& scene, const KeyOrigin& where) {
     const auto& p = scene.params;
     const std::string origin = where("");
+    // The name makes the default output folder, output/<name>: it must stay one folder there.
+    const bool control = std::any_of(scene.name.begin(), scene.name.end(), [](char c) {
+        const auto byte = static_cast<unsigned char>(c);
+        return byte < 0x20 || byte == 0x7f;
+    });
+    if (scene.name.empty() || scene.name == "." || scene.name == ".." || scene.name.find('/') != std::string::npos ||
+        control) {
+        throw ConfigError(where("name") + ": key 'name': the scene's name becomes a folder name: it needs some "
+                                          "text without '/', control characters, and other than '.' or '..'");
+    }
     const auto require = [&](bool ok, const std::string& key, double value, const std::string& expected) {
         if (!ok) {
             std::ostringstream message;

@@ -23,9 +23,15 @@ int as_count(std::size_t n) {
 class MpiComm final : public Comm {
 public:
     MpiComm(int& argc, char**& argv) {
-        MPI_Init(&argc, &argv);
+        // Rank 0 runs an output thread beside the solver; only the main thread calls MPI.
+        int provided = MPI_THREAD_SINGLE;
+        MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
         MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
         MPI_Comm_size(MPI_COMM_WORLD, &size_);
+        if (provided < MPI_THREAD_FUNNELED) {
+            MPI_Finalize();
+            throw std::runtime_error("this MPI does not allow threads beside the one calling it (MPI_THREAD_FUNNELED)");
+        }
     }
     ~MpiComm() override { MPI_Finalize(); }
     MpiComm(const MpiComm&) = delete;
@@ -106,6 +112,10 @@ private:
 
 std::unique_ptr<Comm> make_world_comm(int& argc, char**& argv) {
     if (!started_by_launcher()) return std::make_unique<SerialComm>();
+    // hwloc, which MPI_Init loads, would open the X displays :0 to :9 to look for GPUs (its GL
+    // plugin): a server there that stops during the probe ends this process through Xlib. The
+    // user's own setting wins.
+    setenv("HWLOC_COMPONENTS", "-gl", 0);
     return std::make_unique<MpiComm>(argc, argv);
 }
 

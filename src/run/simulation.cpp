@@ -73,8 +73,13 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
     }
     sum_all(comm_, {&drop});
     initial_elastic_ = elastic_energy(particles_, halo_.owned_slots(), mass_, scene_, comm_);
-    const double energy_scale =
-        motion_.energies.kinetic + initial_elastic_ + mass_ * std::abs(g) * std::max(drop.value(), 0.0);
+    // At least what every particle falling one kernel radius frees: a fluid resting on the floor
+    // has nothing to fall, yet its bounces on the wall line move energy at that scale, and a
+    // scale of 0 would call any growth a blow-up.
+    const double particles = static_cast<double>(global_count_);
+    const double energy_scale = std::max(
+        motion_.energies.kinetic + initial_elastic_ + mass_ * std::abs(g) * std::max(drop.value(), 0.0),
+        particles * mass_ * std::abs(g) * scene_.params.h);
     guard_ = StabilityGuard(scene_, energy_scale);
 }
 

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
 #include <regex>
 
 #include "../command.hpp"
@@ -123,6 +124,23 @@ TEST_F(RenderCli, AFailedWriteOnRankZeroDoesNotLeaveTheOthersInAGather) {
     EXPECT_EQ(result.exit_code, 1) << result.err;
     EXPECT_NE(result.err.find("sph-vis: rank 0 of 2: "), std::string::npos) << result.err;
     EXPECT_NE(result.err.find("energy.txt: write failed"), std::string::npos) << result.err;
+}
+
+TEST_F(RenderCli, ThePrintedMovieCommandWorksForAnyPathAndFrameSize) {
+    // A quote and a percent sign in the folder, an odd frame size: the command pasted as printed
+    // makes the movie (ffmpeg reads % as its own; yuv420p needs even sizes).
+    if (sph::render::find_program("ffmpeg").empty()) GTEST_SKIP() << "ffmpeg is not installed";
+    const fs::path out = dir_ / "it's 100%";
+    const Result result = run(SPH_VIS_EXECUTABLE, {"--case", "one-particle", "--T", "0.01", "--frame-every", "20",
+                                                   "--frame-size", "201x151", "--output", out.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    const auto line = result.err.find("frames: ffmpeg ");
+    ASSERT_NE(line, std::string::npos) << result.err;
+    const std::string command = result.err.substr(line + 8, result.err.find('\n', line) - line - 8);
+    std::ofstream(dir_ / "movie.sh") << command << " -y -v error\n";
+    const Result movie = run("sh", {(dir_ / "movie.sh").string()});
+    EXPECT_EQ(movie.exit_code, 0) << command << "\n" << movie.err;
+    EXPECT_GT(fs::file_size(out / "movie.mp4"), 1000u);
 }
 
 TEST_F(RenderCli, MovieIsMadeWithFfmpeg) {

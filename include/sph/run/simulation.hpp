@@ -93,7 +93,8 @@ public:
     /// motion, so E_k + E_p may exceed their start by this much.
     double initial_elastic_energy() const { return initial_elastic_; }
     /// The energy a run can set in motion: E_k(0), the initial elastic energy, and what a fall of
-    /// every particle to the wall that gravity points at would free [J per m of depth].
+    /// every particle to the wall that gravity points at would free, but no less than a fall of
+    /// every particle by h [J per m of depth].
     double energy_scale() const { return guard_.energy_scale(); }
     /// E_k + E_p and the elastic energy after the first step: E_k + E_p above baseline total +
     /// baseline elastic by more than energy_growth_tolerance x energy_scale() is a blow-up.
