@@ -67,12 +67,16 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
         return exit_cannot_render;
     }
     try {
+        // Built before anything is written: an initial state that cannot be run is bad input.
+        sph::Simulation simulation(config.scene, comm);
         sph::on_all_ranks(comm, [&] {
             if (comm.rank() == 0) std::filesystem::create_directories(config.output_dir);
         });
-        sph::Simulation simulation(config.scene, comm);
         auto observers = make_observers(config, *visuals);
         sph::run_to_end(simulation, observers);
+    } catch (const sph::BadInitialState& bad) {
+        if (*bad.what() != '\0') std::fprintf(stderr, "sph-vis: %s\n", bad.what());
+        return exit_bad_input;
     } catch (const sph::Unstable& unstable) {
         if (*unstable.what() != '\0') std::fprintf(stderr, "sph-vis: %s\n", unstable.what());
         return exit_unstable;

@@ -39,6 +39,8 @@ TEST_F(Cli, BadInputGivesOneLineExitCode2AndNoOutput) {
         {"--case", "dam-break", "--e", "-1"},
         {"--case", "dam-break", "--g", "nan"},
         {"--case", "dam-break", "--k", "twelve"},
+        {"--case", "dam-break", "--velocity", "1e200", "0"},  // finite, but its energy is not
+        {"--case", "dam-break", "--T", "0.01", "0.5"},        // a word that is no option's
         {"--case", "nowhere"},
         {"--case", bad_file.string()},
         {"--case", malformed.string()},

@@ -132,4 +132,11 @@ std::string diagnose(Problem problem, const Particles& particles, const std::vec
     return std::string(where) + what_went_wrong(problem, worst, state) + "; " + which_bound(state) + stopped;
 }
 
+std::string describe_initial_problem(Problem problem, const Particles& particles, const std::vector<std::uint8_t>& owned,
+                                     const FailedState& state, Comm& comm) {
+    const Culprit worst = worst_culprit(problem, particles, owned, comm);
+    if (comm.rank() != 0) return "";
+    return "the initial state cannot be run: " + what_went_wrong(problem, worst, state);
+}
+
 }  // namespace sph

@@ -81,6 +81,12 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
         motion_.energies.kinetic + initial_elastic_ + mass_ * std::abs(g) * std::max(drop.value(), 0.0),
         particles * mass_ * std::abs(g) * scene_.params.h);
     guard_ = StabilityGuard(scene_, energy_scale);
+    // The initial state passes the checks every later one must, or no step is taken.
+    if (const auto problem = guard_.check_motion(motion_)) {
+        const FailedState initial{scene_, motion_.energies, guard_.energy_scale(), guard_.baseline(),
+                                  controller_.clock(), limits_, good_};
+        throw BadInitialState(describe_initial_problem(*problem, particles_, halo_.owned_slots(), initial, comm_));
+    }
 }
 
 void Simulation::step() {

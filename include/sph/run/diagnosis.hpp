@@ -30,4 +30,8 @@ struct FailedState {
 std::string diagnose(Problem problem, const Particles& particles, const std::vector<std::uint8_t>& owned,
                      const FailedState& state, Comm& comm);
 
+/// What is wrong with the initial state (rank 0; "" on the others), which no step made. Collective.
+std::string describe_initial_problem(Problem problem, const Particles& particles, const std::vector<std::uint8_t>& owned,
+                                     const FailedState& state, Comm& comm);
+
 }  // namespace sph

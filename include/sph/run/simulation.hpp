@@ -37,11 +37,20 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// Thrown by the Simulation's constructor on every rank when the initial state is already not
+/// physical (non-finite energies, speeds beyond the blow-up threshold): bad input, not a blow-up.
+/// what() is the description on rank 0 and empty on the others.
+class BadInitialState : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
 class Simulation {
 public:
     /// Places the particles, shares them among the ranks, rescales the mass (model.md, "Before
     /// the first step") and evaluates densities, pressures and energies of the initial state.
-    /// Collective: every rank constructs its Simulation with the same scene.
+    /// Collective: every rank constructs its Simulation with the same scene. Throws
+    /// BadInitialState when the initial state fails the checks every later state must pass.
     Simulation(const Scene& scene, Comm& comm);
 
     /// Advances by one time step. Collective. Throws Unstable (on every rank) when the new state is
