@@ -56,19 +56,11 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
         if (comm.rank() == 0) std::fputs(config.help_text.c_str(), stdout);
         return 0;
     }
-    std::unique_ptr<sph::VisualOutputs> visuals;
     try {
-        visuals = sph::prepare_visual_outputs(config, comm);
-    } catch (const sph::ConfigError& error) {
-        if (comm.rank() == 0) std::fprintf(stderr, "sph-vis: %s\n", error.what());
-        return exit_bad_input;
-    } catch (const sph::CannotRender& error) {
-        if (comm.rank() == 0) std::fprintf(stderr, "sph-vis: %s\n", error.what());
-        return exit_cannot_render;
-    }
-    try {
-        // Built before anything is written: an initial state that cannot be run is bad input.
+        // Built before rendering is prepared or anything is written: an initial state that cannot
+        // be run is bad input, said in one line.
         sph::Simulation simulation(config.scene, comm);
+        const auto visuals = sph::prepare_visual_outputs(config, comm);
         sph::on_all_ranks(comm, [&] {
             if (comm.rank() == 0) std::filesystem::create_directories(config.output_dir);
         });
@@ -77,6 +69,13 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
     } catch (const sph::BadInitialState& bad) {
         if (*bad.what() != '\0') std::fprintf(stderr, "sph-vis: %s\n", bad.what());
         return exit_bad_input;
+    } catch (const sph::ConfigError& error) {
+        // Frames asked of a build that cannot make them: every rank knows, one says so.
+        if (comm.rank() == 0) std::fprintf(stderr, "sph-vis: %s\n", error.what());
+        return exit_bad_input;
+    } catch (const sph::CannotRender& error) {
+        if (comm.rank() == 0) std::fprintf(stderr, "sph-vis: %s\n", error.what());
+        return exit_cannot_render;
     } catch (const sph::Unstable& unstable) {
         if (*unstable.what() != '\0') std::fprintf(stderr, "sph-vis: %s\n", unstable.what());
         return exit_unstable;
