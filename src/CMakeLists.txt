@@ -28,6 +28,7 @@ add_library(sph_core
   # io: options and case files, text outputs, the run report, progress
   io/case_lookup.cpp
   io/energy_log.cpp
+  io/files.cpp
   io/number_format.cpp
   io/options.cpp
   io/positions_file.cpp

@@ -1,5 +1,7 @@
 #include "sph/render/chart.hpp"
 
+#include "sph/io/files.hpp"
+
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
@@ -115,9 +117,14 @@ void draw_chart(const Chart& spec, const std::filesystem::path& file) {
     grab->SetInputBufferTypeToRGB();
     vtkNew<vtkPNGWriter> png;
     png->SetInputConnection(grab->GetOutputPort());
-    png->SetFileName(file.c_str());
+    const auto partial = partial_path(file);
+    png->SetFileName(partial.c_str());
     png->Write();
-    if (png->GetErrorCode() != 0) throw std::runtime_error(file.string() + ": write failed");
+    if (png->GetErrorCode() != 0) {
+        std::filesystem::remove(partial);
+        throw std::runtime_error(file.string() + ": write failed");
+    }
+    publish(file);
 }
 
 }  // namespace sph::render

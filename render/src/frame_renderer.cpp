@@ -1,6 +1,7 @@
 #include "sph/render/frame_renderer.hpp"
 
 #include "sph/data/names.hpp"
+#include "sph/io/files.hpp"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -223,9 +224,14 @@ void FrameRenderer::render(const Particles& particles, double time) {
 void FrameRenderer::write_png(const std::filesystem::path& file) {
     Pipeline& p = *pipeline_;
     p.grab->Modified();
-    p.png->SetFileName(file.c_str());
+    const auto partial = partial_path(file);
+    p.png->SetFileName(partial.c_str());
     p.png->Write();
-    if (p.png->GetErrorCode() != 0) throw std::runtime_error(file.string() + ": write failed");
+    if (p.png->GetErrorCode() != 0) {
+        std::filesystem::remove(partial);
+        throw std::runtime_error(file.string() + ": write failed");
+    }
+    publish(file);
 }
 
 std::array<int, 2> FrameRenderer::pixel_of(double x, double y) const {

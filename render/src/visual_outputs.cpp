@@ -108,11 +108,11 @@ public:
         : config_(config), wanted_(wanted), pvd_(config.output_dir / "particles.pvd") {
         if (wanted_.frames) {
             fs::create_directories(config_.output_dir / "frames");
-            remove_old_series(config_.output_dir / "frames", std::regex(R"(frame_\d{6}\.png)"));
+            remove_old_series(config_.output_dir / "frames", std::regex(R"(frame_\d{6}\.png(\.partial)?)"));
         }
         if (wanted_.vtp) {
             fs::create_directories(config_.output_dir / "vtp");
-            remove_old_series(config_.output_dir / "vtp", std::regex(R"(particles_\d{6}\.vtp)"));
+            remove_old_series(config_.output_dir / "vtp", std::regex(R"(particles_\d{6}\.vtp(\.partial)?)"));
         }
         worker_ = std::make_unique<render::OutputWorker>(2);
     }
@@ -272,12 +272,16 @@ private:
 };
 
 // A run that went unstable stops at its last good state: this writes it as last_good_state.vtp,
-// whatever the frame settings, so that the state before the blow-up can be looked at.
+// whatever the frame settings, so that the state before the blow-up can be looked at. At the
+// start it removes what an earlier run in the folder left that this one may not write again: its
+// last good state and its movie (frames and .vtp files are the series' to clear).
 class LastGoodState final : public Observer {
 public:
     explicit LastGoodState(fs::path file) : Observer({.at_start = true}), file_(std::move(file)) {}
     void observe(const RunView& run) override {
-        if (run.writes_files()) fs::remove(file_);  // a previous run's
+        if (!run.writes_files()) return;
+        fs::remove(file_);
+        fs::remove(file_.parent_path() / "movie.mp4");
     }
     void finish(const RunView& run) override {
         if (!run.went_unstable()) return;

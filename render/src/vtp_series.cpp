@@ -10,9 +10,9 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 
+#include "sph/io/files.hpp"
 #include "sph/io/number_format.hpp"
 
 namespace sph::render {
@@ -56,11 +56,16 @@ void write_vtp(const Particles& particles, const std::filesystem::path& file) {
 
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetInputData(cloud);
-    writer->SetFileName(file.c_str());
+    const auto partial = partial_path(file);
+    writer->SetFileName(partial.c_str());
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();   // raw binary, not base64
     writer->SetCompressorTypeToLZ4();  // a quarter of zlib's time at 10^5 particles; ParaView reads both
-    if (writer->Write() != 1 || writer->GetErrorCode() != 0) throw std::runtime_error(file.string() + ": write failed");
+    if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
+        std::filesystem::remove(partial);
+        throw std::runtime_error(file.string() + ": write failed");
+    }
+    publish(file);
 }
 
 void PvdCollection::add(double time, const std::string& relative_path) {
@@ -75,14 +80,7 @@ void PvdCollection::add(double time, const std::string& relative_path) {
         text += "\" group=\"\" part=\"0\" file=\"" + path + "\"/>\n";
     }
     text += "  </Collection>\n</VTKFile>\n";
-    // Written beside and renamed, so a reader never sees half a file.
-    const auto partial = std::filesystem::path(file_.string() + ".partial");
-    {
-        std::ofstream out(partial, std::ios::trunc);
-        out << text;
-        if (!out) throw std::runtime_error(partial.string() + ": write failed");
-    }
-    std::filesystem::rename(partial, file_);
+    write_atomically(file_, text);
 }
 
 }  // namespace sph::render

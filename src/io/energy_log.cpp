@@ -22,7 +22,13 @@ void EnergyLog::observe(const RunView& run) {
         append_number(pending_, value);
     }
     pending_ += '\n';
-    if (pending_.size() > (1u << 16)) flush();
+    // Whole lines reach the disk at least once a second, so a killed run leaves its energies up
+    // to then; between, one write per ~64 KiB.
+    const auto now = std::chrono::steady_clock::now();
+    if (pending_.size() > (1u << 16) || now - flushed_ > std::chrono::seconds(1)) {
+        flush();
+        flushed_ = now;
+    }
 }
 
 void EnergyLog::finish(const RunView& run) {

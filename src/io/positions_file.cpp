@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sph/io/files.hpp"
 #include "sph/io/number_format.hpp"
 
 namespace sph {
@@ -26,11 +27,7 @@ std::string positions_text(const Particles& particles) {
 void PositionsFile::finish(const RunView& run) {
     const Particles all = run.gather();  // collective: every rank takes part
     if (!run.writes_files()) return;
-    const std::string text = positions_text(all);
-    std::ofstream file(path_, std::ios::out | std::ios::trunc);
-    file.write(text.data(), static_cast<std::streamsize>(text.size()));
-    file.close();
-    if (!file) throw std::runtime_error(path_.string() + ": write failed");
+    write_atomically(path_, positions_text(all));
 }
 
 }  // namespace sph

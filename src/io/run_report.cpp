@@ -1,16 +1,25 @@
 #include "sph/io/run_report.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "sph/data/names.hpp"
+#include "sph/io/files.hpp"
 
 namespace sph {
 
+void RunReport::observe(const RunView& run) {
+    // From the start, so that a run that is killed leaves a run.json that says it did not end.
+    write(run, "running");
+}
+
 void RunReport::finish(const RunView& run) {
+    write(run, run.went_unstable() ? "unstable" : "completed");
+}
+
+void RunReport::write(const RunView& run, const char* outcome) {
     const ErrorProxies proxies = run.error_proxies();  // collective
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     // Every rank's stage times (collective), to see where ranks wait for each other.
@@ -43,7 +52,7 @@ void RunReport::finish(const RunView& run) {
                                 {"rebalances", balance.rebalances},
                                 {"halo_fraction", balance.halo_fraction},
                                 {"column_cuts", run.strip_cuts()}};
-    report["outcome"] = run.went_unstable() ? "unstable" : "completed";
+    report["outcome"] = outcome;
     if (run.went_unstable()) report["instability"] = run.instability();
     report["steps"] = run.clock().steps;
     report["simulated_time_s"] = run.clock().time;
@@ -97,12 +106,9 @@ void RunReport::finish(const RunView& run) {
     report["rendering"] = rendering;
     report["build_type"] = SPH_BUILD_TYPE;
 
-    std::ofstream file(path_, std::ios::out | std::ios::trunc);
     // Names and paths come from the user and need not be UTF-8: such bytes become U+FFFD (as
     // valid_utf8 does) rather than end a finished run with a JSON error.
-    file << report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
-    file.close();
-    if (!file) throw std::runtime_error(path_.string() + ": write failed");
+    write_atomically(path_, report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n');
 }
 
 }  // namespace sph

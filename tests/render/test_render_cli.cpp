@@ -2,12 +2,19 @@
 // ffmpeg, no X server left behind, and a clear refusal when there is no way to render.
 #include <gtest/gtest.h>
 
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 #include <nlohmann/json.hpp>
 
 #include <fstream>
 #include <regex>
+#include <sstream>
 
 #include "../command.hpp"
+#include "sph/io/text.hpp"
 #include "sph/render/headless_display.hpp"
 
 namespace {
@@ -19,7 +26,8 @@ using sph::testing::Result;
 std::size_t count_files(const fs::path& dir, const std::regex& pattern) {
     std::size_t n = 0;
     if (!fs::is_directory(dir)) return 0;
-    for (const auto& entry : fs::directory_iterator(dir)) n += std::regex_match(entry.path().filename().string(), pattern);
+    for (const auto& entry : fs::directory_iterator(dir))
+        n += std::regex_match(entry.path().filename().string(), pattern);
     return n;
 }
 
@@ -80,8 +88,8 @@ TEST_F(RenderCli, AdaptiveStepsGiveFramesAtTheRequestedTimes) {
     // steps; frames still come every 10 intervals, at t = 0, 1e-3, ..., 1e-2 exactly.
     const fs::path out = dir_ / "stiff";
     const Result result = run(SPH_VIS_EXECUTABLE, {"--case", "stiff/very-stiff-fluid", "--dt-mode", "adaptive", "--T",
-                                                   "0.01", "--frame-every", "10", "--outputs", "energy", "vtp", "frames",
-                                                   "--quiet", "--output", out.string()});
+                                                   "0.01", "--frame-every", "10", "--outputs", "energy", "vtp",
+                                                   "frames", "--quiet", "--output", out.string()});
     ASSERT_EQ(result.exit_code, 0) << result.err;
     EXPECT_EQ(count_files(out / "frames", std::regex(R"(frame_\d{6}\.png)")), 11u);
     EXPECT_EQ(count_files(out / "vtp", std::regex(R"(particles_\d{6}\.vtp)")), 11u);
@@ -95,9 +103,9 @@ TEST_F(RenderCli, AdaptiveStepsGiveFramesAtTheRequestedTimes) {
 TEST_F(RenderCli, TheFinalStateGetsAFrameWhenTIsNotAMultipleOfTheInterval) {
     // 125 steps with frames every 50: frames at steps 0, 50, 100 and, for the end, 125.
     const fs::path out = dir_ / "droplet";
-    const Result result = run(SPH_VIS_EXECUTABLE, {"--case", "droplet", "--T", "0.0125", "--frame-every", "50",
-                                                   "--frame-size", "256x256", "--outputs", "vtp", "frames", "--quiet",
-                                                   "--output", out.string()});
+    const Result result =
+        run(SPH_VIS_EXECUTABLE, {"--case", "droplet", "--T", "0.0125", "--frame-every", "50", "--frame-size", "256x256",
+                                 "--outputs", "vtp", "frames", "--quiet", "--output", out.string()});
     ASSERT_EQ(result.exit_code, 0) << result.err;
     EXPECT_EQ(count_files(out / "frames", std::regex(R"(frame_\d{6}\.png)")), 4u);
     EXPECT_TRUE(fs::exists(out / "frames" / "frame_000003.png"));
@@ -106,9 +114,9 @@ TEST_F(RenderCli, TheFinalStateGetsAFrameWhenTIsNotAMultipleOfTheInterval) {
     EXPECT_DOUBLE_EQ(times[2], 0.01);
     EXPECT_DOUBLE_EQ(times[3], 0.0125);
     // When T is a multiple, the last interval's frame is the final state's: no second one.
-    const Result whole = run(SPH_VIS_EXECUTABLE, {"--case", "droplet", "--T", "0.01", "--frame-every", "50",
-                                                  "--frame-size", "256x256", "--outputs", "vtp", "--quiet", "--output",
-                                                  (dir_ / "whole").string()});
+    const Result whole =
+        run(SPH_VIS_EXECUTABLE, {"--case", "droplet", "--T", "0.01", "--frame-every", "50", "--frame-size", "256x256",
+                                 "--outputs", "vtp", "--quiet", "--output", (dir_ / "whole").string()});
     ASSERT_EQ(whole.exit_code, 0) << whole.err;
     EXPECT_EQ(pvd_times(dir_ / "whole" / "particles.pvd").size(), 3u);
 }
@@ -118,9 +126,9 @@ TEST_F(RenderCli, AFailedWriteOnRankZeroDoesNotLeaveTheOthersInAGather) {
     // ranks must still meet in the same collectives and stop together (a hang would hit timeout).
     fs::create_directories(dir_ / "out");
     fs::create_symlink("/dev/full", dir_ / "out" / "energy.txt");
-    const Result result = run("timeout 120 " + sph::testing::under_mpirun(SPH_MPIEXEC, 2, SPH_VIS_EXECUTABLE),
-                              {"--case", "block-drop", "--T", "0.3", "--frame-every", "7", "--quiet", "--output",
-                               (dir_ / "out").string()});
+    const Result result = run(
+        "timeout 120 " + sph::testing::under_mpirun(SPH_MPIEXEC, 2, SPH_VIS_EXECUTABLE),
+        {"--case", "block-drop", "--T", "0.3", "--frame-every", "7", "--quiet", "--output", (dir_ / "out").string()});
     EXPECT_EQ(result.exit_code, 1) << result.err;
     EXPECT_NE(result.err.find("sph-vis: rank 0 of 2: "), std::string::npos) << result.err;
     EXPECT_NE(result.err.find("energy.txt: write failed"), std::string::npos) << result.err;
@@ -141,6 +149,51 @@ TEST_F(RenderCli, ThePrintedMovieCommandWorksForAnyPathAndFrameSize) {
     const Result movie = run("sh", {(dir_ / "movie.sh").string()});
     EXPECT_EQ(movie.exit_code, 0) << command << "\n" << movie.err;
     EXPECT_GT(fs::file_size(out / "movie.mp4"), 1000u);
+}
+
+TEST_F(RenderCli, AKilledRunLeavesOnlyWholeFiles) {
+    // Killed at once (SIGKILL, no chance to clean up) while frames and .vtp files are being
+    // written: every file under its own name is whole, because each is written beside it and
+    // renamed; energy.txt holds whole lines, flushed at least once a second; run.json is there
+    // from the start and says the run did not end.
+    const fs::path out = dir_ / "killed";
+    const std::string command =
+        std::string(SPH_VIS_EXECUTABLE) + " --case block-drop --frame-every 10 --frame-size 160x160 --quiet --output " +
+        sph::shell_quoted(out.string()) + " 2>/dev/null & pid=$!; sleep 2.5; kill -KILL $pid; wait $pid";
+    const Result killed = run("sh", {"-c", command});
+    EXPECT_EQ(killed.exit_code, 128 + 9) << "the run should still have been going after 2.5 s";
+    std::size_t vtp = 0, png = 0;
+    for (const auto& entry : fs::directory_iterator(out / "vtp")) {
+        if (entry.path().extension() != ".vtp") continue;
+        vtkNew<vtkXMLPolyDataReader> reader;
+        reader->SetFileName(entry.path().c_str());
+        reader->Update();
+        EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 651) << entry.path();
+        ++vtp;
+    }
+    for (const auto& entry : fs::directory_iterator(out / "frames")) {
+        if (entry.path().extension() != ".png") continue;
+        vtkNew<vtkPNGReader> reader;
+        reader->SetFileName(entry.path().c_str());
+        reader->Update();
+        int dims[3] = {0, 0, 0};
+        reader->GetOutput()->GetDimensions(dims);
+        EXPECT_EQ(dims[0], 160) << entry.path();
+        ++png;
+    }
+    EXPECT_GT(vtp, 1u);
+    EXPECT_GT(png, 1u);
+    const auto report = nlohmann::json::parse(read_file(out / "run.json"));
+    EXPECT_EQ(report["outcome"], "running");
+    const std::string energy = read_file(out / "energy.txt");
+    ASSERT_FALSE(energy.empty());
+    EXPECT_EQ(energy.back(), '\n') << "a line cut short";
+    std::istringstream lines(energy);
+    for (std::string line; std::getline(lines, line);) {
+        std::istringstream fields(line);
+        double t, kinetic, potential, total;
+        EXPECT_TRUE(fields >> t >> kinetic >> potential >> total) << line;
+    }
 }
 
 TEST_F(RenderCli, MovieIsMadeWithFfmpeg) {

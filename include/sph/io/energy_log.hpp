@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -20,7 +21,8 @@ private:
 
     std::filesystem::path path_;
     std::ofstream file_;
-    std::string pending_;  // lines not yet written: one write per ~64 KiB instead of one per step
+    std::string pending_;  // lines not yet written: one write per ~64 KiB or second, not per step
+    std::chrono::steady_clock::time_point flushed_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace sph

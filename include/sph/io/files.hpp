@@ -1,0 +1,19 @@
+#pragma once
+// Files that are never seen half-written: each is written beside its name and renamed into place
+// once whole, so a run that is killed leaves the previous version or the new one, never a part.
+
+#include <filesystem>
+#include <string_view>
+
+namespace sph {
+
+/// Where a file is written before it is whole: `file` with ".partial" appended.
+std::filesystem::path partial_path(const std::filesystem::path& file);
+
+/// Renames `partial_path(file)` to `file` (atomic within a folder). Throws std::runtime_error.
+void publish(const std::filesystem::path& file);
+
+/// Writes `text` to `file` through its partial path. Throws std::runtime_error naming the file.
+void write_atomically(const std::filesystem::path& file, std::string_view text);
+
+}  // namespace sph

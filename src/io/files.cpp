@@ -1,0 +1,33 @@
+#include "sph/io/files.hpp"
+
+#include <fstream>
+#include <stdexcept>
+#include <system_error>
+
+namespace sph {
+
+std::filesystem::path partial_path(const std::filesystem::path& file) {
+    return std::filesystem::path(file.string() + ".partial");
+}
+
+void publish(const std::filesystem::path& file) {
+    std::error_code error;
+    std::filesystem::rename(partial_path(file), file, error);
+    if (error) throw std::runtime_error(file.string() + ": " + error.message());
+}
+
+void write_atomically(const std::filesystem::path& file, std::string_view text) {
+    const auto partial = partial_path(file);
+    {
+        std::ofstream out(partial, std::ios::out | std::ios::trunc | std::ios::binary);
+        out.write(text.data(), static_cast<std::streamsize>(text.size()));
+        out.close();
+        if (!out) {
+            std::filesystem::remove(partial);
+            throw std::runtime_error(file.string() + ": write failed");
+        }
+    }
+    publish(file);
+}
+
+}  // namespace sph
