@@ -12,6 +12,7 @@ add_library(sph_render
   src/headless_display.cpp
   src/output_worker.cpp
   src/visual_outputs.cpp
+  src/vtk_files.cpp
   src/vtp_series.cpp
 )
 target_include_directories(sph_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

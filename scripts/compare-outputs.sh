@@ -63,7 +63,7 @@ done < <(find cases -name '*.ini' | sort)
 run frames 2 --case cases/block-drop.ini --T 0.25 --frame-every 500 --frame-size 256x256
 
 [ "$mode" = record ] && { echo "compare-outputs: recorded $(find "$work" -type f | wc -l) files in $dir" >&2; exit 0; }
-if diff -rq "$dir" "$work" >"$work.diff" 2>&1; then
+if diff -rq -x .sph-vis.lock "$dir" "$work" >"$work.diff" 2>&1; then
   echo "compare-outputs: all $(find "$dir" -type f | wc -l) files identical" >&2
   rm -f "$work.diff"
 else

@@ -27,10 +27,12 @@ add_library(sph_core
   run/step_controller.cpp
   # io: options and case files, text outputs, the run report, progress
   io/case_lookup.cpp
+  io/checkpoint_file.cpp
   io/energy_log.cpp
   io/files.cpp
   io/number_format.cpp
   io/options.cpp
+  io/output_lock.cpp
   io/positions_file.cpp
   io/progress.cpp
   io/run_config.cpp

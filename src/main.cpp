@@ -1,17 +1,24 @@
 // sph-vis: read the scene, build the simulation and its observers, run it.
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <optional>
 
+#include "sph/io/checkpoint_file.hpp"
 #include "sph/io/run_config.hpp"
 #include "sph/io/energy_log.hpp"
+#include "sph/io/number_format.hpp"
+#include "sph/io/output_lock.hpp"
 #include "sph/parallel/mpi_comm.hpp"
 #include "sph/io/positions_file.hpp"
 #include "sph/io/progress.hpp"
 #include "sph/io/run_report.hpp"
+#include "sph/io/text.hpp"
 #include "sph/io/visual_outputs.hpp"
 
 namespace {
@@ -21,18 +28,39 @@ constexpr int exit_runtime_error = 1;
 constexpr int exit_bad_input = 2;
 constexpr int exit_cannot_render = 3;
 constexpr int exit_unstable = 4;
+constexpr int exit_interrupted = 5;
 
-sph::Observers make_observers(const sph::RunConfig& config, sph::VisualOutputs& visuals) {
-    sph::Observers observers;
-    const auto& dir = config.output_dir;
-    if (config.scene.outputs.has(sph::Output::energy)) observers.push_back(std::make_unique<sph::EnergyLog>(dir / "energy.txt"));
-    if (config.scene.outputs.has(sph::Output::positions)) observers.push_back(std::make_unique<sph::PositionsFile>(dir / "output.txt"));
-    visuals.add_observers(observers);
-    // After the others: it reports what they did.
-    observers.push_back(std::make_unique<sph::RunReport>(dir / "run.json", visuals));
-    observers.push_back(std::make_unique<sph::LimitWarning>());
-    if (!config.quiet) observers.push_back(std::make_unique<sph::Progress>(isatty(STDERR_FILENO), dir.string()));
-    return observers;
+// Set by the first SIGTERM or SIGINT: the run stops after the step under way, with a checkpoint.
+// The handler is reset by its first call (SA_RESETHAND), so a second signal stops at once.
+volatile std::sig_atomic_t stop_signal = 0;
+
+void on_stop_signal(int signal) {
+    stop_signal = signal;
+}
+
+void catch_stop_signals() {
+    struct sigaction action {};
+    action.sa_handler = on_stop_signal;
+    action.sa_flags = SA_RESETHAND | SA_RESTART;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGTERM, &action, nullptr);
+    sigaction(SIGINT, &action, nullptr);
+}
+
+// The checkpoint a restart continues from, checked against the scene it is asked to continue.
+sph::Checkpoint read_restart(const sph::RunConfig& config, std::filesystem::path& file) {
+    sph::Checkpoint checkpoint = sph::read_checkpoint(config.restart, &file);
+    if (const auto difference = sph::scene_difference(checkpoint, config.scene); !difference.empty()) {
+        throw sph::ConfigError(file.string() + ": written for another scene (" + difference + ")");
+    }
+    if (checkpoint.state.particles.size() == 0) throw sph::ConfigError(file.string() + ": holds no particles");
+    const double time = checkpoint.state.stepping.clock.time;
+    if (time > config.scene.params.T * (1 + 1e-12)) {
+        throw sph::ConfigError("T = " + sph::shortest_number(config.scene.params.T) +
+                               " s: before the time of the checkpoint, t = " + sph::shortest_number(time) + " s (" +
+                               file.string() + ")");
+    }
+    return checkpoint;
 }
 
 void report(const sph::Comm& comm, const char* message) {
@@ -43,15 +71,54 @@ void report(const sph::Comm& comm, const char* message) {
     }
 }
 
+sph::Observers make_observers(const sph::RunConfig& config, sph::VisualOutputs& visuals,
+                              const std::filesystem::path& restarted_from) {
+    sph::Observers observers;
+    const auto& dir = config.output_dir;
+    if (config.scene.outputs.has(sph::Output::energy)) observers.push_back(std::make_unique<sph::EnergyLog>(dir / "energy.txt"));
+    if (config.scene.outputs.has(sph::Output::positions)) observers.push_back(std::make_unique<sph::PositionsFile>(dir / "output.txt"));
+    visuals.add_observers(observers);
+    // After the others: it reports what they did.
+    observers.push_back(std::make_unique<sph::RunReport>(dir / "run.json", visuals, restarted_from));
+    observers.push_back(std::make_unique<sph::LimitWarning>());
+    if (!config.quiet) observers.push_back(std::make_unique<sph::Progress>(isatty(STDERR_FILENO), dir.string()));
+    return observers;
+}
+
+// Runs `read` (of the command line, a case file, a checkpoint) on every rank. Reading can fail on
+// one rank alone (a file that one node cannot see), so the ranks agree on the outcome before any
+// collective that a failed rank would miss. Returns false on every rank when it failed on any,
+// said once: by rank 0 if it failed, else by the first rank that did.
+template <typename Read>
+bool read_on_every_rank(sph::Comm& comm, Read&& read) {
+    std::string error;
+    try {
+        read();
+    } catch (const sph::ConfigError& failure) {
+        error = failure.what();
+    }
+    const bool failed_here = !error.empty();
+    if (comm.size() == 1) {
+        if (failed_here) std::fprintf(stderr, "sph-vis: %s\n", error.c_str());
+        return !failed_here;
+    }
+    // Whether any rank failed, and the lowest that did (as the largest of minus the rank).
+    double outcome[] = {failed_here ? 1.0 : 0.0, failed_here ? -static_cast<double>(comm.rank()) : -1e9};
+    comm.max_all(outcome);
+    if (outcome[0] == 0.0) return true;
+    if (comm.rank() == static_cast<int>(-outcome[1])) {
+        if (comm.rank() == 0) {
+            std::fprintf(stderr, "sph-vis: %s\n", error.c_str());
+        } else {
+            report(comm, error.c_str());
+        }
+    }
+    return false;
+}
+
 int run(sph::Comm& comm, const std::vector<std::string>& args) {
     sph::RunConfig config;
-    try {
-        config = sph::load_run_config(args);
-    } catch (const sph::ConfigError& error) {
-        // Every rank reads the same input and fails the same way; one of them says so.
-        if (comm.rank() == 0) std::fprintf(stderr, "sph-vis: %s\n", error.what());
-        return exit_bad_input;
-    }
+    if (!read_on_every_rank(comm, [&] { config = sph::load_run_config(args); })) return exit_bad_input;
     if (config.help) {
         if (comm.rank() == 0) std::fputs(config.help_text.c_str(), stdout);
         return 0;
@@ -60,12 +127,47 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
         // Built before rendering is prepared or anything is written: an initial state that cannot
         // be run is bad input, said in one line.
         sph::Simulation simulation(config.scene, comm);
+        std::filesystem::path restart_file;
+        std::optional<sph::Checkpoint> restart;
+        if (!config.restart.empty() &&
+            !read_on_every_rank(comm, [&] { restart = read_restart(config, restart_file); })) {
+            return exit_bad_input;
+        }
         const auto visuals = sph::prepare_visual_outputs(config, comm);
+        // The folder, and a lock on it before anything in it is cleared or written: one run per
+        // folder. A folder another run holds is bad input, refused on every rank.
+        std::unique_ptr<sph::OutputLock> lock;
+        std::string busy;
         sph::on_all_ranks(comm, [&] {
-            if (comm.rank() == 0) std::filesystem::create_directories(config.output_dir);
+            if (comm.rank() != 0) return;
+            std::filesystem::create_directories(config.output_dir);
+            try {
+                lock = std::make_unique<sph::OutputLock>(config.output_dir);
+            } catch (const sph::ConfigError& error) {
+                busy = error.what();
+            }
         });
-        auto observers = make_observers(config, *visuals);
-        sph::run_to_end(simulation, observers);
+        if (comm.size() == 1 ? !busy.empty() : comm.any(!busy.empty())) throw sph::ConfigError(busy);
+        if (restart) simulation.resume(restart->state);
+        auto observers = make_observers(config, *visuals, restart_file);
+        sph::RunControl control;
+        control.checkpoint_every = config.scene.checkpoint_every;
+        control.write_checkpoint = [&](const sph::Simulation& state, const sph::NamedValues& observer_states) {
+            sph::Checkpoint checkpoint{{}, state.whole_state(), {}};  // collective
+            if (comm.rank() != 0) return;
+            checkpoint.scene = sph::scene_fingerprint(config.scene);
+            checkpoint.observers = observer_states;
+            sph::write_checkpoint(sph::checkpoint_file(config.output_dir), checkpoint);
+        };
+        if (restart) control.resumed = &restart->observers;
+        control.stop_wanted = [] { return stop_signal != 0; };
+        sph::run_to_end(simulation, observers, control);
+    } catch (const sph::Interrupted& stopped) {
+        if (comm.rank() == 0) {
+            std::fprintf(stderr, "sph-vis: %s; continue with --restart %s\n", stopped.what(),
+                         sph::shell_quoted(config.output_dir.string()).c_str());
+        }
+        return exit_interrupted;
     } catch (const sph::BadInitialState& bad) {
         if (*bad.what() != '\0') std::fprintf(stderr, "sph-vis: %s\n", bad.what());
         return exit_bad_input;
@@ -101,5 +203,6 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "sph-vis: cannot start MPI: %s\n", error.what());
         return exit_runtime_error;
     }
+    catch_stop_signals();
     return run(*comm, std::vector<std::string>(argv + 1, argv + argc));
 }

@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit tests of the core: no MPI, no VTK, no files beyond temporary ones.
 add_executable(sph_unit_tests
   test_cell_grid.cpp
+  test_checkpoint.cpp
   test_config.cpp
   test_domain.cpp
   test_exact_sum.cpp
@@ -34,7 +35,7 @@ add_executable(sph-oracle-references make_oracle_references.cpp)
 target_link_libraries(sph-oracle-references PRIVATE sph_core)
 
 # End-to-end tests: they run the sph-vis executable as a user would.
-add_executable(sph_cli_tests test_cli.cpp)
+add_executable(sph_cli_tests test_cli.cpp test_restart_cli.cpp)
 target_link_libraries(sph_cli_tests PRIVATE sph_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sph_cli_tests PRIVATE SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>"
   SPH_BUILT_WITH_VTK=$<BOOL:${SPH_WITH_VTK}> SPH_BUILT_WITH_MPI=$<BOOL:${SPH_WITH_MPI}>)

@@ -3,10 +3,13 @@
 // temporary folder that each test gets for itself. Test code only.
 
 #include <gtest/gtest.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -35,6 +38,43 @@ inline std::string under_mpirun(const std::string& mpiexec, int ranks, const std
     return "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 HWLOC_COMPONENTS=-gl " + mpiexec +
            " --oversubscribe -np " + std::to_string(ranks) + " " + program;
 }
+
+/// A shell script that starts `command` in the background, sends it SIGTERM 0.2 s after `file`
+/// first holds something (at most 30 s later), waits for it and prints "exit=CODE" on stderr.
+inline std::string sigterm_once_written(const std::string& command, const std::filesystem::path& file) {
+    const std::string written = "[ -s " + shell_quoted(file.string()) + " ]";
+    return command + " & run=$!; i=0; until " + written +
+           " || [ $i -ge 600 ]; do sleep 0.05; i=$((i+1)); done; sleep 0.2; kill -TERM $run; wait $run; "
+           "echo exit=$? >&2";
+}
+
+/// A file system of `bytes` (a tmpfs) at `where` while this object lives, to fill up in a test.
+/// mounted() is false where this process may not mount one (not root, or a container without
+/// the capability); error() then says why.
+class SmallFilesystem {
+public:
+    SmallFilesystem(const std::filesystem::path& where, std::size_t bytes) : where_(where) {
+        std::filesystem::create_directories(where);
+        const std::string options = "size=" + std::to_string(bytes);
+        if (::mount("tmpfs", where.c_str(), "tmpfs", MS_NOSUID | MS_NODEV, options.c_str()) == 0) {
+            mounted_ = true;
+        } else {
+            error_ = std::strerror(errno);
+        }
+    }
+    ~SmallFilesystem() {
+        if (mounted_) ::umount2(where_.c_str(), MNT_DETACH);
+    }
+    SmallFilesystem(const SmallFilesystem&) = delete;
+    SmallFilesystem& operator=(const SmallFilesystem&) = delete;
+    bool mounted() const { return mounted_; }
+    const std::string& error() const { return error_; }
+
+private:
+    std::filesystem::path where_;
+    bool mounted_ = false;
+    std::string error_;
+};
 
 /// A fixture with a fresh folder `dir_` and `run(args)` for commands.
 class CommandTest : public ::testing::Test {

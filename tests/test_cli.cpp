@@ -2,6 +2,7 @@
 // every scene writes well-formed files; the same run twice writes the same bytes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -205,6 +206,22 @@ TEST_F(Cli, NamesStayInsideTheOutputFolderAndAnyEncodingGivesValidJson) {
     ASSERT_EQ(latin1.exit_code, 0) << latin1.err;
     const auto report = nlohmann::json::parse(read_file(dir_ / "latin1" / "run.json"));  // throws if invalid
     EXPECT_EQ(report["scene"], "caf\xef\xbf\xbd");  // U+FFFD for the byte that is not UTF-8
+}
+
+TEST_F(Cli, ASecondRunIntoAFolderInUseIsRefusedAndTheFirstIsUntouched) {
+    const fs::path out = dir_ / "shared";
+    const std::string first = std::string(SPH_VIS_EXECUTABLE) +
+                              " --case block-drop --T 1 --quiet --outputs energy positions --output " +
+                              sph::shell_quoted(out.string()) + " & first=$!; sleep 0.5; ";
+    const std::string second = std::string(SPH_VIS_EXECUTABLE) + " --case dam-break --T 0.01 --output " +
+                               sph::shell_quoted(out.string()) + "; echo second=$? >&2; wait $first";
+    const Result result = run("sh", {"-c", first + second});
+    EXPECT_EQ(result.exit_code, 0) << result.err;  // the first run's
+    EXPECT_NE(result.err.find("second=2"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find(out.string() + ": another sph-vis run is writing there"), std::string::npos) << result.err;
+    const std::string energy = read_file(out / "energy.txt");
+    EXPECT_EQ(std::count(energy.begin(), energy.end(), '\n'), 10001);
+    EXPECT_EQ(nlohmann::json::parse(read_file(out / "run.json"))["scene"], "block-drop");
 }
 
 TEST_F(Cli, ABuildWithoutMpiRefusesToRunAsSeveralProcesses) {

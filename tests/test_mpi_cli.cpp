@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -132,6 +133,74 @@ TEST_F(MpiCli, BadInputIsOneLineFromOneRank) {
     const Result result = run_on(3, {"--case", "dam-break", "--h", "-1", "--output", (dir_ / "out").string()});
     EXPECT_EQ(result.exit_code, 2) << result.err;
     EXPECT_EQ(lines_with(result.err, "sph-vis: "), 1u) << result.err;
+    EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(MpiCli, ACheckpointWrittenOnTwoRanksContinuesOnThreeToTheSameBits) {
+    const std::vector<std::string> scene = {"--case", "block-drop", "--scheme", "second-order", "--quiet",
+                                            "--outputs", "energy", "positions"};
+    const auto with = [&scene](std::vector<std::string> more) {
+        more.insert(more.begin(), scene.begin(), scene.end());
+        return more;
+    };
+    const fs::path whole = dir_ / "whole", part = dir_ / "part";
+    ASSERT_EQ(run_on(1, with({"--T", "0.5", "--output", whole.string()})).exit_code, 0);
+    Result result = run_on(2, with({"--T", "0.2", "--checkpoint-every", "1000", "--output", part.string()}));
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    result = run_on(3, with({"--T", "0.5", "--restart", part.string()}));
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    for (const char* file : {"energy.txt", "output.txt"}) {
+        EXPECT_TRUE(read_file(whole / file) == read_file(part / file)) << file << " differs";
+    }
+    EXPECT_EQ(nlohmann::json::parse(read_file(part / "run.json"))["ranks"], 3);
+}
+
+TEST_F(MpiCli, SigtermToMpirunStopsEveryRankAtOneStepWithACheckpointThatContinues) {
+    const fs::path part = dir_ / "part";
+    const std::string start = sph::testing::under_mpirun(SPH_MPIEXEC, 2, SPH_VIS_EXECUTABLE) +
+                              " --case dam-break --T 50 --quiet --outputs energy positions --output " +
+                              sph::shell_quoted(part.string());
+    // mpirun passes SIGTERM on to every rank (and itself then exits 1, as Open MPI does for a
+    // job it was told to end); the ranks stop together after the same step.
+    const Result stopped = run("sh", {"-c", sph::testing::sigterm_once_written(start, part / "energy.txt")});
+    EXPECT_EQ(lines_with(stopped.err, "continue with --restart"), 1u) << stopped.err;
+    EXPECT_EQ(lines_with(stopped.err, "exit=1"), 1u) << stopped.err;  // mpirun's own, when told to end a job
+    const auto report = nlohmann::json::parse(read_file(part / "run.json"));
+    ASSERT_EQ(report["outcome"], "interrupted") << stopped.err;
+    const double stopped_at = report["simulated_time_s"];
+    char T[32];
+    std::snprintf(T, sizeof T, "%.4f", stopped_at + 0.2);
+    const std::vector<std::string> rest = {"--case", "dam-break", "--T", T, "--quiet", "--outputs", "energy", "positions"};
+    auto args = rest;
+    args.insert(args.end(), {"--restart", part.string()});
+    const Result continued = run_on(2, args);
+    ASSERT_EQ(continued.exit_code, 0) << continued.err;
+    args = rest;
+    args.insert(args.end(), {"--output", (dir_ / "whole").string()});
+    ASSERT_EQ(run_on(1, args).exit_code, 0);
+    for (const char* file : {"energy.txt", "output.txt"}) {
+        EXPECT_TRUE(read_file(dir_ / "whole" / file) == read_file(part / file)) << file << " differs";
+    }
+}
+
+TEST_F(MpiCli, ACaseFileThatOneRankCannotReadStopsEveryRankWithOneLine) {
+    // Two ranks in two working folders, of which only the first holds the case file: rank 1
+    // fails alone, and rank 0 must not go on into a collective that rank 1 never joins.
+    const fs::path seen = dir_ / "seen", unseen = dir_ / "unseen";
+    fs::create_directories(seen);
+    fs::create_directories(unseen);
+    std::ofstream(seen / "scene.ini") << "point = 0.5 0.5\nT = 0.01\n";
+    const std::string program = std::string(SPH_VIS_EXECUTABLE) + " --case ./scene.ini --quiet --output " +
+                                sph::shell_quoted((dir_ / "out").string());
+    const std::string mpmd = sph::testing::under_mpirun(SPH_MPIEXEC, 1, "--wdir " + sph::shell_quoted(seen.string()) +
+                                                                            " " + program) +
+                             " : -np 1 --wdir " + sph::shell_quoted(unseen.string()) + " " + program;
+    const Result result = run("timeout 60 " + mpmd, {});
+    EXPECT_EQ(lines_with(result.err, "sph-vis: "), 1u) << result.err;
+    EXPECT_EQ(lines_with(result.err, "sph-vis: rank 1 of 2: "), 1u) << result.err;
+    EXPECT_NE(result.err.find("scene.ini"), std::string::npos) << result.err;
+    EXPECT_NE(result.exit_code, 124) << "the ranks were left waiting for each other";
+    EXPECT_EQ(result.exit_code, 2) << result.err;
     EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 

@@ -5,16 +5,13 @@
 #include <bit>
 
 #include "sph/io/run_config.hpp"
+#include "scheme_cases.hpp"
 #include "sph/run/simulation.hpp"
 
 namespace sph {
 namespace {
 
-struct Case {
-    const char* scheme;
-    const char* mode;
-};
-void PrintTo(const Case& c, std::ostream* out) { *out << c.scheme << ", " << c.mode; }
+using Case = testing::SchemeCase;
 
 class SnapshotRestore : public ::testing::TestWithParam<Case> {};
 
@@ -46,14 +43,7 @@ TEST_P(SnapshotRestore, ContinuesToTheSameBits) {
     EXPECT_EQ(run.step_record().steps(), steps);
 }
 
-INSTANTIATE_TEST_SUITE_P(Schemes, SnapshotRestore,
-                         ::testing::Values(Case{"coursework", "fixed"}, Case{"coursework", "adaptive"},
-                                           Case{"second-order", "fixed"}, Case{"second-order", "adaptive"}),
-                         [](const auto& info) {
-                             std::string name = std::string(info.param.scheme) + "_" + info.param.mode;
-                             for (char& c : name) c = c == '-' ? '_' : c;
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Schemes, SnapshotRestore, testing::every_scheme_and_mode(), testing::scheme_case_name);
 
 }  // namespace
 }  // namespace sph

@@ -1,6 +1,7 @@
 #include "sph/render/chart.hpp"
 
 #include "sph/io/files.hpp"
+#include "sph/render/vtk_files.hpp"
 
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
@@ -117,14 +118,7 @@ void draw_chart(const Chart& spec, const std::filesystem::path& file) {
     grab->SetInputBufferTypeToRGB();
     vtkNew<vtkPNGWriter> png;
     png->SetInputConnection(grab->GetOutputPort());
-    const auto partial = partial_path(file);
-    png->SetFileName(partial.c_str());
-    png->Write();
-    if (png->GetErrorCode() != 0) {
-        std::filesystem::remove(partial);
-        throw std::runtime_error(file.string() + ": write failed");
-    }
-    publish(file);
+    write_whole(*png, file);
 }
 
 }  // namespace sph::render

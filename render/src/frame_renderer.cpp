@@ -2,6 +2,7 @@
 
 #include "sph/data/names.hpp"
 #include "sph/io/files.hpp"
+#include "sph/render/vtk_files.hpp"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -224,14 +225,7 @@ void FrameRenderer::render(const Particles& particles, double time) {
 void FrameRenderer::write_png(const std::filesystem::path& file) {
     Pipeline& p = *pipeline_;
     p.grab->Modified();
-    const auto partial = partial_path(file);
-    p.png->SetFileName(partial.c_str());
-    p.png->Write();
-    if (p.png->GetErrorCode() != 0) {
-        std::filesystem::remove(partial);
-        throw std::runtime_error(file.string() + ": write failed");
-    }
-    publish(file);
+    write_whole(*p.png, file);
 }
 
 std::array<int, 2> FrameRenderer::pixel_of(double x, double y) const {

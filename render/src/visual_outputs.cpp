@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <regex>
 
+#include "sph/io/byte_codec.hpp"
 #include "sph/io/text.hpp"
 #include "sph/model/integrator.hpp"
 #include "sph/render/energy_plot.hpp"
@@ -32,14 +33,6 @@ std::string numbered(const char* stem, long number, const char* extension) {
     char name[64];
     std::snprintf(name, sizeof name, "%s_%06ld.%s", stem, number, extension);
     return name;
-}
-
-// Files a previous run left in the same folder would join this run's series: remove them.
-void remove_old_series(const fs::path& dir, const std::regex& pattern) {
-    if (!fs::is_directory(dir)) return;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-        if (std::regex_match(entry.path().filename().string(), pattern)) fs::remove(entry.path());
-    }
 }
 
 // The colour range of the run when the scene gives none, from its scales: the speed of a free
@@ -106,14 +99,8 @@ class VisualPipeline {
 public:
     VisualPipeline(const RunConfig& config, Wanted wanted)
         : config_(config), wanted_(wanted), pvd_(config.output_dir / "particles.pvd") {
-        if (wanted_.frames) {
-            fs::create_directories(config_.output_dir / "frames");
-            remove_old_series(config_.output_dir / "frames", std::regex(R"(frame_\d{6}\.png(\.partial)?)"));
-        }
-        if (wanted_.vtp) {
-            fs::create_directories(config_.output_dir / "vtp");
-            remove_old_series(config_.output_dir / "vtp", std::regex(R"(particles_\d{6}\.vtp(\.partial)?)"));
-        }
+        if (wanted_.frames) fs::create_directories(config_.output_dir / "frames");
+        if (wanted_.vtp) fs::create_directories(config_.output_dir / "vtp");
         worker_ = std::make_unique<render::OutputWorker>(2);
     }
 
@@ -134,6 +121,7 @@ public:
     // A .vtp file and a frame of the gathered particles, and the energy plot so far when the scene
     // redraws it at every frame.
     void snapshot(Particles all, double time) {
+        if (!series_cleared_) clear_series_from(frame_);
         if (frame_ == 0) {
             const Scene& scene = config_.scene;
             style_ = {scene.visuals.color_by, scene.visuals.color_range, scene.visuals.width, scene.visuals.height,
@@ -152,6 +140,51 @@ public:
         submit([this, samples = samples_] { plot(samples); });
     }
 
+    // What the series needs to continue after a restart: the next frame's number, the colour
+    // range (from the initial state unless the scene gives one) and the .pvd's entries.
+    std::string saved_series() {
+        drain();  // every file of the series so far is whole before a checkpoint counts on it
+        ByteWriter out;
+        out.i64(frame_);
+        out.f64(style_.range[0]);
+        out.f64(style_.range[1]);
+        out.u64(pvd_.entries().size());
+        for (const auto& [time, file] : pvd_.entries()) {
+            out.f64(time);
+            out.text(file);
+        }
+        return out.take();
+    }
+    void resume_series(const std::string& saved) {
+        if (saved.empty()) return;  // no series then: this one starts at the restart
+        ByteReader in(saved);
+        frame_ = static_cast<long>(in.i64());
+        const Scene& scene = config_.scene;
+        style_ = {scene.visuals.color_by, {in.f64(), in.f64()}, scene.visuals.width, scene.visuals.height,
+                  scene.params.h,         valid_utf8(scene.name), scene.box};
+        render::PvdCollection::Entries entries(in.u64());
+        for (auto& [time, file] : entries) {
+            time = in.f64();
+            file = in.text();
+        }
+        if (wanted_.vtp) pvd_.restore(std::move(entries));
+        clear_series_from(frame_);
+    }
+    std::string saved_samples() const {
+        ByteWriter out;
+        out.u64(samples_.size());
+        for (const auto& s : samples_) {
+            for (const double v : {s.time, s.kinetic, s.potential, s.total}) out.f64(v);
+        }
+        return out.take();
+    }
+    void resume_samples(const std::string& saved) {
+        if (saved.empty()) return;
+        ByteReader in(saved);
+        samples_.resize(in.u64());
+        for (auto& s : samples_) s = {in.f64(), in.f64(), in.f64(), in.f64()};
+    }
+
     // Waits until every file is written; rethrows the worker's first failure.
     void drain() {
         const auto start = Clock::now();
@@ -160,6 +193,22 @@ public:
     }
 
 private:
+    // Frames and .vtp files numbered from `first` on are an earlier run's (or came after the
+    // checkpoint a run continues from): they would join this run's series.
+    void clear_series_from(long first) {
+        const auto clear = [first](const fs::path& dir, const std::regex& pattern) {
+            if (!fs::is_directory(dir)) return;
+            for (const auto& entry : fs::directory_iterator(dir)) {
+                std::smatch match;
+                const std::string name = entry.path().filename().string();
+                if (std::regex_match(name, match, pattern) && std::stol(match[1]) >= first) fs::remove(entry.path());
+            }
+        };
+        if (wanted_.frames) clear(config_.output_dir / "frames", std::regex(R"(frame_(\d{6})\.png(\.partial)?)"));
+        if (wanted_.vtp) clear(config_.output_dir / "vtp", std::regex(R"(particles_(\d{6})\.vtp(\.partial)?)"));
+        series_cleared_ = true;
+    }
+
     void submit(render::OutputWorker::Job job) {
         const auto start = Clock::now();
         worker_->submit(std::move(job));
@@ -206,6 +255,7 @@ private:
     render::FrameStyle style_;
     std::vector<render::EnergySample> samples_;
     long frame_ = 0;
+    bool series_cleared_ = false;
     std::unique_ptr<render::FrameRenderer> renderer_;
     std::unique_ptr<render::OutputWorker> worker_;  // last: joined first, while the rest still exists
 };
@@ -223,6 +273,11 @@ public:
         if (!pipeline_) return;
         pipeline_->submit_plot();
         pipeline_->drain();
+    }
+    std::string_view name() const override { return "energy.png"; }
+    std::string checkpoint(const RunView&) override { return pipeline_ ? pipeline_->saved_samples() : std::string(); }
+    void resume(const RunView&, const std::string& saved) override {
+        if (pipeline_) pipeline_->resume_samples(saved);
     }
 
 private:
@@ -243,11 +298,16 @@ public:
         Particles all = run.gather();  // collective
         if (pipeline_) pipeline_->snapshot(std::move(all), run.clock().time);
     }
+    std::string_view name() const override { return "snapshots"; }
+    std::string checkpoint(const RunView&) override { return pipeline_ ? pipeline_->saved_series() : std::string(); }
+    void resume(const RunView&, const std::string& saved) override {
+        if (pipeline_) pipeline_->resume_series(saved);
+    }
 
-    void finish(const RunView&) override {
+    void finish(const RunView& run) override {
         if (!pipeline_) return;
         pipeline_->drain();
-        if (!wanted_.frames) return;
+        if (!wanted_.frames || run.interrupted()) return;  // a movie of part of a run is not asked for
         // The command the user is shown is the one --movie runs.
         const std::vector<std::string> movie = movie_arguments(config_.output_dir);
         if (!config_.quiet) {
@@ -283,6 +343,7 @@ public:
         fs::remove(file_);
         fs::remove(file_.parent_path() / "movie.mp4");
     }
+    void resume(const RunView& run, const std::string&) override { observe(run); }
     void finish(const RunView& run) override {
         if (!run.went_unstable()) return;
         const Particles all = run.gather();  // collective

@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "sph/io/files.hpp"
+#include "sph/render/vtk_files.hpp"
 #include "sph/io/number_format.hpp"
 
 namespace sph::render {
@@ -56,20 +57,23 @@ void write_vtp(const Particles& particles, const std::filesystem::path& file) {
 
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetInputData(cloud);
-    const auto partial = partial_path(file);
-    writer->SetFileName(partial.c_str());
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();   // raw binary, not base64
     writer->SetCompressorTypeToLZ4();  // a quarter of zlib's time at 10^5 particles; ParaView reads both
-    if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
-        std::filesystem::remove(partial);
-        throw std::runtime_error(file.string() + ": write failed");
-    }
-    publish(file);
+    write_whole(*writer, file);
 }
 
 void PvdCollection::add(double time, const std::string& relative_path) {
     entries_.emplace_back(time, relative_path);
+    write();
+}
+
+void PvdCollection::restore(Entries entries) {
+    entries_ = std::move(entries);
+    write();
+}
+
+void PvdCollection::write() const {
     std::string text =
         "<?xml version=\"1.0\"?>\n"
         "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"

@@ -1,5 +1,7 @@
 #include "sph/io/files.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
@@ -16,15 +18,23 @@ void publish(const std::filesystem::path& file) {
     if (error) throw std::runtime_error(file.string() + ": " + error.message());
 }
 
+std::runtime_error write_failure(const std::filesystem::path& file) {
+    const int error = errno;
+    return std::runtime_error(file.string() + ": write failed" + (error != 0 ? ": " + std::string(std::strerror(error)) : ""));
+}
+
 void write_atomically(const std::filesystem::path& file, std::string_view text) {
     const auto partial = partial_path(file);
     {
+        errno = 0;
         std::ofstream out(partial, std::ios::out | std::ios::trunc | std::ios::binary);
         out.write(text.data(), static_cast<std::streamsize>(text.size()));
         out.close();
         if (!out) {
-            std::filesystem::remove(partial);
-            throw std::runtime_error(file.string() + ": write failed");
+            const auto failure = write_failure(file);
+            std::error_code ignored;
+            std::filesystem::remove(partial, ignored);
+            throw failure;
         }
     }
     publish(file);

@@ -10,4 +10,10 @@ void append_number(std::string& out, double value) {
     out.append(buffer, result.ptr);
 }
 
+std::string shortest_number(double value) {
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+    return std::string(buffer, end);
+}
+
 }  // namespace sph

@@ -1,6 +1,7 @@
 #include "sph/io/run_config.hpp"
 
 #include "sph/io/case_lookup.hpp"
+#include "sph/io/checkpoint_file.hpp"
 #include "sph/io/options.hpp"
 #include "sph/io/scene_reader.hpp"
 #include "sph/io/scene_validation.hpp"
@@ -14,7 +15,10 @@ OptionTable run_options() {
                        {"case", OptionSpec::value, "NAME|PATH", "scene: a name from cases/ or a path to an .ini file"},
                        {"output", OptionSpec::value, "DIR", "output folder (default: output/<scene name>)"},
                        {"quiet", OptionSpec::flag, "", "no progress line and no summary"},
-                       {"movie", OptionSpec::flag, "", "assemble the frames into movie.mp4 with ffmpeg at the end"}}};
+                       {"movie", OptionSpec::flag, "", "assemble the frames into movie.mp4 with ffmpeg at the end"},
+                       {"restart", OptionSpec::value, "DIR",
+                        "continue the run whose checkpoint is in DIR (its output folder), in that folder; the "
+                        "scene must be the same but T may be longer"}}};
     for (const auto& name : coursework_cases()) {
         table.options.push_back({"ic-" + name, OptionSpec::flag, "", "the coursework's " + name + ": --case " + name});
     }
@@ -55,6 +59,20 @@ RunConfig load_run_config(const std::vector<std::string>& args) {
     const auto output = command_line.find("output");
     config.output_dir = output != command_line.end() ? std::filesystem::path(output->second.front().text)
                                                      : std::filesystem::path("output") / config.scene.name;
+    if (const auto restart = command_line.find("restart"); restart != command_line.end()) {
+        config.restart = restart->second.front().text;
+        // A run continues in its own folder, where its energies and frames so far are.
+        const auto folder = output_folder_of_checkpoint(config.restart);
+        if (output == command_line.end()) {
+            config.output_dir = folder;
+        } else {
+            std::error_code error;
+            if (!std::filesystem::equivalent(config.output_dir, folder, error)) {
+                throw ConfigError("--output " + config.output_dir.string() + ": a restart continues in the folder of its "
+                                  "checkpoint, " + folder.string());
+            }
+        }
+    }
     config.quiet = command_line.count("quiet") > 0;
     config.movie = command_line.count("movie") > 0;
     return config;

@@ -16,7 +16,18 @@ void RunReport::observe(const RunView& run) {
 }
 
 void RunReport::finish(const RunView& run) {
-    write(run, run.went_unstable() ? "unstable" : "completed");
+    write(run, run.went_unstable() ? "unstable" : run.interrupted() ? "interrupted" : "completed");
+}
+
+std::string RunReport::checkpoint(const RunView& run) {
+    write(run, "running");
+    return {};
+}
+
+void RunReport::resume(const RunView& run, const std::string&) {
+    restart_steps_ = run.clock().steps;
+    restart_time_ = run.clock().time;
+    write(run, "running");
 }
 
 void RunReport::write(const RunView& run, const char* outcome) {
@@ -27,7 +38,8 @@ void RunReport::write(const RunView& run, const char* outcome) {
     if (!run.writes_files()) return;
     const Scene& scene = run.scene();
     const ModelParams& p = scene.params;
-    const double particle_steps = static_cast<double>(run.particle_count()) * run.clock().steps;
+    // The steps this process took: a restarted run counts from its checkpoint.
+    const double particle_steps = static_cast<double>(run.particle_count()) * (run.clock().steps - restart_steps_);
 
     nlohmann::ordered_json report;
     report["scene"] = scene.name;
@@ -54,6 +66,11 @@ void RunReport::write(const RunView& run, const char* outcome) {
                                 {"column_cuts", run.strip_cuts()}};
     report["outcome"] = outcome;
     if (run.went_unstable()) report["instability"] = run.instability();
+    if (!restarted_from_.empty()) {
+        report["restarted_from"] = {{"checkpoint", restarted_from_.string()},
+                                    {"steps", restart_steps_},
+                                    {"simulated_time_s", restart_time_}};
+    }
     report["steps"] = run.clock().steps;
     report["simulated_time_s"] = run.clock().time;
     report["wall_time_s"] = wall;

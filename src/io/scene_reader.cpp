@@ -76,6 +76,8 @@ OptionTable make_scene_keys() {
     keys.push_back({"outputs", OptionSpec::words, "OUTPUT...",
                     "files to write, any of: " + word_list<Output>(" ", " ") + " (all)"});
     keys.push_back({"frame-every", OptionSpec::value, "K", "output times between frames and .vtp files; 0: none (0)"});
+    keys.push_back({"checkpoint-every", OptionSpec::value, "K",
+                    "output times between checkpoints, and one at the end; 0: only when stopped (0)"});
     keys.push_back({"color-by", OptionSpec::value, "FIELD",
                     "frame colours: " + word_list<ColorField>() + default_word(defaults.visuals.color_by)});
     keys.push_back({"color-range", OptionSpec::words, "LO HI",
@@ -171,12 +173,17 @@ std::vector<double> one_tuple_of(const Settings& settings, const std::string& ke
     return tuples.empty() ? std::vector<double>{} : tuples.front();
 }
 
-void read_visuals(const Settings& settings, Visuals& visuals) {
-    if (const Token* token = single(settings, "frame-every")) {
-        const auto every = whole_number_of(*token, "frame-every");
-        if (every > static_cast<std::uint64_t>(1) << 62) refuse(*token, "frame-every", "a number of output times");
-        visuals.frame_every = static_cast<long>(every);
+// A count of output times: a whole number, at most 2^62.
+void read_interval(const Settings& settings, const std::string& key, long& interval) {
+    if (const Token* token = single(settings, key)) {
+        const auto every = whole_number_of(*token, key);
+        if (every > static_cast<std::uint64_t>(1) << 62) refuse(*token, key, "a number of output times");
+        interval = static_cast<long>(every);
     }
+}
+
+void read_visuals(const Settings& settings, Visuals& visuals) {
+    read_interval(settings, "frame-every", visuals.frame_every);
     read_word(settings, "color-by", visuals.color_by);
     if (const auto range = one_tuple_of(settings, "color-range", 2, 0.0); !range.empty()) {
         visuals.color_range = {range[0], range[1]};
@@ -229,6 +236,7 @@ Scene read_scene(const Settings& settings, const std::filesystem::path& file) {
     read_set(settings, "terms", scene.terms);
     read_set(settings, "outputs", scene.outputs);
     read_visuals(settings, scene.visuals);
+    read_interval(settings, "checkpoint-every", scene.checkpoint_every);
 
     if (const auto box = one_tuple_of(settings, "box", 4, 0.0); !box.empty()) scene.box = {box[0], box[1], box[2], box[3]};
     const double h = scene.params.h;

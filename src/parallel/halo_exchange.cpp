@@ -163,39 +163,68 @@ void HaloExchange::exchange_field(std::vector<double>& field) {
     }
 }
 
-Particles HaloExchange::gather(const Particles& particles, std::size_t global_count) const {
+namespace {
+
+// The whole state a restart needs also has the accelerations (the second-order scheme's).
+struct GatheredState {
+    GatheredParticle particle;
+    double ax, ay;
+};
+
+template <typename Record>
+Record gathered_record(const Particles& p, std::size_t i) {
+    const GatheredParticle g{p.x[i], p.y[i], p.vx[i], p.vy[i], p.rho[i], p.p[i], p.id[i]};
+    if constexpr (std::is_same_v<Record, GatheredParticle>) {
+        return g;
+    } else {
+        return {g, p.ax[i], p.ay[i]};
+    }
+}
+
+template <typename Record>
+void place_gathered(Particles& into, const Record& record) {
+    const GatheredParticle* g = nullptr;
+    if constexpr (std::is_same_v<Record, GatheredParticle>) {
+        g = &record;
+    } else {
+        g = &record.particle;
+    }
+    const auto slot = static_cast<std::size_t>(g->id);
+    into.x[slot] = g->x;
+    into.y[slot] = g->y;
+    into.vx[slot] = g->vx;
+    into.vy[slot] = g->vy;
+    into.rho[slot] = g->rho;
+    into.p[slot] = g->p;
+    into.id[slot] = g->id;
+    if constexpr (!std::is_same_v<Record, GatheredParticle>) {
+        into.ax[slot] = record.ax;
+        into.ay[slot] = record.ay;
+    }
+}
+
+}  // namespace
+
+template <typename Record>
+Particles HaloExchange::gather_as(const Particles& particles, std::size_t global_count) const {
     Particles gathered;
-    const auto place = [&gathered](const GatheredParticle& g) {
-        const auto slot = static_cast<std::size_t>(g.id);
-        gathered.x[slot] = g.x;
-        gathered.y[slot] = g.y;
-        gathered.vx[slot] = g.vx;
-        gathered.vy[slot] = g.vy;
-        gathered.rho[slot] = g.rho;
-        gathered.p[slot] = g.p;
-        gathered.id[slot] = g.id;
-    };
-    const auto record = [&particles](std::size_t i) {
-        return GatheredParticle{particles.x[i],   particles.y[i], particles.vx[i], particles.vy[i],
-                                particles.rho[i], particles.p[i], particles.id[i]};
-    };
     if (comm_.size() == 1) {  // no bytes to pack for a rank that gathers from itself
         gathered.resize(global_count);
-        for (std::size_t i = 0; i < particles.size(); ++i) place(record(i));
+        for (std::size_t i = 0; i < particles.size(); ++i) place_gathered(gathered, gathered_record<Record>(particles, i));
         return gathered;
     }
-    std::vector<GatheredParticle> mine;
+    std::vector<Record> mine;
     mine.reserve(owned_count_);
     for (std::size_t i = 0; i < particles.size(); ++i) {
-        if (owned_[i]) mine.push_back(record(i));
+        if (owned_[i]) mine.push_back(gathered_record<Record>(particles, i));
     }
-    const auto all = gather_records<GatheredParticle>(comm_, mine);
+    const auto all = gather_records<Record>(comm_, mine);
     if (comm_.rank() != 0) return gathered;
     gathered.resize(global_count);
     std::size_t count = 0;
     for (const auto& from : all) {
-        for (const GatheredParticle& g : from) {
-            place(g);
+        for (const Record& record : from) {
+            place_gathered(gathered, record);
             ++count;
         }
     }
@@ -203,6 +232,11 @@ Particles HaloExchange::gather(const Particles& particles, std::size_t global_co
         throw std::logic_error("gathered " + std::to_string(count) + " particles of " + std::to_string(global_count));
     }
     return gathered;
+}
+
+Particles HaloExchange::gather(const Particles& particles, std::size_t global_count, bool with_accelerations) const {
+    return with_accelerations ? gather_as<GatheredState>(particles, global_count)
+                              : gather_as<GatheredParticle>(particles, global_count);
 }
 
 }  // namespace sph

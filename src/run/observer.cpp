@@ -51,9 +51,10 @@ void agree(Comm& comm, const std::string& failure) {
 
 }  // namespace
 
-void run_to_end(Simulation& simulation, Observers& observers) {
+void run_to_end(Simulation& simulation, Observers& observers, const RunControl& control) {
     StageTimers loop_timers;
     const int observe = loop_timers.add("observe");
+    const int keep = loop_timers.add("checkpoint");
     const RunView view(simulation, loop_timers);
     Comm& comm = simulation.comm();
     std::string failure;
@@ -63,11 +64,35 @@ void run_to_end(Simulation& simulation, Observers& observers) {
         observer.observe(view);
         acted[k] = simulation.steps_done();
     };
+    const auto make_checkpoint = [&] {
+        if (!control.write_checkpoint) return;
+        auto timer = loop_timers.time(keep);
+        NamedValues states;
+        notify(observers, failure, [&](std::size_t, Observer& o) {
+            std::string state = o.checkpoint(view);
+            if (!o.name().empty()) states.emplace_back(std::string(o.name()), std::move(state));
+        });
+        // The observers' files are whole up to this state before the checkpoint says so.
+        agree(comm, failure);
+        on_all_ranks(comm, [&] { control.write_checkpoint(simulation, states); });
+    };
     {
         auto timer = loop_timers.time(observe);
-        notify(observers, failure, [&](std::size_t k, Observer& o) {
-            if (o.trigger().at_start) act(k, o);
-        });
+        if (control.resumed != nullptr) {
+            // Every observer saw this state in the run that wrote the checkpoint.
+            notify(observers, failure, [&](std::size_t k, Observer& o) {
+                std::string saved;
+                for (const auto& [name, state] : *control.resumed) {
+                    if (name == o.name()) saved = state;
+                }
+                o.resume(view, saved);
+                acted[k] = simulation.steps_done();
+            });
+        } else {
+            notify(observers, failure, [&](std::size_t k, Observer& o) {
+                if (o.trigger().at_start) act(k, o);
+            });
+        }
         agree(comm, failure);
     }
     // A failure is held on its rank and the ranks agree every few steps: meanwhile every rank
@@ -75,7 +100,9 @@ void run_to_end(Simulation& simulation, Observers& observers) {
     // costs one reduction per interval instead of one per step.
     constexpr long agreement_interval = 64;
     std::optional<Unstable> unstable;
+    bool interrupted = false;
     while (!simulation.finished()) {
+        if (control.stop_wanted && control.stop_wanted()) simulation.request_stop();
         try {
             simulation.step();
         } catch (const Unstable& stop) {
@@ -84,14 +111,33 @@ void run_to_end(Simulation& simulation, Observers& observers) {
             unstable = stop;
             break;
         }
-        auto timer = loop_timers.time(observe);
-        notify(observers, failure, [&](std::size_t k, Observer& o) {
-            if (o.trigger().fires_after(simulation.clock())) act(k, o);
-        });
-        if (simulation.steps_done() % agreement_interval == 0) agree(comm, failure);
+        {
+            auto timer = loop_timers.time(observe);
+            notify(observers, failure, [&](std::size_t k, Observer& o) {
+                if (o.trigger().fires_after(simulation.clock())) act(k, o);
+            });
+            if (simulation.steps_done() % agreement_interval == 0) agree(comm, failure);
+        }
+        // Every rank learnt of a stop after the same step, from the step's own reduction.
+        if (simulation.stop_requested()) {
+            interrupted = true;
+            break;
+        }
+        const StepClock& clock = simulation.clock();
+        if (control.checkpoint_every > 0 && clock.at_output && clock.outputs % control.checkpoint_every == 0 &&
+            !simulation.finished()) {
+            make_checkpoint();
+        }
+    }
+    // The state a stopped run continues from, and that of a completed run, which a restart with a
+    // longer T extends: kept before the final state's own frame, which a run that goes on past
+    // this state would not have made.
+    if (interrupted || (!unstable && control.checkpoint_every > 0)) {
+        agree(comm, failure);
+        make_checkpoint();
     }
     auto timer = loop_timers.time(observe);
-    if (!unstable) {
+    if (!unstable && !interrupted) {
         notify(observers, failure, [&](std::size_t k, Observer& o) {
             if (o.trigger().at_final_state && acted[k] != simulation.steps_done()) act(k, o);
         });
@@ -99,6 +145,10 @@ void run_to_end(Simulation& simulation, Observers& observers) {
     notify(observers, failure, [&](std::size_t, Observer& o) { o.finish(view); });
     agree(comm, failure);
     if (unstable) throw *unstable;
+    if (interrupted) {
+        throw Interrupted("stopped by a signal after step " + std::to_string(simulation.steps_done()) +
+                          ", with a checkpoint");
+    }
 }
 
 }  // namespace sph

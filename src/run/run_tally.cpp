@@ -31,4 +31,16 @@ ErrorProxies RunTally::proxies(Comm& comm, std::size_t particles, long surveyed_
     return proxies;
 }
 
+RunTally RunTally::summed(Comm& comm) const {
+    RunTally whole = *this;
+    sum_all(comm, {&whole.density_deviation, &whole.wall_removed});
+    return whole;
+}
+
+RunTally RunTally::share(int rank) const {
+    RunTally part = *this;
+    if (rank != 0) part.density_deviation = part.wall_removed = ExactSum{};
+    return part;
+}
+
 }  // namespace sph

@@ -193,7 +193,7 @@ void Simulation::measure_and_check() {
     // Before any observer sees the state: nothing non-finite or blown up reaches a file.
     auto timer = timers_.time(stage_.energies);
     const double g = scene_.terms.has(Term::gravity) ? scene_.params.g : 0.0;
-    motion_ = survey_motion(particles_, halo_.owned_slots(), mass_, g, comm_);
+    motion_ = survey_motion(particles_, halo_.owned_slots(), mass_, g, comm_, stop_wanted_);
     tally_.add(motion_);
     if (const auto problem = guard_.check_motion(motion_)) fail(*problem);
 }
@@ -232,6 +232,53 @@ void Simulation::restore(const Snapshot& state) {
     guard_.restore(state.baseline);
     stopped_ = false;
     instability_.clear();
+}
+
+Snapshot Simulation::whole_state() const {
+    Snapshot whole;
+    whole.particles = halo_.gather(particles_, global_count_, predict_velocities_);
+    whole.mass = mass_;
+    whole.stepping = controller_.state();
+    whole.motion = motion_;
+    whole.motion.stop_requested = false;
+    whole.limits = limits_;
+    whole.tally = tally_.summed(comm_);
+    whole.baseline = guard_.baseline();
+    whole.kept = true;
+    return whole;
+}
+
+void Simulation::resume(const Snapshot& whole) {
+    // A round-robin share of the set, as at the start; the first exchange sends each particle
+    // to the owner of its column. Binning orders every cell by id, so how the set was shared
+    // among the ranks of the run that kept it does not reach the bits.
+    const auto ranks = static_cast<std::size_t>(comm_.size());
+    Snapshot mine;
+    Particles& share = mine.particles;
+    const Particles& all = whole.particles;
+    for (std::size_t k = static_cast<std::size_t>(comm_.rank()); k < all.size(); k += ranks) {
+        share.x.push_back(all.x[k]);
+        share.y.push_back(all.y[k]);
+        share.vx.push_back(all.vx[k]);
+        share.vy.push_back(all.vy[k]);
+        share.id.push_back(all.id[k]);
+        share.ax.push_back(predict_velocities_ ? all.ax[k] : 0.0);
+        share.ay.push_back(predict_velocities_ ? all.ay[k] : 0.0);
+    }
+    share.rho.assign(share.size(), 0.0);
+    share.p.assign(share.size(), 0.0);
+    mine.mass = whole.mass;
+    mine.stepping = whole.stepping;
+    mine.motion = whole.motion;
+    mine.limits = whole.limits;
+    mine.tally = whole.tally.share(comm_.rank());
+    mine.baseline = whole.baseline;
+    mine.kept = true;
+    halo_.own_all(share.size());
+    balancer_.place(share, halo_.owned_slots(), grid_);
+    restore(mine);
+    good_ = std::move(mine);
+    stop_wanted_ = false;
 }
 
 void Simulation::fail(Problem problem) {

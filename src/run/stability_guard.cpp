@@ -9,7 +9,7 @@
 namespace sph {
 
 MotionSurvey survey_motion(const Particles& particles, const std::vector<std::uint8_t>& owned, double mass, double g,
-                           Comm& comm) {
+                           Comm& comm, bool stop_requested) {
     ExactSum speed_squared, height;
     double fastest2 = 0.0;
     bool non_finite = false;
@@ -23,9 +23,10 @@ MotionSurvey survey_motion(const Particles& particles, const std::vector<std::ui
         non_finite |= !std::isfinite(particles.x[i] + particles.y[i] + speed2);
     }
     sum_all(comm, {&speed_squared, &height});
-    double reduced[] = {fastest2, non_finite ? 1.0 : 0.0};
+    double reduced[] = {fastest2, non_finite ? 1.0 : 0.0, stop_requested ? 1.0 : 0.0};
     comm.max_all(reduced);
     MotionSurvey survey;
+    survey.stop_requested = reduced[2] != 0.0;
     survey.max_speed = std::sqrt(reduced[0]);
     survey.non_finite = reduced[1] != 0.0 || !std::isfinite(reduced[0]);
     survey.energies.kinetic = 0.5 * mass * speed_squared.value();

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "../command.hpp"
+#include "sph/io/checkpoint_file.hpp"
 #include "sph/io/text.hpp"
 #include "sph/render/headless_display.hpp"
 
@@ -194,6 +195,97 @@ TEST_F(RenderCli, AKilledRunLeavesOnlyWholeFiles) {
         double t, kinetic, potential, total;
         EXPECT_TRUE(fields >> t >> kinetic >> potential >> total) << line;
     }
+}
+
+TEST_F(RenderCli, ARestartContinuesTheFramesSeriesAndPlotAsIfNeverStopped) {
+    // Stopped at t = 0.123 (a checkpoint of its final state), continued to 0.3, against a run to
+    // 0.3 in one go: every file the same bytes, numbering and .pvd entries included. Step 1230 is
+    // not a multiple of the frame interval, so the first part also ends with a frame of its own
+    // (frame 25), which the continued run replaces by that of step 1250, as the whole run has it.
+    const std::vector<std::string> scene = {"--case", "block-drop", "--frame-every", "50", "--frame-size", "200x200",
+                                            "--quiet"};
+    const auto with = [&scene](std::vector<std::string> more) {
+        more.insert(more.begin(), scene.begin(), scene.end());
+        return more;
+    };
+    const fs::path whole = dir_ / "whole", part = dir_ / "part";
+    ASSERT_EQ(run(SPH_VIS_EXECUTABLE, with({"--T", "0.3", "--output", whole.string()})).exit_code, 0);
+    Result result = run(SPH_VIS_EXECUTABLE, with({"--T", "0.123", "--checkpoint-every", "500", "--output", part.string()}));
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    result = run(SPH_VIS_EXECUTABLE, with({"--T", "0.3", "--restart", part.string()}));
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::recursive_directory_iterator(whole)) {
+        if (entry.is_regular_file()) files.push_back(fs::relative(entry.path(), whole));
+    }
+    EXPECT_EQ(files.size(), 6u + 2u * 61u);  // 61 frames and .vtp files at steps 0, 50, ..., 3000
+    for (const fs::path& file : files) {
+        if (file == "run.json" || file == ".sph-vis.lock") continue;
+        EXPECT_TRUE(read_file(whole / file) == read_file(part / file)) << file << " differs";
+    }
+}
+
+// Why `file`, left by a run, is not whole; empty when it is.
+std::string not_whole(const fs::path& file) {
+    const std::string bytes = read_file(file);
+    const std::string name = file.filename().string();
+    const auto ends_with = [&bytes](std::string_view end) {
+        return bytes.size() >= end.size() && bytes.compare(bytes.size() - end.size(), end.size(), end) == 0;
+    };
+    if (name.ends_with(".partial")) return "a partial file left behind";
+    if (name.ends_with(".png")) return ends_with(std::string_view("IEND\xae\x42\x60\x82", 8)) ? "" : "PNG without its end";
+    if (name.ends_with(".vtp") || name.ends_with(".pvd")) return ends_with("</VTKFile>\n") ? "" : "VTK file cut short";
+    if (name == "run.json") return nlohmann::json::accept(bytes) ? "" : "not JSON";
+    if (name == "state.ckpt") {
+        try {
+            sph::decode_checkpoint(bytes);
+            return "";
+        } catch (const std::exception& error) {
+            return error.what();
+        }
+    }
+    if (name == "energy.txt" || name == "output.txt") {
+        if (!bytes.empty() && bytes.back() != '\n') return "a line cut short";
+        const std::size_t columns = name == "energy.txt" ? 4 : 2;
+        std::istringstream lines(bytes);
+        for (std::string line; std::getline(lines, line);) {
+            std::istringstream fields(line);
+            std::size_t count = 0;
+            for (double value; fields >> value;) ++count;
+            if (count != columns || !fields.eof()) return "a malformed line: " + line;
+        }
+        if (name == "output.txt" && std::count(bytes.begin(), bytes.end(), '\n') != 651) return "not every particle";
+        return "";
+    }
+    if (name == ".sph-vis.lock") return "";
+    return "an unexpected file";
+}
+
+TEST_F(RenderCli, AFullDiskIsOneLineExit1AndLeavesEveryFileWholeOrAbsent) {
+    // From 16 KiB (full before the first frame) to 3 MiB (full near the end), 1.5 times more
+    // each time: the files the run writes meet the full disk at different moments.
+    int failed = 0;
+    for (std::size_t size = 16 << 10; size <= 3 << 20; size = size * 3 / 2 / 4096 * 4096) {
+        const fs::path disk = dir_ / ("disk-" + std::to_string(size));
+        sph::testing::SmallFilesystem small(disk, size);
+        if (!small.mounted()) GTEST_SKIP() << "cannot mount a small file system here: " << small.error();
+        const fs::path out = disk / "out";
+        const Result result = run(SPH_VIS_EXECUTABLE, {"--case", "block-drop", "--T", "0.2", "--frame-every", "50",
+                                                       "--frame-size", "64x64", "--checkpoint-every", "500", "--quiet",
+                                                       "--output", out.string()});
+        if (result.exit_code != 0) {
+            ++failed;
+            EXPECT_EQ(result.exit_code, 1) << size << ": " << result.err;
+            EXPECT_EQ(result.err.find('\n'), result.err.size() - 1) << size << ": more than one line: " << result.err;
+            EXPECT_EQ(result.err.rfind("sph-vis: " + out.string() + "/", 0), 0u) << size << ": " << result.err;
+            EXPECT_NE(result.err.find("write failed"), std::string::npos) << size << ": " << result.err;
+        }
+        for (const auto& entry : fs::recursive_directory_iterator(out)) {
+            if (!entry.is_regular_file()) continue;
+            EXPECT_EQ(not_whole(entry.path()), "") << size << ": " << fs::relative(entry.path(), out);
+        }
+    }
+    EXPECT_GE(failed, 10) << "the disks were not small enough to fill";
 }
 
 TEST_F(RenderCli, MovieIsMadeWithFfmpeg) {

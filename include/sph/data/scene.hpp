@@ -119,6 +119,8 @@ struct Scene {
     ParticleSources particles;
     Outputs outputs{Output::energy, Output::positions, Output::energy_plot, Output::vtp, Output::frames};
     Visuals visuals;
+    /// Output times between checkpoints (and one of the final state); 0: only when stopped.
+    long checkpoint_every = 0;
 };
 
 }  // namespace sph

@@ -3,6 +3,7 @@
 // once whole, so a run that is killed leaves the previous version or the new one, never a part.
 
 #include <filesystem>
+#include <stdexcept>
 #include <string_view>
 
 namespace sph {
@@ -12,6 +13,10 @@ std::filesystem::path partial_path(const std::filesystem::path& file);
 
 /// Renames `partial_path(file)` to `file` (atomic within a folder). Throws std::runtime_error.
 void publish(const std::filesystem::path& file);
+
+/// The error of a write to `file` that just failed: "FILE: write failed: REASON", the reason from
+/// errno (for example "No space left on device") when the failure set it.
+std::runtime_error write_failure(const std::filesystem::path& file);
 
 /// Writes `text` to `file` through its partial path. Throws std::runtime_error naming the file.
 void write_atomically(const std::filesystem::path& file, std::string_view text);

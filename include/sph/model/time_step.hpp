@@ -66,6 +66,23 @@ public:
     long binding_steps(int which) const { return binding_[which]; }
     long steps() const { return steps_; }
 
+    /// Calls `field` on every member, double& or long&, always in the same order: how a
+    /// checkpoint writes the record and reads it back.
+    template <typename Field>
+    void for_each_field(Field&& field) {
+        const auto range = [&field](Range& r) {
+            field(r.min);
+            field(r.max);
+            field(r.sum);
+            field(r.count);
+        };
+        for (Range& r : limits_) range(r);
+        range(dt_);
+        for (double& number : largest_number_) field(number);
+        for (long& steps : binding_) field(steps);
+        field(steps_);
+    }
+
 private:
     Range limits_[limit_count], dt_;
     double largest_number_[limit_count] = {};

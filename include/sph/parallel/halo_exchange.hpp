@@ -46,10 +46,12 @@ public:
     const std::vector<std::uint8_t>* counted_slots() const { return comm_.size() == 1 ? nullptr : &owned_; }
 
     /// Every rank's owned particles, in id order, on rank 0 (ids 0 .. global_count - 1); empty on
-    /// the others. Accelerations are not gathered. Collective.
-    Particles gather(const Particles& particles, std::size_t global_count) const;
+    /// the others; accelerations only `with_accelerations` (zero otherwise). Collective.
+    Particles gather(const Particles& particles, std::size_t global_count, bool with_accelerations = false) const;
 
 private:
+    template <typename Record>
+    Particles gather_as(const Particles& particles, std::size_t global_count) const;
     template <typename Record>
     void exchange_as(Particles& particles, const StripDecomposition& strips, const CellGrid& grid);
 

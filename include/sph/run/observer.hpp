@@ -7,9 +7,12 @@
 // a failure never leaves the ranks in different collectives.
 // A scene that asks for no output constructs no observer.
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "sph/run/run_view.hpp"
@@ -31,6 +34,9 @@ struct Trigger {
     }
 };
 
+/// Values by name: what observers keep in a checkpoint.
+using NamedValues = std::vector<std::pair<std::string, std::string>>;
+
 class Observer {
 public:
     explicit Observer(Trigger trigger) : trigger_(trigger) {}
@@ -38,8 +44,19 @@ public:
     const Trigger& trigger() const { return trigger_; }
     /// The state, whenever the trigger fires.
     virtual void observe(const RunView&) {}
-    /// Once at the end, completed or not (then with the last good state): close, write, report.
+    /// Once at the end, completed, unstable (then with the last good state) or interrupted:
+    /// close, write, report.
     virtual void finish(const RunView&) {}
+
+    /// The name a checkpoint keeps this observer's state under; empty: it keeps none.
+    virtual std::string_view name() const { return {}; }
+    /// A checkpoint of the current state is being made (after this observer saw the state, if its
+    /// trigger fired): make the files whole up to it and return what is needed to continue from
+    /// it (rank 0's is kept). Collective, like observe.
+    virtual std::string checkpoint(const RunView&) { return {}; }
+    /// The run continues from a checkpoint instead of starting: `saved` is what checkpoint()
+    /// returned then (empty if nothing). Instead of the at_start observation.
+    virtual void resume(const RunView&, const std::string& /*saved*/) {}
 
 private:
     Trigger trigger_;
@@ -69,10 +86,31 @@ void on_all_ranks(Comm& comm, Action&& action) {
     if (comm.size() == 1 ? failed : comm.any(failed)) throw RankFailure(failure);
 }
 
+/// Thrown on every rank when the run stopped early because it was asked to (a signal), after its
+/// checkpoint and the observers' finish.
+class Interrupted : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Checkpoints, restarts and stops: what the loop does besides stepping and observing.
+struct RunControl {
+    /// Writes a checkpoint of the simulation's current state with the observers' states (by
+    /// name). Collective; null: no checkpoints.
+    std::function<void(const Simulation&, const NamedValues&)> write_checkpoint;
+    /// Output times between checkpoints (0: none); with any, the final state gets one too.
+    long checkpoint_every = 0;
+    /// The observers' states when the run continues from a checkpoint (null: a fresh start).
+    const NamedValues* resumed = nullptr;
+    /// Polled after every step on every rank: true when this process was asked to stop.
+    std::function<bool()> stop_wanted;
+};
+
 /// Runs the simulation to its last step, calling the observers when their triggers fire; their
 /// time counts as the stage "observe". Throws RankFailure on every rank if an observer failed on
 /// any. When the run goes unstable the observers still finish, with the last good state, and
-/// then Unstable is rethrown.
-void run_to_end(Simulation& simulation, Observers& observers);
+/// then Unstable is rethrown. When a rank is asked to stop, every rank stops after the same step,
+/// a checkpoint is written, the observers finish and Interrupted is thrown.
+void run_to_end(Simulation& simulation, Observers& observers, const RunControl& control = {});
 
 }  // namespace sph

@@ -28,6 +28,11 @@ struct RunTally {
     void add(const ForceSurvey& survey, double rho0);
     /// The proxies over `surveyed_steps` surveys of `particles` particles of mass `mass`. Collective.
     ErrorProxies proxies(Comm& comm, std::size_t particles, long surveyed_steps, double mass) const;
+    /// The tally of the whole run: the sums over every rank (the maxima already are). Collective.
+    RunTally summed(Comm& comm) const;
+    /// This rank's part of a whole run's tally when the run continues on `rank`: rank 0 carries
+    /// the sums, the others start them from zero.
+    RunTally share(int rank) const;
 };
 
 }  // namespace sph

@@ -23,6 +23,8 @@ public:
     double mass() const { return simulation_.mass(); }
     std::size_t particle_count() const { return simulation_.global_count(); }
     bool went_unstable() const { return simulation_.went_unstable(); }
+    /// Whether the run was asked to stop and stopped early (known after the step it stopped at).
+    bool interrupted() const { return simulation_.stop_requested(); }
     const std::string& instability() const { return simulation_.instability(); }
     const StepRecord& step_record() const { return simulation_.step_record(); }
     const LimitExcess& first_excess() const { return simulation_.first_excess(); }

@@ -69,6 +69,20 @@ public:
     /// that followed it the first time, to the bit. Collective.
     void restore(const Snapshot& state);
 
+    /// The state after the last step (or the initial state), whole: every particle in id order
+    /// and the tally summed over the ranks, on rank 0 (particles empty on the others). What a
+    /// checkpoint keeps: resume() continues from it on any number of ranks. Collective.
+    Snapshot whole_state() const;
+    /// Continues from `whole`, a whole_state() of a run of this scene, given on every rank: the
+    /// steps that follow are those that followed it the first time, to the bit, whatever the
+    /// number of ranks of either run. Collective.
+    void resume(const Snapshot& whole);
+
+    /// Asks the run to stop (from this rank): after the next step, stop_requested() is true on
+    /// every rank, which then stop at the same state.
+    void request_stop() { stop_wanted_ = true; }
+    bool stop_requested() const { return motion_.stop_requested; }
+
     /// Every particle of every rank, in id order, on rank 0; empty on the others. Collective.
     Particles gather() const { return halo_.gather(particles_, global_count_); }
 
@@ -150,6 +164,7 @@ private:
     RunTally tally_;
     Snapshot good_;
     bool stopped_ = false;
+    bool stop_wanted_ = false;
     std::string instability_;
 
     StageTimers timers_;

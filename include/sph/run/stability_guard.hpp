@@ -27,6 +27,9 @@ struct MotionSurvey {
     Energies energies;
     double max_speed = 0.0;   ///< [m/s]
     bool non_finite = false;  ///< a position or velocity is not finite
+    /// A rank was asked to stop the run (a signal): carried by the survey's reduction, so that
+    /// every rank learns it after the same step at no extra cost.
+    bool stop_requested = false;
 };
 
 /// The survey after the forces.
@@ -39,9 +42,10 @@ struct ForceSurvey {
     std::int64_t deviation_units = 0;
 };
 
-/// Collective. `owned` marks the slots that count; `g` is 0 when the scene has no gravity.
+/// Collective. `owned` marks the slots that count; `g` is 0 when the scene has no gravity;
+/// `stop_requested`: this rank's wish to stop, or-ed over the ranks into the survey's.
 MotionSurvey survey_motion(const Particles& particles, const std::vector<std::uint8_t>& owned, double mass, double g,
-                           Comm& comm);
+                           Comm& comm, bool stop_requested = false);
 ForceSurvey survey_forces(const Particles& particles, const std::vector<std::uint8_t>& owned, double rho0, Comm& comm);
 
 /// The energy p = k (rho - rho0) stores by compression, m k sum (ln(rho / rho0) + rho0 / rho - 1)

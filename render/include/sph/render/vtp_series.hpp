@@ -22,9 +22,17 @@ public:
     /// rewrites the collection, so that it lists every file written so far even if the run stops.
     void add(double time, const std::string& relative_path);
 
+    using Entries = std::vector<std::pair<double, std::string>>;
+    const Entries& entries() const { return entries_; }
+    /// Continues a series from `entries` (what entries() was then) and rewrites the collection:
+    /// a run put back to a checkpoint drops what came after it.
+    void restore(Entries entries);
+
 private:
+    void write() const;
+
     std::filesystem::path file_;
-    std::vector<std::pair<double, std::string>> entries_;
+    Entries entries_;
 };
 
 }  // namespace sph::render

@@ -1,0 +1,29 @@
+#include "sph/render/vtk_files.hpp"
+
+#include <vtkErrorCode.h>
+#include <vtkObject.h>
+
+namespace sph::render {
+
+QuietVtkMessages::QuietVtkMessages() : was_on_(vtkObject::GetGlobalWarningDisplay() != 0) {
+    vtkObject::GlobalWarningDisplayOff();
+}
+
+QuietVtkMessages::~QuietVtkMessages() {
+    vtkObject::SetGlobalWarningDisplay(was_on_ ? 1 : 0);
+}
+
+std::string describe_vtk_write_error(unsigned long code) {
+    switch (code) {
+        case vtkErrorCode::NoError:
+            return "";
+        case vtkErrorCode::OutOfDiskSpaceError:
+            return ": the disk is full";
+        case vtkErrorCode::CannotOpenFileError:
+            return ": cannot be opened for writing";
+        default:
+            return std::string(": ") + vtkErrorCode::GetStringFromErrorCode(code);
+    }
+}
+
+}  // namespace sph::render
