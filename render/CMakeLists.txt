@@ -18,7 +18,7 @@ add_library(sph_render
 target_include_directories(sph_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sph_render PUBLIC sph_core ${VTK_LIBRARIES} PRIVATE Threads::Threads)
 if(X11_FOUND)
-  target_link_libraries(sph_render PRIVATE X11::X11)
+  target_link_libraries(sph_render PRIVATE X11::X11 X11::Xau)
 endif()
 vtk_module_autoinit(TARGETS sph_render MODULES ${VTK_LIBRARIES})
 

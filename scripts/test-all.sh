@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds and tests every configuration this machine can: with VTK (Debian's, rendering through a
-# private Xvfb), without VTK (the core and MPI), the core alone (no VTK, no MPI), and against the
-# OSMesa VTK of scripts/build-osmesa-vtk.sh when it has been built.
+# private Xvfb), without VTK (the core and MPI), the core alone (no VTK, no MPI), against the
+# OSMesa VTK of scripts/build-osmesa-vtk.sh when it has been built, the unit, CLI and MPI tests
+# under AddressSanitizer and UndefinedBehaviorSanitizer, the rendering tests under
+# ThreadSanitizer; then scripts/stress-x.sh on the release build.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 presets=(release release-novtk release-core)
@@ -16,6 +18,7 @@ for prefix in .cache/osmesa-vtk "${XDG_CACHE_HOME:-$HOME/.cache}/sph-vis/osmesa-
   fi
 done
 [ -n "$osmesa_vtk" ] || echo "test-all: no OSMesa VTK (scripts/build-osmesa-vtk.sh builds one): skipping that configuration" >&2
+presets+=(asan tsan)
 # Every configuration runs even when one before it failed; the summary at the end says which.
 summary=()
 failed=0
@@ -35,6 +38,14 @@ for preset in "${presets[@]}"; do
   fi
   failed=1
 done
+# The MPI and rendering tests beside X servers that come and go, three times.
+echo "== stress-x" >&2
+if scripts/stress-x.sh release 3; then
+  summary+=("stress-x: passed")
+else
+  summary+=("stress-x: failed")
+  failed=1
+fi
 echo "== test-all" >&2
 printf '  %s\n' "${summary[@]}" >&2
 exit "$failed"

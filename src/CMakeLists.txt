@@ -36,9 +36,11 @@ add_library(sph_core
   io/positions_file.cpp
   io/progress.cpp
   io/run_config.cpp
+  io/run_estimate.cpp
   io/run_report.cpp
   io/scene_reader.cpp
   io/scene_validation.cpp
+  io/stop_signals.cpp
   io/text.cpp
 )
 target_include_directories(sph_core PUBLIC ${PROJECT_SOURCE_DIR}/include)

@@ -1,10 +1,9 @@
 // sph-vis: read the scene, build the simulation and its observers, run it.
 
-#include <signal.h>
 #include <unistd.h>
 
-#include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <optional>
@@ -17,7 +16,9 @@
 #include "sph/parallel/mpi_comm.hpp"
 #include "sph/io/positions_file.hpp"
 #include "sph/io/progress.hpp"
+#include "sph/io/run_estimate.hpp"
 #include "sph/io/run_report.hpp"
+#include "sph/io/stop_signals.hpp"
 #include "sph/io/text.hpp"
 #include "sph/io/visual_outputs.hpp"
 
@@ -29,23 +30,6 @@ constexpr int exit_bad_input = 2;
 constexpr int exit_cannot_render = 3;
 constexpr int exit_unstable = 4;
 constexpr int exit_interrupted = 5;
-
-// Set by the first SIGTERM or SIGINT: the run stops after the step under way, with a checkpoint.
-// The handler is reset by its first call (SA_RESETHAND), so a second signal stops at once.
-volatile std::sig_atomic_t stop_signal = 0;
-
-void on_stop_signal(int signal) {
-    stop_signal = signal;
-}
-
-void catch_stop_signals() {
-    struct sigaction action {};
-    action.sa_handler = on_stop_signal;
-    action.sa_flags = SA_RESETHAND | SA_RESTART;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGTERM, &action, nullptr);
-    sigaction(SIGINT, &action, nullptr);
-}
 
 // The checkpoint a restart continues from, checked against the scene it is asked to continue.
 sph::Checkpoint read_restart(const sph::RunConfig& config, std::filesystem::path& file) {
@@ -81,6 +65,7 @@ sph::Observers make_observers(const sph::RunConfig& config, sph::VisualOutputs& 
     // After the others: it reports what they did.
     observers.push_back(std::make_unique<sph::RunReport>(dir / "run.json", visuals, restarted_from));
     observers.push_back(std::make_unique<sph::LimitWarning>());
+    observers.push_back(std::make_unique<sph::LongRunNote>());
     if (!config.quiet) observers.push_back(std::make_unique<sph::Progress>(isatty(STDERR_FILENO), dir.string()));
     return observers;
 }
@@ -123,6 +108,15 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
         if (comm.rank() == 0) std::fputs(config.help_text.c_str(), stdout);
         return 0;
     }
+    // Before anything is allocated: a run that cannot fit here is bad input, said with the estimate.
+    const char* local_size = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");  // ranks on this machine
+    const auto estimate = sph::estimate_run(config.scene, comm.size(), local_size ? std::atoi(local_size) : comm.size());
+    if (!read_on_every_rank(comm, [&] { sph::check_resources(estimate, config.output_dir, comm.rank() == 0); })) {
+        return exit_bad_input;
+    }
+    if (const std::string note = sph::long_run_note(estimate); !note.empty() && comm.rank() == 0) {
+        std::fprintf(stderr, "sph-vis: note: %s\n", note.c_str());
+    }
     try {
         // Built before rendering is prepared or anything is written: an initial state that cannot
         // be run is bad input, said in one line.
@@ -160,7 +154,7 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
             sph::write_checkpoint(sph::checkpoint_file(config.output_dir), checkpoint);
         };
         if (restart) control.resumed = &restart->observers;
-        control.stop_wanted = [] { return stop_signal != 0; };
+        control.stop_wanted = [] { return sph::stop_signal() != 0; };
         sph::run_to_end(simulation, observers, control);
     } catch (const sph::Interrupted& stopped) {
         if (comm.rank() == 0) {
@@ -203,6 +197,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "sph-vis: cannot start MPI: %s\n", error.what());
         return exit_runtime_error;
     }
-    catch_stop_signals();
-    return run(*comm, std::vector<std::string>(argv + 1, argv + argc));
+    sph::catch_stop_signals();
+    const int code = run(*comm, std::vector<std::string>(argv + 1, argv + argc));
+    comm.reset();
+    if (sph::display_lost_during_run()) {
+        std::fflush(nullptr);
+        _exit(code);
+    }
+    return code;
 }

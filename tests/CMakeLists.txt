@@ -74,6 +74,10 @@ endif()
 if(SPH_WITH_VTK)
   add_executable(sph_render_tests render/test_render.cpp)
   target_link_libraries(sph_render_tests PRIVATE sph_render GTest::gtest)
+  find_package(X11)
+  if(X11_FOUND)
+    target_link_libraries(sph_render_tests PRIVATE X11::X11)  # the private server's cookie
+  endif()
   target_compile_definitions(sph_render_tests PRIVATE SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(sph_render_tests PROPERTIES LABELS render TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 

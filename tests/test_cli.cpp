@@ -29,6 +29,8 @@ TEST_F(Cli, BadInputGivesOneLineExitCode2AndNoOutput) {
     std::ofstream(bad_file) << "k = 2000\ncolour = blue\npoint = 0.5 0.5\n";
     const fs::path malformed = dir_ / "malformed.ini";
     std::ofstream(malformed) << "point = 0.5 0.5\nmu = lots\n";
+    const fs::path far_apart = dir_ / "far.ini";
+    std::ofstream(far_apart) << "point = 0.001 0.001\npoint = 0.999 0.999\nh = 1e-5\n";
     const std::vector<std::vector<std::string>> bad = {
         {"--case", "dam-break", "--frobnicate"},
         {"--case", "dam-break", "--h", "0"},
@@ -42,6 +44,9 @@ TEST_F(Cli, BadInputGivesOneLineExitCode2AndNoOutput) {
         {"--case", "dam-break", "--k", "twelve"},
         {"--case", "dam-break", "--velocity", "1e200", "0"},  // finite, but its energy is not
         {"--case", "dam-break", "--T", "0.01", "0.5"},        // a word that is no option's
+        {"--case", "dam-break", "--spacing", "0.0002"},       // 2518 particles in one cell of h
+        {"--case", "dam-break", "--T", "1e7"},                // 1e11 lines of energy.txt: 7.4 TB
+        {"--case", far_apart.string()},                       // 1e10 cells of h in the box
         {"--case", "nowhere"},
         {"--case", bad_file.string()},
         {"--case", malformed.string()},
@@ -60,6 +65,26 @@ TEST_F(Cli, BadInputGivesOneLineExitCode2AndNoOutput) {
     }
     EXPECT_NE(run({"--case", bad_file.string()}).err.find("bad.ini:2: unknown key 'colour'"), std::string::npos);
     EXPECT_NE(run({"--case", malformed.string()}).err.find("malformed.ini:2"), std::string::npos);
+    EXPECT_NE(run({"--case", "dam-break", "--spacing", "0.0002"}).err.find("puts 2518 particles in one cell"),
+              std::string::npos);
+    EXPECT_NE(run({"--case", "dam-break", "--T", "1e7"}).err.find("the run would write about 7.4 TB"), std::string::npos);
+    EXPECT_NE(run({"--case", far_apart.string()}).err.find("10000000000 cells of h"), std::string::npos);
+}
+
+TEST_F(Cli, ARunOfADayOrMoreSaysSoAtOnce) {
+    // 2e8 output times of a dam break: a note before the first step. At about 2e4 steps a
+    // second, T = 2e6 s would take some ten days: a note after two seconds.
+    const fs::path out = dir_ / "long";
+    const std::string start = std::string(SPH_VIS_EXECUTABLE) + " --case dam-break --T 20000 --quiet --outputs "
+                              "positions --output " + sph::shell_quoted(out.string());
+    Result result = run("sh", {"-c", start + " & run=$!; sleep 0.5; kill -TERM $run; wait $run"});
+    EXPECT_EQ(result.err.rfind("sph-vis: note: a long run: 200000000 output times of 400 particles", 0), 0u)
+        << result.err;
+    const std::string longer = std::string(SPH_VIS_EXECUTABLE) + " --case dam-break --T 2000000 --quiet --outputs "
+                               "positions --output " + sph::shell_quoted(out.string());
+    result = run("sh", {"-c", longer + " & run=$!; sleep 3.5; kill -TERM $run; wait $run"});
+    EXPECT_NE(result.err.find("sph-vis: note: at its speed so far"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("more days"), std::string::npos) << result.err;
 }
 
 TEST_F(Cli, HelpPrintsTheOptions) {

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "sph/io/run_config.hpp"
+#include "sph/io/run_estimate.hpp"
 
 namespace sph {
 namespace {
@@ -171,6 +172,35 @@ TEST(Config, HelpNeedsNoScene) {
     EXPECT_TRUE(config.help);
     EXPECT_NE(config.help_text.find("--case"), std::string::npos);
     EXPECT_NE(config.help_text.find("--dt"), std::string::npos);
+}
+
+TEST(RunEstimate, MemoryAndFilesFollowTheSceneAndARunThatCannotFitIsRefused) {
+    const Scene scene = load_run_config({"--case", "block-drop", "--frame-every", "50"}).scene;
+    const RunEstimate one = estimate_run(scene, 1, 1);
+    EXPECT_EQ(one.particles, 651u);
+    EXPECT_EQ(one.outputs, 20000u);
+    EXPECT_EQ(one.frames, 20000u / 50 + 2);
+    EXPECT_EQ(one.cells, 101u * 101u);
+    // Four ranks on this machine hold four processes' cells; the particles are shared.
+    const RunEstimate four = estimate_run(scene, 4, 4);
+    EXPECT_GT(four.memory_bytes, one.memory_bytes);
+    EXPECT_EQ(four.disk_bytes, one.disk_bytes);
+    EXPECT_NO_THROW(check_resources(one, "output/block-drop", true));
+    RunEstimate huge = one;
+    huge.memory_bytes = 1e30;
+    try {
+        check_resources(huge, "output/block-drop", true);
+        ADD_FAILURE() << "a run of 1e30 bytes of memory was let through";
+    } catch (const ConfigError& error) {
+        EXPECT_NE(std::string(error.what()).find("the run would need about 1e+15 PB of memory"), std::string::npos)
+            << error.what();
+    }
+    huge = one;
+    huge.disk_bytes = 1e30;
+    EXPECT_THROW(check_resources(huge, "output/block-drop", true), ConfigError);
+    EXPECT_NO_THROW(check_resources(huge, "output/block-drop", false));  // the ranks that do not write
+    EXPECT_EQ(bytes_text(999), "999 bytes");
+    EXPECT_EQ(bytes_text(1.5e9), "1.5 GB");
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ TEST(InitialConditions, ExplicitPointsMayNameH) {
 }
 
 TEST(InitialConditions, DiscIsSymmetricAndCentred) {
-    const auto points = grid_disc({0.5, 0.7, 0.1}, 0.01);
+    const auto points = grid_disc({0.5, 0.7, 0.1}, 0.01, 0.01);
     ASSERT_EQ(points.size(), 317u);
     double sx = 0, sy = 0;
     for (const auto& p : points) {
@@ -62,6 +62,34 @@ TEST(InitialConditions, DiscIsSymmetricAndCentred) {
         EXPECT_TRUE(points[i][1] > points[i - 1][1] + 1e-12 ||
                     (std::abs(points[i][1] - points[i - 1][1]) < 1e-12 && points[i][0] > points[i - 1][0]));
     }
+}
+
+TEST(InitialConditions, ADiscPastTheWallsKeepsItsPartInsideAsBlocksDo) {
+    // A disc of radius 0.7 in the unit box: without clipping 1256 of its 3853 points would lie
+    // outside the walls. Against a brute-force filter of every lattice point of the disc.
+    const GridDisc disc{0.5, 0.5, 0.7};
+    const double spacing = 0.02, h = 0.01;
+    const auto points = grid_disc(disc, spacing, h);
+    std::size_t inside = 0, whole = 0, beyond_walls = 0;
+    for (long j = -40; j <= 40; ++j) {
+        for (long i = -40; i <= 40; ++i) {
+            if (std::hypot(i * spacing, j * spacing) > disc.r + 1e-9 * spacing) continue;
+            ++whole;
+            const double x = disc.cx + i * spacing, y = disc.cy + j * spacing;
+            inside += x >= h - 1e-11 && x <= 1 - h + 1e-11 && y >= h - 1e-11 && y <= 1 - h + 1e-11;
+            beyond_walls += x < 0 || x > 1 || y < 0 || y > 1;
+        }
+    }
+    EXPECT_EQ(whole, 3853u);
+    EXPECT_EQ(points.size(), inside);
+    EXPECT_EQ(beyond_walls, 1256u);
+    for (const auto& p : points) {
+        EXPECT_GE(std::min(p[0], p[1]), h - 1e-11);
+        EXPECT_LE(std::max(p[0], p[1]), 1 - h + 1e-11);
+    }
+    // The count that validation makes without making them agrees.
+    const Scene scene = load_run_config({"--case", "droplet", "--disc", "0.5", "0.5", "0.7", "--spacing", "0.02"}).scene;
+    EXPECT_EQ(particle_count(scene), initial_positions(scene).size());
 }
 
 TEST(InitialConditions, NoiseIsBoundedCentredAndKeyedOnlyByItsCounter) {

@@ -1,6 +1,7 @@
 #include "sph/render/chart.hpp"
 
 #include "sph/io/files.hpp"
+#include "sph/render/headless_display.hpp"
 #include "sph/render/vtk_files.hpp"
 
 #include <vtkAxis.h>
@@ -56,6 +57,7 @@ int marker_of(Series::Marker marker) {
 }  // namespace
 
 void draw_chart(const Chart& spec, const std::filesystem::path& file) {
+    throw_if_display_lost();  // a new window on a server that went away would abort the process
     vtkNew<vtkContextView> view;
     view->GetRenderWindow()->SetOffScreenRendering(1);
     view->GetRenderWindow()->SetMultiSamples(0);

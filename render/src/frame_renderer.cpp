@@ -2,6 +2,7 @@
 
 #include "sph/data/names.hpp"
 #include "sph/io/files.hpp"
+#include "sph/render/headless_display.hpp"
 #include "sph/render/vtk_files.hpp"
 
 #include <vtkActor.h>
@@ -200,6 +201,7 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
 FrameRenderer::~FrameRenderer() = default;
 
 void FrameRenderer::render(const Particles& particles, double time) {
+    throw_if_display_lost();
     Pipeline& p = *pipeline_;
     const auto n = static_cast<vtkIdType>(particles.size());
     p.points->SetNumberOfPoints(n);
@@ -220,9 +222,15 @@ void FrameRenderer::render(const Particles& particles, double time) {
     std::snprintf(caption, sizeof caption, "%s    t = %.4f s", style_.title.c_str(), time);
     p.caption->SetInput(caption);
     p.window->Render();
+    if (!watching_display_) {  // the window has its X connection once it has rendered
+        survive_display_loss(p.window->GetGenericDisplayId());
+        watching_display_ = true;
+    }
+    throw_if_display_lost();
 }
 
 void FrameRenderer::write_png(const std::filesystem::path& file) {
+    throw_if_display_lost();
     Pipeline& p = *pipeline_;
     p.grab->Modified();
     write_whole(*p.png, file);

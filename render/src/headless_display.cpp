@@ -10,14 +10,18 @@
 #include <vtkRenderingOpenGLConfigure.h>
 
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <random>
 #include <sstream>
+#include <stdexcept>
 
 #include "sph/io/visual_outputs.hpp"
 
 #ifndef VTK_OPENGL_HAS_OSMESA
+#include <X11/Xauth.h>
 #include <X11/Xlib.h>
 #endif
 
@@ -50,9 +54,48 @@ bool display_works(const char* name) {
 // mpirun with "X connection to :0 broken".
 constexpr int first_display = 10, last_display = 99;
 
-// Starts Xvfb on display `number`, which writes the number to `ready` once it accepts clients.
-// Returns its process id, or 0 when it ended without starting: the display is taken.
-pid_t start_xvfb_on(const std::string& xvfb, const std::string& screen, int number) {
+// A fresh cookie for display `number` in a file only this user can read, in a folder of its
+// own: the private server admits only clients that present it (Xvfb -auth), so that no other
+// user of the machine can connect to it or read its frames. Returns the file.
+std::string write_cookie(int number) {
+    char folder[] = "/tmp/sph-vis-xauth-XXXXXX";  // mkdtemp makes it 0700
+    if (mkdtemp(folder) == nullptr) throw CannotRender("cannot make an X cookie: " + std::string(std::strerror(errno)));
+    const std::string file = std::string(folder) + "/Xauthority";
+    const int fd = open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    FILE* out = fd >= 0 ? fdopen(fd, "wb") : nullptr;
+    if (out == nullptr) throw CannotRender("cannot make an X cookie: " + std::string(std::strerror(errno)));
+    std::random_device random;
+    char secret[16];
+    for (char& byte : secret) byte = static_cast<char>(random() & 0xff);
+    std::string display = std::to_string(number);
+    char address[] = "", name[] = "MIT-MAGIC-COOKIE-1";
+    Xauth entry{};
+    entry.family = FamilyWild;  // any address: the server listens on local sockets only
+    entry.address = address;
+    entry.address_length = 0;
+    entry.number = display.data();
+    entry.number_length = static_cast<unsigned short>(display.size());
+    entry.name = name;
+    entry.name_length = static_cast<unsigned short>(sizeof name - 1);
+    entry.data = secret;
+    entry.data_length = sizeof secret;
+    const bool written = XauWriteAuth(out, &entry) == 1;
+    if (std::fclose(out) != 0 || !written) throw CannotRender("cannot write the X cookie " + file);
+    return file;
+}
+
+void remove_cookie(const std::string& file) {
+    if (file.empty()) return;
+    std::error_code ignored;
+    std::filesystem::remove_all(std::filesystem::path(file).parent_path(), ignored);
+}
+
+// Starts Xvfb on display `number` with the cookie in `cookie`; Xvfb writes the number to
+// `ready` once it accepts clients. Returns its process id, or 0 when it ended without starting:
+// the display is taken. fork, not posix_spawn: only a forked child can ask the kernel to stop it
+// when sph-vis ends however it ends (PR_SET_PDEATHSIG); it calls only async-signal-safe
+// functions between fork and exec, its arguments all made before the fork.
+pid_t start_xvfb_on(const std::string& xvfb, const std::string& screen, int number, const std::string& cookie) {
     int ready[2];
     if (pipe(ready) != 0) throw CannotRender("cannot start Xvfb: " + std::string(std::strerror(errno)));
     std::string display(":");  // built in two steps: GCC 12 warns falsely (-Wrestrict) on ":" + string
@@ -65,6 +108,9 @@ pid_t start_xvfb_on(const std::string& xvfb, const std::string& screen, int numb
         // Dies with sph-vis, however sph-vis ends.
         prctl(PR_SET_PDEATHSIG, SIGTERM);
         if (getppid() != parent) _exit(1);
+        // A process group of its own: Ctrl-C in the terminal stops the run (which then stops
+        // the server), not the server under the run's frames.
+        setpgid(0, 0);
         close(ready[0]);
         const int quiet = open("/dev/null", O_WRONLY);
         dup2(quiet, STDOUT_FILENO);
@@ -73,7 +119,7 @@ pid_t start_xvfb_on(const std::string& xvfb, const std::string& screen, int numb
         // the clients that are still connecting, such as the render thread's while the check in
         // prepare() closes its own connection.
         execl(xvfb.c_str(), "Xvfb", display.c_str(), "-displayfd", fd.c_str(), "-noreset", "-nolisten", "tcp",
-              "-screen", "0", screen.c_str(), static_cast<char*>(nullptr));
+              "-auth", cookie.c_str(), "-screen", "0", screen.c_str(), static_cast<char*>(nullptr));
         _exit(127);
     }
     close(ready[1]);
@@ -102,13 +148,38 @@ pid_t start_xvfb_on(const std::string& xvfb, const std::string& screen, int numb
     return 0;
 }
 
-// Starts Xvfb on the first free display of ours, given in `display_number`.
-pid_t start_xvfb(const std::string& xvfb, int width, int height, int& display_number) {
+void stop_xvfb(pid_t server) {
+    kill(server, SIGTERM);
+    waitpid(server, nullptr, 0);
+}
+
+// A private Xvfb that accepts our clients, on the first free display of ours.
+struct StartedServer {
+    pid_t pid = 0;
+    int number = 0;
+    std::string cookie;
+};
+
+StartedServer start_xvfb(const std::string& xvfb, int width, int height) {
     const std::string screen = std::to_string(width) + "x" + std::to_string(height) + "x24";
+    int refused = 0;
     for (int number = first_display; number <= last_display; ++number) {
-        if (const pid_t server = start_xvfb_on(xvfb, screen, number); server > 0) {
-            display_number = number;
-            return server;
+        const std::string cookie = write_cookie(number);
+        const pid_t server = start_xvfb_on(xvfb, screen, number, cookie);
+        if (server == 0) {  // the display is taken
+            remove_cookie(cookie);
+            continue;
+        }
+        std::string name(":");
+        name += std::to_string(number);
+        setenv("XAUTHORITY", cookie.c_str(), 1);
+        if (display_works(name.c_str())) return {server, number, cookie};
+        // Started, yet refuses clients: it lost a race for the display with another server
+        // starting at the same moment. The next number.
+        stop_xvfb(server);
+        remove_cookie(cookie);
+        if (++refused == 5) {
+            throw CannotRender("Xvfb started on " + name + " and four displays before but accepted no client");
         }
     }
     throw CannotRender("Xvfb (" + xvfb + ") started on none of the displays :" + std::to_string(first_display) +
@@ -116,7 +187,48 @@ pid_t start_xvfb(const std::string& xvfb, int width, int height, int& display_nu
 }
 #endif
 
+#ifndef VTK_OPENGL_HAS_OSMESA
+std::atomic<bool> display_lost{false};
+
+extern "C" int remember_lost_display(Display*) {
+    display_lost = true;
+    return 0;
+}
+
+extern "C" void keep_running(Display*, void*) {
+    display_lost = true;  // returning, rather than exiting, leaves the display marked dead
+}
+#endif
+
 }  // namespace
+
+void survive_display_loss(void* display) {
+#ifndef VTK_OPENGL_HAS_OSMESA
+    if (display == nullptr) return;
+    XSetIOErrorHandler(remember_lost_display);  // instead of the message of the default handler
+    XSetIOErrorExitHandler(static_cast<Display*>(display), keep_running, nullptr);
+#else
+    (void)display;
+#endif
+}
+
+void throw_if_display_lost() {
+#ifndef VTK_OPENGL_HAS_OSMESA
+    if (display_lost) {
+        const char* name = std::getenv("DISPLAY");
+        throw std::runtime_error(std::string("the X server of the frames (") + (name != nullptr ? name : "?") +
+                                 ") went away during the run");
+    }
+#endif
+}
+
+bool display_was_lost() {
+#ifndef VTK_OPENGL_HAS_OSMESA
+    return display_lost;
+#else
+    return false;
+#endif
+}
 
 std::string find_program(const std::string& program) {
     const char* path = std::getenv("PATH");
@@ -145,16 +257,15 @@ std::unique_ptr<HeadlessDisplay> HeadlessDisplay::prepare(int width, int height)
             "(install the xvfb package, or use a VTK built with OSMesa: scripts/build-osmesa-vtk.sh), "
             "or pass --frame-every 0");
     }
-    int number = 0;
-    const pid_t server = start_xvfb(xvfb, width, height, number);
+    const StartedServer server = start_xvfb(xvfb, width, height);
     std::string name(":");  // built in two steps: GCC 12 warns falsely (-Wrestrict) on ":" + string
-    name += std::to_string(number);
-    running_server = server;
-    for (const int signal_number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) ::signal(signal_number, stop_server_and_reraise);
+    name += std::to_string(server.number);
+    running_server = server.pid;
+    // Not SIGINT or SIGTERM: those stop the run with a checkpoint (stop_signals.hpp), after which
+    // this object stops the server; and if the run dies, the kernel stops it.
+    for (const int signal_number : {SIGHUP, SIGQUIT}) ::signal(signal_number, stop_server_and_reraise);
     setenv("DISPLAY", name.c_str(), 1);
-    auto display = std::unique_ptr<HeadlessDisplay>(new HeadlessDisplay("xvfb " + name, server));
-    if (!display_works(name.c_str())) throw CannotRender("Xvfb started on " + name + " but does not accept clients");
-    return display;
+    return std::unique_ptr<HeadlessDisplay>(new HeadlessDisplay("xvfb " + name, server.pid, server.cookie));
 #endif
 }
 
@@ -162,9 +273,9 @@ HeadlessDisplay::~HeadlessDisplay() {
 #ifndef VTK_OPENGL_HAS_OSMESA
     if (server_ > 0) {
         running_server = 0;
-        kill(server_, SIGTERM);
-        waitpid(server_, nullptr, 0);
+        stop_xvfb(server_);
     }
+    remove_cookie(cookie_);
 #endif
 }
 

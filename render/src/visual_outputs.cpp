@@ -3,14 +3,19 @@
 
 #include "sph/io/visual_outputs.hpp"
 
+#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <mutex>
 #include <regex>
 
 #include "sph/io/byte_codec.hpp"
+#include "sph/io/stop_signals.hpp"
 #include "sph/io/text.hpp"
 #include "sph/model/integrator.hpp"
 #include "sph/render/energy_plot.hpp"
@@ -67,18 +72,27 @@ std::vector<std::string> movie_arguments(const fs::path& output_dir) {
             "-pix_fmt", "yuv420p", (output_dir / "movie.mp4").string()};
 }
 
+// Runs `args` (found on the PATH) and waits for it; its exit code, or -1 when it could not start
+// or did not exit. posix_spawnp: nothing runs in the child between fork and exec. A stop signal
+// that arrives meanwhile (stop_signals.hpp) is passed on, so that ffmpeg does not outlive the run.
 int run_program(const std::vector<std::string>& args) {
-    const pid_t child = fork();
-    if (child < 0) return -1;
-    if (child == 0) {
-        std::vector<char*> argv;
-        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        execvp(argv[0], argv.data());
-        _exit(127);
-    }
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    pid_t child = 0;
+    if (posix_spawnp(&child, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
+    bool passed_on = false;
     int status = 0;
-    waitpid(child, &status, 0);
+    while (true) {
+        const pid_t done = waitpid(child, &status, WNOHANG);
+        if (done == child) break;
+        if (done < 0 && errno != EINTR) return -1;
+        if (!passed_on && stop_signal() != 0) {
+            kill(child, SIGTERM);
+            passed_on = true;
+        }
+        usleep(20000);
+    }
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -105,6 +119,9 @@ public:
     }
 
     ~VisualPipeline() {
+        // A window on an X server that went away cannot be closed (Xlib would wait for the
+        // server forever): it is left to the end of the process.
+        if (render::display_was_lost()) (void)renderer_.release();
         // The frame pipeline holds a GL context made on the worker: release it there too.
         try {
             worker_->submit([this] { renderer_.reset(); });
@@ -114,7 +131,11 @@ public:
     VisualPipeline(const VisualPipeline&) = delete;
     VisualPipeline& operator=(const VisualPipeline&) = delete;
 
-    const Statistics& statistics() const { return statistics_; }
+    // Read while the worker runs (run.json is written at the start and at every checkpoint).
+    Statistics statistics() const {
+        const std::lock_guard<std::mutex> lock(statistics_mutex_);
+        return statistics_;
+    }
 
     void record(double time, const Energies& e) { samples_.push_back({time, e.kinetic, e.potential, e.total}); }
 
@@ -189,7 +210,7 @@ public:
     void drain() {
         const auto start = Clock::now();
         worker_->finish();
-        statistics_.waiting_seconds += seconds_since(start);
+        count([&](Statistics& s) { s.waiting_seconds += seconds_since(start); });
     }
 
 private:
@@ -212,29 +233,32 @@ private:
     void submit(render::OutputWorker::Job job) {
         const auto start = Clock::now();
         worker_->submit(std::move(job));
-        statistics_.waiting_seconds += seconds_since(start);
+        count([&](Statistics& s) { s.waiting_seconds += seconds_since(start); });
     }
 
     // On the worker thread: the only thread that touches VTK.
     void write(const Particles& all, double time, long frame) {
-        Statistics& s = statistics_;
         if (wanted_.vtp) {
             const auto start = Clock::now();
             const std::string name = numbered("particles", frame, "vtp");
             render::write_vtp(all, config_.output_dir / "vtp" / name);
             pvd_.add(time, "vtp/" + name);
-            s.vtp_seconds += seconds_since(start);
-            ++s.vtp_files;
+            count([&](Statistics& s) {
+                s.vtp_seconds += seconds_since(start);
+                ++s.vtp_files;
+            });
         }
         if (wanted_.frames) {
             if (!renderer_) renderer_ = std::make_unique<render::FrameRenderer>(style_);
             auto start = Clock::now();
             renderer_->render(all, time);
-            s.render_seconds += seconds_since(start);
+            count([&](Statistics& s) { s.render_seconds += seconds_since(start); });
             start = Clock::now();
             renderer_->write_png(config_.output_dir / "frames" / numbered("frame", frame, "png"));
-            s.png_seconds += seconds_since(start);
-            ++s.frames;
+            count([&](Statistics& s) {
+                s.png_seconds += seconds_since(start);
+                ++s.frames;
+            });
         }
     }
 
@@ -244,12 +268,20 @@ private:
         render::draw_energy_plot(samples, valid_utf8(config_.scene.name), config_.scene.visuals.width,
                                  config_.scene.visuals.height,
                                  config_.output_dir / "energy.png");
-        statistics_.plot_seconds += seconds_since(start);
-        ++statistics_.plots;
+        count([&](Statistics& s) {
+            s.plot_seconds += seconds_since(start);
+            ++s.plots;
+        });
     }
 
     const RunConfig& config_;
     Wanted wanted_;
+    template <typename Change>
+    void count(Change&& change) {
+        const std::lock_guard<std::mutex> lock(statistics_mutex_);
+        change(statistics_);
+    }
+    mutable std::mutex statistics_mutex_;
     Statistics statistics_;
     render::PvdCollection pvd_;
     render::FrameStyle style_;
@@ -322,7 +354,12 @@ public:
         std::vector<std::string> command = {"ffmpeg", "-y", "-v", "error"};
         command.insert(command.end(), movie.begin(), movie.end());
         const int status = run_program(command);
-        if (status != 0) throw std::runtime_error("--movie: ffmpeg failed with exit code " + std::to_string(status));
+        if (status != 0) {
+            std::error_code ignored;
+            fs::remove(config_.output_dir / "movie.mp4", ignored);  // a movie cut short is no movie
+            if (stop_signal() != 0) throw std::runtime_error("--movie: stopped by a signal; no movie.mp4");
+            throw std::runtime_error("--movie: ffmpeg failed with exit code " + std::to_string(status));
+        }
     }
 
 private:
@@ -423,6 +460,10 @@ std::unique_ptr<VisualOutputs> prepare_visual_outputs(const RunConfig& config, C
     // Every rank learns whether rank 0 can render, before anything is written.
     if (comm.size() == 1 ? !failure.empty() : comm.any(!failure.empty())) throw CannotRender(failure);
     return std::make_unique<VtkVisualOutputs>(config, wanted, std::move(display), comm.rank() == 0);
+}
+
+bool display_lost_during_run() {
+    return render::display_was_lost();
 }
 
 }  // namespace sph

@@ -31,4 +31,8 @@ std::unique_ptr<VisualOutputs> prepare_visual_outputs(const RunConfig& config, C
     return std::make_unique<WithoutVtk>();
 }
 
+bool display_lost_during_run() {
+    return false;
+}
+
 }  // namespace sph

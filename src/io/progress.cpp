@@ -11,6 +11,18 @@ double seconds_between(std::chrono::steady_clock::time_point a, std::chrono::ste
 }
 }  // namespace
 
+void LongRunNote::observe(const RunView& run) {
+    if (!run.writes_files() || said_) return;
+    const double elapsed = seconds_between(started_, std::chrono::steady_clock::now());
+    const double simulated = run.clock().time - time_before_;
+    if (elapsed < 2.0 || simulated <= 0) return;
+    const double remaining = elapsed * (run.params().T - run.clock().time) / simulated;
+    said_ = true;
+    if (remaining < 86400) return;
+    std::fprintf(stderr, "sph-vis: note: at its speed so far (t = %.4g s of T = %.4g s in %.0f s) this run needs about "
+                 "%.3g more days\n", run.clock().time, run.params().T, elapsed, remaining / 86400);
+}
+
 // Reading the clock is cheap, but not free on every step of a small scene: a look every 16 steps.
 Progress::Progress(bool live_line, std::string output_dir)
     : Observer({.every_step = live_line ? 16 : 0}),
@@ -40,7 +52,7 @@ void Progress::finish(const RunView& run) {
     if (!run.writes_files()) return;
     const double elapsed = seconds_between(started_, Clock::now());
     if (live_line_) std::fprintf(stderr, "\r\033[K");
-    const double particle_steps = static_cast<double>(run.particle_count()) * run.clock().steps;
+    const double particle_steps = static_cast<double>(run.particle_count()) * (run.clock().steps - steps_before_);
     std::fprintf(stderr,
                  "%s: %zu particles, %ld steps to t = %g s in %.2f s (%.3g particle-steps/s) on %d rank%s -> %s\n",
                  run.scene().name.c_str(), run.particle_count(), run.clock().steps, run.clock().time, elapsed,

@@ -46,6 +46,25 @@ long disc_reach(const GridDisc& disc, double spacing) {
     return static_cast<long>(std::floor(disc.r / spacing)) + 1;
 }
 
+// The points i in [first, last] of row j of a grid disc, clipped to the walls as blocks are (h
+// inside the box's sides, tolerance 1e-9 s): a disc reaching past a wall keeps the part inside.
+// Empty when first > last.
+struct DiscRow {
+    long first, last;
+    double y;
+};
+
+DiscRow disc_row(const GridDisc& disc, double spacing, double h, const Domain& box, long j, long reach) {
+    const double tolerance = 1e-9 * spacing;
+    const double y = disc.cy + j * spacing;
+    const long m = disc_row_reach(disc, spacing, j, reach);
+    if (m < 0 || y < box.y0 + h - tolerance || y > box.y1 - h + tolerance) return {1, 0, y};
+    long first = -m, last = m;
+    while (first <= last && disc.cx + first * spacing < box.x0 + h - tolerance) ++first;
+    while (first <= last && disc.cx + last * spacing > box.x1 - h + tolerance) --last;
+    return {first, last, y};
+}
+
 }  // namespace
 
 std::vector<Point> grid_block(const GridBlock& block, double spacing, double h, const Domain& box) {
@@ -58,12 +77,12 @@ std::vector<Point> grid_block(const GridBlock& block, double spacing, double h, 
     return points;
 }
 
-std::vector<Point> grid_disc(const GridDisc& disc, double spacing) {
+std::vector<Point> grid_disc(const GridDisc& disc, double spacing, double h, const Domain& box) {
     const long reach = disc_reach(disc, spacing);
     std::vector<Point> points;
     for (long j = -reach; j <= reach; ++j) {
-        const long m = disc_row_reach(disc, spacing, j, reach);
-        for (long i = -m; i <= m; ++i) points.push_back({disc.cx + i * spacing, disc.cy + j * spacing});
+        const DiscRow row = disc_row(disc, spacing, h, box, j, reach);
+        for (long i = row.first; i <= row.last; ++i) points.push_back({disc.cx + i * spacing, row.y});
     }
     return points;
 }
@@ -80,8 +99,8 @@ std::uint64_t particle_count(const Scene& scene) {
     for (const auto& disc : sources.discs) {
         const long reach = disc_reach(disc, spacing);
         for (long j = -reach; j <= reach; ++j) {
-            const long m = disc_row_reach(disc, spacing, j, reach);
-            if (m >= 0) count += static_cast<std::uint64_t>(2 * m + 1);
+            const DiscRow row = disc_row(disc, spacing, h, scene.box, j, reach);
+            if (row.first <= row.last) count += static_cast<std::uint64_t>(row.last - row.first + 1);
         }
     }
     return count;
@@ -116,7 +135,7 @@ std::vector<Point> initial_positions(const Scene& scene) {
         points.insert(points.end(), more.begin(), more.end());
     }
     for (const auto& disc : sources.discs) {
-        const auto more = grid_disc(disc, spacing);
+        const auto more = grid_disc(disc, spacing, h, scene.box);
         points.insert(points.end(), more.begin(), more.end());
     }
     if (sources.noise > 0) {

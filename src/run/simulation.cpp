@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <unordered_map>
 
 #include "sph/model/density.hpp"
 #include "sph/model/initial_conditions.hpp"
@@ -36,6 +38,7 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
     // round-robin share of it; the first cuts then fall at the count quantiles.
     const auto positions = initial_positions(scene_);
     global_count_ = positions.size();
+    refuse_crowded_cells(positions);
     const auto ranks = static_cast<std::size_t>(comm_.size());
     for (std::size_t id = static_cast<std::size_t>(comm_.rank()); id < positions.size(); id += ranks) {
         particles_.x.push_back(positions[id][0]);
@@ -87,6 +90,37 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
                                   controller_.clock(), limits_, good_};
         throw BadInitialState(describe_initial_problem(*problem, particles_, halo_.owned_slots(), initial, comm_));
     }
+}
+
+void Simulation::refuse_crowded_cells(const std::vector<Point>& positions) const {
+    // Every pair loop visits a cell's particles against its neighbours': a cell of thousands of
+    // particles (a spacing far below h) makes each step quadratic in them, a run that writes
+    // nothing for minutes. Counted on the whole set, the same on every rank.
+    std::unordered_map<std::int64_t, std::uint32_t> per_cell;
+    std::int64_t worst = -1;
+    std::uint32_t most = 0;
+    for (const Point& point : positions) {
+        const std::int64_t cell = static_cast<std::int64_t>(grid_.row_of(point[1])) * grid_.domain_columns() +
+                                  grid_.column_of(point[0]);
+        if (const std::uint32_t count = ++per_cell[cell]; count > most) {
+            most = count;
+            worst = cell;
+        }
+    }
+    if (most <= max_particles_per_cell) return;
+    std::string message;
+    if (comm_.rank() == 0) {
+        const double h = scene_.params.h;
+        const double x = scene_.box.x0 + (static_cast<double>(worst % grid_.domain_columns()) + 0.5) * h;
+        const double y = scene_.box.y0 + (static_cast<double>(worst / grid_.domain_columns()) + 0.5) * h;
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "the initial state puts %u particles in one cell of h x h (near x = %.4g, y = %.4g m; at most "
+                      "%u): every step would pair them all; use a spacing nearer h",
+                      most, x, y, max_particles_per_cell);
+        message = text;
+    }
+    throw BadInitialState(message);
 }
 
 void Simulation::step() {

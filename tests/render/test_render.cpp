@@ -7,6 +7,7 @@
 #include <vtkImageDifference.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
+#include <vtkRenderingOpenGLConfigure.h>
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
 #include <vtkPointData.h>
@@ -24,6 +25,10 @@
 #include "sph/render/frame_renderer.hpp"
 #include "sph/render/headless_display.hpp"
 #include "sph/render/vtp_series.hpp"
+
+#ifndef VTK_OPENGL_HAS_OSMESA
+#include <X11/Xlib.h>
+#endif
 
 namespace sph::render {
 namespace {
@@ -271,6 +276,26 @@ TEST(Render, PvdListsEveryDatasetWithItsTime) {
     EXPECT_TRUE(std::is_sorted(times.begin(), times.end()));
     EXPECT_EQ(times[3], 0.015);
 }
+
+#ifndef VTK_OPENGL_HAS_OSMESA
+TEST(Render, ThePrivateXServerAdmitsOnlyClientsWithItsCookie) {
+    const char* cookie = std::getenv("XAUTHORITY");
+    if (cookie == nullptr || std::string(cookie).find("/sph-vis-xauth-") == std::string::npos) {
+        GTEST_SKIP() << "rendering on a display of the machine, not on a private Xvfb";
+    }
+    EXPECT_EQ(fs::status(cookie).permissions() & (fs::perms::group_all | fs::perms::others_all), fs::perms::none);
+    const std::string mine = cookie;
+    Display* with_cookie = XOpenDisplay(nullptr);
+    ASSERT_NE(with_cookie, nullptr);
+    XCloseDisplay(with_cookie);
+    // A client of another user, who cannot read the cookie, presents none.
+    setenv("XAUTHORITY", "/dev/null", 1);
+    Display* without = XOpenDisplay(nullptr);
+    setenv("XAUTHORITY", mine.c_str(), 1);
+    EXPECT_EQ(without, nullptr) << "the server let in a client without its cookie";
+    if (without != nullptr) XCloseDisplay(without);
+}
+#endif
 
 }  // namespace
 }  // namespace sph::render

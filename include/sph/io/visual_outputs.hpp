@@ -38,4 +38,9 @@ public:
 /// lacks what was asked (no VTK), CannotRender when there is no way to render.
 std::unique_ptr<VisualOutputs> prepare_visual_outputs(const RunConfig& config, Comm& comm);
 
+/// Whether the X server of the frames went away during the run. The process must then end with
+/// _exit once its files are closed: the GL library's exit handlers would wait for the server
+/// forever.
+bool display_lost_during_run();
+
 }  // namespace sph

@@ -17,8 +17,9 @@ using Point = std::array<double, 2>;
 /// (tolerance 1e-9 s), likewise in y.
 std::vector<Point> grid_block(const GridBlock& block, double spacing, double h, const Domain& box = {});
 
-/// Grid disc: centre + (i s, j s) for all integers i, j with |(i s, j s)| <= r (tolerance 1e-9 s).
-std::vector<Point> grid_disc(const GridDisc& disc, double spacing);
+/// Grid disc: centre + (i s, j s) for all integers i, j with |(i s, j s)| <= r (tolerance 1e-9 s),
+/// clipped to the walls as blocks are: only points at least h inside the box's sides.
+std::vector<Point> grid_disc(const GridDisc& disc, double spacing, double h, const Domain& box = {});
 
 /// A uniform number in [-1, 1) that depends only on (seed, particle id, coordinate): the noise is
 /// the same whatever the number of ranks or the order in which particles are generated.

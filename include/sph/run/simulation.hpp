@@ -13,6 +13,7 @@
 #include "sph/data/cell_grid.hpp"
 #include "sph/data/particles.hpp"
 #include "sph/data/scene.hpp"
+#include "sph/model/initial_conditions.hpp"
 #include "sph/model/integrator.hpp"
 #include "sph/model/kernels.hpp"
 #include "sph/model/pair_loop.hpp"
@@ -44,6 +45,9 @@ class BadInitialState : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+/// The most particles one cell of h x h may hold in the initial state (a spacing of h / 32).
+constexpr std::uint32_t max_particles_per_cell = 1024;
 
 class Simulation {
 public:
@@ -127,6 +131,8 @@ public:
     const StageTimers& timers() const { return timers_; }
 
 private:
+    void refuse_crowded_cells(const std::vector<Point>& positions) const;
+
     // The stages, in the order a step runs them.
     // migrate and halo (with a look at the balance when `balance`), bin, density, halo densities, pressure
     void prepare_neighbours(double mass, bool balance = true);

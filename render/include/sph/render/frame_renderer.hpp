@@ -52,6 +52,7 @@ public:
     static constexpr std::array<double, 3> wall_colour = {0.15, 0.15, 0.15};
 
 private:
+    bool watching_display_ = false;
     struct Pipeline;
     std::unique_ptr<Pipeline> pipeline_;
     FrameStyle style_;

@@ -1,7 +1,8 @@
 #pragma once
 // Where this process can render. A VTK built with OSMesa renders with no display at all; Debian's
 // VTK renders through X, so without a usable display a private Xvfb is started for the run (on the
-// first free display from :10, out of the way of hwloc's probe of :0 to :9; no TCP) and stopped
+// first free display from :10, out of the way of hwloc's probe of :0 to :9; no TCP; a cookie in a
+// file only this user can read, named by XAUTHORITY for the run's clients) and stopped
 // when this object goes, when the process is interrupted by a signal, or when it dies (the server
 // gets SIGTERM from the kernel).
 
@@ -10,6 +11,17 @@
 #include <string>
 
 namespace sph::render {
+
+/// Keeps an X connection's loss from ending the process: Xlib's default is to print "X connection
+/// broken" and exit, in the middle of the run's files. Given a render window's display (its
+/// generic display id; ignored without X), a lost server is then only remembered, and the
+/// render calls that follow fail through throw_if_display_lost. Call on the thread that renders.
+void survive_display_loss(void* display);
+/// Throws std::runtime_error naming the display when an X connection watched by
+/// survive_display_loss was lost.
+void throw_if_display_lost();
+/// Whether it was: windows on it cannot be closed then (Xlib would wait for the server forever).
+bool display_was_lost();
 
 /// The full path of `program` on the PATH, or "" when it is not there.
 std::string find_program(const std::string& program);
@@ -29,9 +41,11 @@ public:
     pid_t server() const { return server_; }
 
 private:
-    HeadlessDisplay(std::string mode, pid_t server) : mode_(std::move(mode)), server_(server) {}
+    HeadlessDisplay(std::string mode, pid_t server, std::string cookie = {})
+        : mode_(std::move(mode)), server_(server), cookie_(std::move(cookie)) {}
     std::string mode_;
-    pid_t server_;  // the Xvfb this process started, or 0
+    pid_t server_;        // the Xvfb this process started, or 0
+    std::string cookie_;  // its authority file (XAUTHORITY), removed with the server
 };
 
 }  // namespace sph::render
