@@ -30,7 +30,8 @@ for preset in "${presets[@]}"; do
     summary+=("$preset: configure failed")
   elif ! cmake --build --preset "$preset"; then
     summary+=("$preset: build failed")
-  elif ! ctest --preset "$preset"; then
+  # Two at a time, as on any busy machine: the tests must not depend on running alone.
+  elif ! ctest --preset "$preset" -j2; then
     summary+=("$preset: tests failed")
   else
     summary+=("$preset: passed")

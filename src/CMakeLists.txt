@@ -29,6 +29,7 @@ add_library(sph_core
   io/case_lookup.cpp
   io/checkpoint_file.cpp
   io/energy_log.cpp
+  io/exclusion_log.cpp
   io/files.cpp
   io/number_format.cpp
   io/options.cpp

@@ -11,6 +11,7 @@
 #include "sph/io/checkpoint_file.hpp"
 #include "sph/io/run_config.hpp"
 #include "sph/io/energy_log.hpp"
+#include "sph/io/exclusion_log.hpp"
 #include "sph/io/number_format.hpp"
 #include "sph/io/output_lock.hpp"
 #include "sph/parallel/mpi_comm.hpp"
@@ -61,6 +62,7 @@ sph::Observers make_observers(const sph::RunConfig& config, sph::VisualOutputs& 
     const auto& dir = config.output_dir;
     if (config.scene.outputs.has(sph::Output::energy)) observers.push_back(std::make_unique<sph::EnergyLog>(dir / "energy.txt"));
     if (config.scene.outputs.has(sph::Output::positions)) observers.push_back(std::make_unique<sph::PositionsFile>(dir / "output.txt"));
+    if (config.scene.exclude) observers.push_back(std::make_unique<sph::ExclusionLog>(dir / "excluded.txt"));
     visuals.add_observers(observers);
     // After the others: it reports what they did.
     observers.push_back(std::make_unique<sph::RunReport>(dir / "run.json", visuals, restarted_from));

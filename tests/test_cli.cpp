@@ -249,6 +249,43 @@ TEST_F(Cli, ASecondRunIntoAFolderInUseIsRefusedAndTheFirstIsUntouched) {
     EXPECT_EQ(nlohmann::json::parse(read_file(out / "run.json"))["scene"], "block-drop");
 }
 
+TEST_F(Cli, ParticlesThatLeaveTheBoxAreExcludedAndTheRunGoesOn) {
+    // Two particles far apart (no force between them, g = 0, no walls) moving at 5 m/s: the one
+    // from x = 0.8 crosses x = 1 at t = 0.04 s, first outside after step 401 (x = 1.0005).
+    const fs::path scene = dir_ / "leave.ini";
+    std::ofstream(scene) << "point = 0.8 0.5\npoint = 0.1 0.5\nvelocity = 5 0\ng = 0\nwalls = none\nT = 0.1\n";
+    const fs::path out = dir_ / "out";
+    Result result = run({"--case", scene.string(), "--exclude", "true", "--quiet", "--output", out.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    std::istringstream excluded(read_file(out / "excluded.txt"));
+    long step = 0, id = -1;
+    double t = 0, x = 0, y = 0, vx = 0, vy = 0;
+    ASSERT_TRUE(excluded >> step >> t >> id >> x >> y >> vx >> vy);
+    EXPECT_EQ(step, 401);
+    EXPECT_EQ(id, 0);
+    EXPECT_NEAR(x, 0.8 + 5 * 0.0401, 1e-12);
+    EXPECT_EQ(vx, 5.0);
+    std::string more;
+    EXPECT_FALSE(excluded >> more) << "only one particle left the box";
+    // The other goes on to T: one line of output.txt, at 0.1 + 5 T.
+    const auto rows = numeric_rows(read_file(out / "output.txt"), 2);
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_NEAR(rows[0][0], 0.6, 1e-12);
+    // Half the kinetic energy leaves with it, at the step it leaves.
+    const auto energies = numeric_rows(read_file(out / "energy.txt"), 4);
+    ASSERT_EQ(energies.size(), 1001u);
+    EXPECT_DOUBLE_EQ(energies[401][1], 0.5 * energies[400][1]);
+    const auto report = nlohmann::json::parse(read_file(out / "run.json"));
+    EXPECT_EQ(report["particles"], 1);
+    EXPECT_EQ(report["excluded_particles"], 1);
+    // By default, today's behaviour: nobody is removed.
+    const fs::path kept = dir_ / "kept";
+    result = run({"--case", scene.string(), "--quiet", "--output", kept.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_EQ(numeric_rows(read_file(kept / "output.txt"), 2).size(), 2u);
+    EXPECT_FALSE(fs::exists(kept / "excluded.txt"));
+}
+
 TEST_F(Cli, ABuildWithoutMpiRefusesToRunAsSeveralProcesses) {
     if (SPH_BUILT_WITH_MPI) GTEST_SKIP() << "this build has MPI: the MPI tests cover several ranks";
     // What mpirun -np 2 tells each process it starts: both would write the same files.

@@ -118,7 +118,7 @@ TEST(Mpi, HaloExchangeGivesEveryRankItsStripAndWholeHaloColumnsWithTheOwnersValu
     for (std::size_t k = 0; k < mine.size(); ++k) EXPECT_EQ(bits(field[k]), bits(1.0 + mine.y[k]));
 
     // And rank 0 gathers each particle once.
-    const Particles gathered = halo.gather(mine, n);
+    const Particles gathered = halo.gather(mine, n, n);
     if (rank == 0) {
         ASSERT_EQ(gathered.size(), n);
         for (std::size_t id = 0; id < n; ++id) EXPECT_EQ(bits(gathered.vy[id]), bits(all.vy[id]));

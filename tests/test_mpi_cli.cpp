@@ -76,7 +76,12 @@ TEST_F(MpiCli, AWriteFailureMidRunStopsEveryRankWithOneMessage) {
     EXPECT_EQ(lines_with(result.err, "sph-vis: "), 1u) << result.err;
     EXPECT_EQ(lines_with(result.err, "sph-vis: rank 0 of 2: "), 1u) << result.err;
     EXPECT_NE(result.err.find("energy.txt: write failed"), std::string::npos) << result.err;
-    EXPECT_FALSE(fs::exists(dir_ / "out" / "output.txt"));
+    // The other outputs still finish, consistent with the state the run stopped at.
+    const auto report = nlohmann::json::parse(read_file(dir_ / "out" / "run.json"));
+    EXPECT_EQ(report["outcome"], "failed");
+    EXPECT_NE(report["failure"].get<std::string>().find("energy.txt: write failed"), std::string::npos);
+    const std::string positions = read_file(dir_ / "out" / "output.txt");
+    EXPECT_EQ(std::count(positions.begin(), positions.end(), '\n'), 651);
 }
 
 TEST_F(MpiCli, AdaptiveStepsAreTheSameOnAnyNumberOfRanks) {
@@ -202,6 +207,28 @@ TEST_F(MpiCli, ACaseFileThatOneRankCannotReadStopsEveryRankWithOneLine) {
     EXPECT_NE(result.exit_code, 124) << "the ranks were left waiting for each other";
     EXPECT_EQ(result.exit_code, 2) << result.err;
     EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(MpiCli, ExclusionsAreTheSameOnAnyNumberOfRanksAndAcrossARestart) {
+    // With no walls the dam break falls out of the box from step 442 on.
+    const std::vector<std::string> scene = {"--case", "dam-break", "--walls", "none", "--exclude", "true", "--quiet",
+                                            "--outputs", "energy", "positions"};
+    const auto with = [&scene](std::vector<std::string> more) {
+        more.insert(more.begin(), scene.begin(), scene.end());
+        return more;
+    };
+    for (const int ranks : {1, 3}) {
+        const Result result = run_on(ranks, with({"--T", "0.1", "--output", (dir_ / std::to_string(ranks)).string()}));
+        ASSERT_EQ(result.exit_code, 0) << result.err;
+    }
+    ASSERT_EQ(run_on(1, with({"--T", "0.06", "--checkpoint-every", "1000", "--output", (dir_ / "part").string()})).exit_code, 0);
+    ASSERT_EQ(run_on(2, with({"--T", "0.1", "--restart", (dir_ / "part").string()})).exit_code, 0);
+    const std::string excluded = read_file(dir_ / "1" / "excluded.txt");
+    EXPECT_GT(std::count(excluded.begin(), excluded.end(), '\n'), 20);
+    for (const char* file : {"energy.txt", "output.txt", "excluded.txt"}) {
+        EXPECT_TRUE(read_file(dir_ / "1" / file) == read_file(dir_ / "3" / file)) << file << ": 3 ranks differ";
+        EXPECT_TRUE(read_file(dir_ / "1" / file) == read_file(dir_ / "part" / file)) << file << ": the restart differs";
+    }
 }
 
 }  // namespace

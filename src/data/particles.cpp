@@ -7,6 +7,18 @@ void Particles::resize(std::size_t n) {
     id.resize(n);
 }
 
+void Particles::remove(const std::vector<std::uint8_t>& gone) {
+    const auto close_up = [&gone](auto& field) {
+        std::size_t kept = 0;
+        for (std::size_t k = 0; k < field.size(); ++k) {
+            if (!gone[k]) field[kept++] = field[k];
+        }
+        field.resize(kept);
+    };
+    for (auto* field : {&x, &y, &vx, &vy, &rho, &p, &ax, &ay}) close_up(*field);
+    close_up(id);
+}
+
 void Particles::permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
                         std::vector<std::int64_t>& id_scratch) {
     const std::size_t n = order.size();

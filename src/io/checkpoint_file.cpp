@@ -99,6 +99,7 @@ void write_state(ByteWriter& out, const Snapshot& s) {
     write_sum(out, s.tally.density_deviation);
     write_sum(out, s.tally.wall_removed);
     for (const double v : {s.tally.max_density_deviation, s.tally.max_speed, s.tally.max_density}) out.f64(v);
+    out.i64(s.tally.excluded);
     out.f64(s.baseline.total);
     out.f64(s.baseline.elastic);
     out.boolean(s.baseline.set);
@@ -115,7 +116,7 @@ Snapshot read_state(ByteReader& in) {
     }
     if (p.id.size() != n) throw std::runtime_error("its particle fields differ in length");
     for (std::size_t k = 0; k < n; ++k) {
-        if (p.id[k] != static_cast<std::int64_t>(k)) throw std::runtime_error("its particles are not in id order");
+        if (p.id[k] < 0 || (k > 0 && p.id[k] <= p.id[k - 1])) throw std::runtime_error("its particles are not in id order");
     }
     p.rho.assign(n, 0.0);
     p.p.assign(n, 0.0);
@@ -152,9 +153,11 @@ Snapshot read_state(ByteReader& in) {
     s.tally.max_density_deviation = in.f64();
     s.tally.max_speed = in.f64();
     s.tally.max_density = in.f64();
+    s.tally.excluded = in.i64();
     s.baseline.total = in.f64();
     s.baseline.elastic = in.f64();
     s.baseline.set = in.boolean();
+    s.particle_count = n;
     s.kept = true;
     return s;
 }
@@ -174,6 +177,7 @@ NamedValues scene_fingerprint(const Scene& scene) {
                         {"dt", exact(p.dt)},
                         {"box", exact_list({scene.box.x0, scene.box.x1, scene.box.y0, scene.box.y1})},
                         {"walls", std::string(to_string(scene.walls))},
+                        {"exclude", scene.exclude ? "true" : "false"},
                         {"dt-mode", std::string(to_string(st.mode))},
                         {"dt-max", exact(st.dt_max)},
                         {"scheme", std::string(to_string(st.scheme))},

@@ -1,5 +1,8 @@
 #include "sph/io/positions_file.hpp"
 
+#include <algorithm>
+#include <numeric>
+
 #include <fstream>
 #include <stdexcept>
 #include <vector>
@@ -11,8 +14,13 @@ namespace sph {
 
 std::string positions_text(const Particles& particles) {
     const std::size_t n = particles.size();
+    // In id order; ids have gaps where particles were excluded.
     std::vector<std::size_t> slot_of_id(n);
-    for (std::size_t k = 0; k < n; ++k) slot_of_id.at(static_cast<std::size_t>(particles.id[k])) = k;
+    std::iota(slot_of_id.begin(), slot_of_id.end(), std::size_t{0});
+    if (!std::is_sorted(particles.id.begin(), particles.id.end())) {
+        std::sort(slot_of_id.begin(), slot_of_id.end(),
+                  [&particles](std::size_t a, std::size_t b) { return particles.id[a] < particles.id[b]; });
+    }
     std::string text;
     text.reserve(n * 48);
     for (const std::size_t k : slot_of_id) {

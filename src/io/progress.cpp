@@ -67,7 +67,11 @@ void Progress::finish(const RunView& run) {
     }
     std::fprintf(stderr, "  accuracy: |rho - rho0| / rho0 max %.3g mean %.3g; dt / limit max:%s; walls took %.3g J/m%s\n",
                  proxies.max_density_deviation, proxies.mean_density_deviation, numbers.c_str(),
-                 proxies.wall_energy_removed, run.went_unstable() ? "; STOPPED: the run went unstable" : "");
+                 proxies.wall_energy_removed,
+                 run.went_unstable()        ? "; STOPPED: the run went unstable"
+                 : !run.failure().empty()   ? "; STOPPED: an output failed"
+                 : run.interrupted()        ? "; STOPPED by a signal"
+                                            : "");
 }
 
 void LimitWarning::observe(const RunView& run) {

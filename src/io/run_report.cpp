@@ -16,7 +16,10 @@ void RunReport::observe(const RunView& run) {
 }
 
 void RunReport::finish(const RunView& run) {
-    write(run, run.went_unstable() ? "unstable" : run.interrupted() ? "interrupted" : "completed");
+    write(run, !run.failure().empty() ? "failed"
+               : run.went_unstable()   ? "unstable"
+               : run.interrupted()     ? "interrupted"
+                                       : "completed");
 }
 
 std::string RunReport::checkpoint(const RunView& run) {
@@ -56,6 +59,7 @@ void RunReport::write(const RunView& run, const char* outcome) {
     }
     report["terms"] = terms;
     report["particles"] = run.particle_count();
+    if (scene.exclude) report["excluded_particles"] = run.excluded_total();
     report["mass"] = run.mass();
     report["ranks"] = run.ranks();
     const LoadBalance& balance = run.load_balance();
@@ -66,6 +70,7 @@ void RunReport::write(const RunView& run, const char* outcome) {
                                 {"column_cuts", run.strip_cuts()}};
     report["outcome"] = outcome;
     if (run.went_unstable()) report["instability"] = run.instability();
+    if (!run.failure().empty()) report["failure"] = run.failure();
     if (!restarted_from_.empty()) {
         report["restarted_from"] = {{"checkpoint", restarted_from_.string()},
                                     {"steps", restart_steps_},

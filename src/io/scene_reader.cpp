@@ -84,6 +84,8 @@ OptionTable make_scene_keys() {
                     "colour range in the field's units (default: from the scene)"});
     keys.push_back({"frame-size", OptionSpec::value, "WxH", "frame size in pixels (1024x1024)"});
     keys.push_back({"refresh-energy-plot", OptionSpec::value, "BOOL", "redraw energy.png at every frame (false)"});
+    keys.push_back({"exclude", OptionSpec::value, "BOOL",
+                    "remove the particles that leave the box and go on (listed in excluded.txt) (false)"});
     return table;
 }
 
@@ -173,6 +175,20 @@ std::vector<double> one_tuple_of(const Settings& settings, const std::string& ke
     return tuples.empty() ? std::vector<double>{} : tuples.front();
 }
 
+// true or false (yes/no, on/off, 1/0).
+void read_flag(const Settings& settings, const std::string& key, bool& flag) {
+    if (const Token* token = single(settings, key)) {
+        const std::string& word = token->text;
+        if (word == "true" || word == "yes" || word == "on" || word == "1") {
+            flag = true;
+        } else if (word == "false" || word == "no" || word == "off" || word == "0") {
+            flag = false;
+        } else {
+            refuse(*token, key, "true or false");
+        }
+    }
+}
+
 // A count of output times: a whole number, at most 2^62.
 void read_interval(const Settings& settings, const std::string& key, long& interval) {
     if (const Token* token = single(settings, key)) {
@@ -198,16 +214,7 @@ void read_visuals(const Settings& settings, Visuals& visuals) {
         visuals.width = width;
         visuals.height = height;
     }
-    if (const Token* token = single(settings, "refresh-energy-plot")) {
-        const std::string& word = token->text;
-        if (word == "true" || word == "yes" || word == "on" || word == "1") {
-            visuals.refresh_energy_plot = true;
-        } else if (word == "false" || word == "no" || word == "off" || word == "0") {
-            visuals.refresh_energy_plot = false;
-        } else {
-            refuse(*token, "refresh-energy-plot", "true or false");
-        }
-    }
+    read_flag(settings, "refresh-energy-plot", visuals.refresh_energy_plot);
 }
 
 }  // namespace
@@ -237,6 +244,7 @@ Scene read_scene(const Settings& settings, const std::filesystem::path& file) {
     read_set(settings, "outputs", scene.outputs);
     read_visuals(settings, scene.visuals);
     read_interval(settings, "checkpoint-every", scene.checkpoint_every);
+    read_flag(settings, "exclude", scene.exclude);
 
     if (const auto box = one_tuple_of(settings, "box", 4, 0.0); !box.empty()) scene.box = {box[0], box[1], box[2], box[3]};
     const double h = scene.params.h;

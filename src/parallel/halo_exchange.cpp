@@ -63,6 +63,15 @@ void HaloExchange::own_all(std::size_t slots) {
     owned_count_ = slots;
 }
 
+void HaloExchange::drop(const std::vector<std::uint8_t>& gone) {
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < owned_.size(); ++k) {
+        if (!gone[k]) owned_[kept++] = owned_[k];
+    }
+    owned_.resize(kept);
+    owned_count_ = static_cast<std::size_t>(std::count(owned_.begin(), owned_.end(), std::uint8_t{1}));
+}
+
 void HaloExchange::exchange_particles(Particles& particles, const StripDecomposition& strips, const CellGrid& grid) {
     if (comm_.size() == 1) return;
     if (carry_accelerations_) {
@@ -182,6 +191,15 @@ Record gathered_record(const Particles& p, std::size_t i) {
 }
 
 template <typename Record>
+std::int64_t gathered_id(const Record& record) {
+    if constexpr (std::is_same_v<Record, GatheredParticle>) {
+        return record.id;
+    } else {
+        return record.particle.id;
+    }
+}
+
+template <typename Record>
 void place_gathered(Particles& into, const Record& record) {
     const GatheredParticle* g = nullptr;
     if constexpr (std::is_same_v<Record, GatheredParticle>) {
@@ -205,38 +223,53 @@ void place_gathered(Particles& into, const Record& record) {
 
 }  // namespace
 
+// Placed by id into `id_range` slots, then closed up over the ids that are gone (particles a
+// run excluded): id order in one pass, with no sort.
 template <typename Record>
-Particles HaloExchange::gather_as(const Particles& particles, std::size_t global_count) const {
+Particles HaloExchange::gather_as(const Particles& particles, std::size_t global_count, std::size_t id_range) const {
     Particles gathered;
-    if (comm_.size() == 1) {  // no bytes to pack for a rank that gathers from itself
-        gathered.resize(global_count);
-        for (std::size_t i = 0; i < particles.size(); ++i) place_gathered(gathered, gathered_record<Record>(particles, i));
-        return gathered;
-    }
-    std::vector<Record> mine;
-    mine.reserve(owned_count_);
-    for (std::size_t i = 0; i < particles.size(); ++i) {
-        if (owned_[i]) mine.push_back(gathered_record<Record>(particles, i));
-    }
-    const auto all = gather_records<Record>(comm_, mine);
-    if (comm_.rank() != 0) return gathered;
-    gathered.resize(global_count);
+    std::vector<std::uint8_t> present;
     std::size_t count = 0;
-    for (const auto& from : all) {
-        for (const Record& record : from) {
-            place_gathered(gathered, record);
-            ++count;
+    const auto place = [&](const Record& record) {
+        place_gathered(gathered, record);
+        present[static_cast<std::size_t>(gathered_id(record))] = 1;
+        ++count;
+    };
+    const auto start = [&] {
+        gathered.resize(id_range);
+        present.assign(id_range, 0);
+    };
+    if (comm_.size() == 1) {  // no bytes to pack for a rank that gathers from itself
+        start();
+        for (std::size_t i = 0; i < particles.size(); ++i) place(gathered_record<Record>(particles, i));
+    } else {
+        std::vector<Record> mine;
+        mine.reserve(owned_count_);
+        for (std::size_t i = 0; i < particles.size(); ++i) {
+            if (owned_[i]) mine.push_back(gathered_record<Record>(particles, i));
+        }
+        const auto all = gather_records<Record>(comm_, mine);
+        if (comm_.rank() != 0) return gathered;
+        start();
+        for (const auto& from : all) {
+            for (const Record& record : from) place(record);
         }
     }
     if (count != global_count) {
         throw std::logic_error("gathered " + std::to_string(count) + " particles of " + std::to_string(global_count));
     }
+    if (count < id_range) {
+        std::vector<std::uint8_t> gone(id_range);
+        for (std::size_t k = 0; k < id_range; ++k) gone[k] = present[k] ? 0 : 1;
+        gathered.remove(gone);
+    }
     return gathered;
 }
 
-Particles HaloExchange::gather(const Particles& particles, std::size_t global_count, bool with_accelerations) const {
-    return with_accelerations ? gather_as<GatheredState>(particles, global_count)
-                              : gather_as<GatheredParticle>(particles, global_count);
+Particles HaloExchange::gather(const Particles& particles, std::size_t global_count, std::size_t id_range,
+                               bool with_accelerations) const {
+    return with_accelerations ? gather_as<GatheredState>(particles, global_count, id_range)
+                              : gather_as<GatheredParticle>(particles, global_count, id_range);
 }
 
 }  // namespace sph

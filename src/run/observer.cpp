@@ -51,11 +51,9 @@ void agree(Comm& comm, const std::string& failure) {
 
 }  // namespace
 
-void run_to_end(Simulation& simulation, Observers& observers, const RunControl& control) {
-    StageTimers loop_timers;
-    const int observe = loop_timers.add("observe");
-    const int keep = loop_timers.add("checkpoint");
-    const RunView view(simulation, loop_timers);
+// The loop itself; run_to_end adds what happens when an output fails.
+void run_observed(Simulation& simulation, Observers& observers, const RunControl& control, StageTimers& loop_timers,
+                  int observe, int keep, const RunView& view) {
     Comm& comm = simulation.comm();
     std::string failure;
     // The step count at which each observer last acted, so that the final state is seen once.
@@ -148,6 +146,25 @@ void run_to_end(Simulation& simulation, Observers& observers, const RunControl& 
     if (interrupted) {
         throw Interrupted("stopped by a signal after step " + std::to_string(simulation.steps_done()) +
                           ", with a checkpoint");
+    }
+}
+
+void run_to_end(Simulation& simulation, Observers& observers, const RunControl& control) {
+    StageTimers loop_timers;
+    const int observe = loop_timers.add("observe");
+    const int keep = loop_timers.add("checkpoint");
+    std::string failed;
+    const RunView view(simulation, loop_timers, &failed);
+    try {
+        run_observed(simulation, observers, control, loop_timers, observe, keep, view);
+    } catch (const RankFailure& failure) {
+        // Every rank is here, from the same agreement: the observers still finish, each on its
+        // own (the one that failed may fail again), so that every file is consistent up to this
+        // state and run.json says "failed" with the message; then the failure goes on.
+        failed = *failure.what() != '\0' ? failure.what() : "an output failed on another rank";
+        std::string again;
+        notify(observers, again, [&](std::size_t, Observer& o) { o.finish(view); });
+        throw;
     }
 }
 

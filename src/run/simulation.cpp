@@ -32,12 +32,13 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
     stage_.survey = timers_.add("survey and keep");
     stage_.integrate = timers_.add("integrate");
     stage_.walls = timers_.add("walls");
+    if (scene.exclude) stage_.exclude = timers_.add("exclude");
     stage_.energies = timers_.add("energies");
 
     // Every rank generates the same initial set (it depends only on the scene) and starts with a
     // round-robin share of it; the first cuts then fall at the count quantiles.
     const auto positions = initial_positions(scene_);
-    global_count_ = positions.size();
+    global_count_ = id_range_ = positions.size();
     refuse_crowded_cells(positions);
     const auto ranks = static_cast<std::size_t>(comm_.size());
     for (std::size_t id = static_cast<std::size_t>(comm_.rank()); id < positions.size(); id += ranks) {
@@ -132,6 +133,7 @@ void Simulation::step() {
     if (!dt) fail(Problem::step_collapse);
     integrate(*dt);
     controller_.advance(*dt);
+    if (scene_.exclude) exclude_escaped();
     measure_and_check();
 }
 
@@ -223,6 +225,46 @@ void Simulation::integrate(double dt) {
     }
 }
 
+void Simulation::exclude_escaped() {
+    // After the walls: what is outside the box now is removed, with its state as it left. A
+    // particle that is not finite stays, for the checks to diagnose.
+    auto timer = timers_.time(stage_.exclude);
+    const Domain& box = scene_.box;
+    excluded_.resize(0);
+    std::vector<std::uint8_t> gone(particles_.size(), 0);
+    std::int64_t count = 0;
+    for (std::size_t k = 0; k < particles_.size(); ++k) {
+        const double x = particles_.x[k], y = particles_.y[k];
+        if (!halo_.owned(k) || !std::isfinite(x + y) || box.contains(x, y)) continue;
+        gone[k] = 1;
+        ++count;
+        for (auto [into, from] : {std::pair{&excluded_.x, &particles_.x}, {&excluded_.y, &particles_.y},
+                                  {&excluded_.vx, &particles_.vx}, {&excluded_.vy, &particles_.vy}}) {
+            into->push_back((*from)[k]);
+        }
+        excluded_.id.push_back(particles_.id[k]);
+    }
+    for (auto* field : {&excluded_.rho, &excluded_.p, &excluded_.ax, &excluded_.ay}) field->assign(excluded_.size(), 0.0);
+    std::int64_t total[] = {count};
+    comm_.sum_all(total);
+    excluded_last_step_ = static_cast<long>(total[0]);
+    if (total[0] == 0) return;
+    if (count > 0) {
+        particles_.remove(gone);
+        halo_.drop(gone);
+    }
+    global_count_ -= static_cast<std::size_t>(total[0]);
+    tally_.excluded += total[0];
+}
+
+Particles Simulation::gather_excluded() const {
+    // The excluded particles' ids are spread over the initial range; a gather of this rank's
+    // list as if it were all owned.
+    HaloExchange lists(comm_, false);
+    lists.own_all(excluded_.size());
+    return lists.gather(excluded_, static_cast<std::size_t>(excluded_last_step_), id_range_);
+}
+
 void Simulation::measure_and_check() {
     // Before any observer sees the state: nothing non-finite or blown up reaches a file.
     auto timer = timers_.time(stage_.energies);
@@ -238,6 +280,7 @@ void Simulation::keep_good_state() {
     copy_owned(particles_, one_rank ? nullptr : &halo_.owned_slots(), halo_.owned_count(),
                predict_velocities_ ? &previous_ax_ : nullptr, predict_velocities_ ? &previous_ay_ : nullptr,
                good_.particles);
+    good_.particle_count = global_count_;
     good_.mass = mass_;
     good_.stepping = controller_.state();
     good_.motion = motion_;
@@ -255,6 +298,7 @@ void Simulation::restore(const Snapshot& state) {
         particles_.ay.assign(particles_.size(), 0.0);
     }
     halo_.own_all(particles_.size());
+    global_count_ = state.particle_count;
     mass_ = state.mass;
     // Densities and pressures follow from the positions: computed again, to the same bits, rather
     // than copied at every step (the outputs of the restored state show them).
@@ -270,7 +314,8 @@ void Simulation::restore(const Snapshot& state) {
 
 Snapshot Simulation::whole_state() const {
     Snapshot whole;
-    whole.particles = halo_.gather(particles_, global_count_, predict_velocities_);
+    whole.particles = halo_.gather(particles_, global_count_, id_range_, predict_velocities_);
+    whole.particle_count = global_count_;
     whole.mass = mass_;
     whole.stepping = controller_.state();
     whole.motion = motion_;
@@ -301,6 +346,7 @@ void Simulation::resume(const Snapshot& whole) {
     }
     share.rho.assign(share.size(), 0.0);
     share.p.assign(share.size(), 0.0);
+    mine.particle_count = all.size();
     mine.mass = whole.mass;
     mine.stepping = whole.stepping;
     mine.motion = whole.motion;

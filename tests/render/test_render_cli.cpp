@@ -392,6 +392,9 @@ TEST_F(RenderCli, AnXvfbLostMidRunStopsTheRunLikeAFailedWrite) {
         }
     }
     EXPECT_TRUE(fs::exists(out / "checkpoint" / "state.ckpt"));
+    const auto report = nlohmann::json::parse(read_file(out / "run.json"));
+    EXPECT_EQ(report["outcome"], "failed");
+    EXPECT_NE(report["failure"].get<std::string>().find("went away during the run"), std::string::npos);
 }
 
 TEST_F(RenderCli, MovieIsMadeWithFfmpeg) {

@@ -18,6 +18,8 @@ struct Particles {
 
     std::size_t size() const { return x.size(); }
     void resize(std::size_t n);
+    /// Removes the particles where `gone` is 1, keeping the order of the others.
+    void remove(const std::vector<std::uint8_t>& gone);
 
     /// Reorders every field so that new position k holds what was at position order[k].
     /// The scratch vectors are reused between calls, so that binning allocates nothing each step.

@@ -121,6 +121,9 @@ struct Scene {
     Visuals visuals;
     /// Output times between checkpoints (and one of the final state); 0: only when stopped.
     long checkpoint_every = 0;
+    /// Particles that leave the box are removed and the run goes on (with walls = none, the way
+    /// DualSPHysics excludes them); false: they stay wherever they go.
+    bool exclude = false;
 };
 
 }  // namespace sph

@@ -16,7 +16,7 @@ private:
     std::filesystem::path path_;
 };
 
-/// The text of output.txt for the given particles (ids 0 .. n-1, any order).
+/// The text of output.txt for the given particles (any order): their positions in id order.
 std::string positions_text(const Particles& particles);
 
 }  // namespace sph

@@ -25,6 +25,9 @@ public:
     /// Every slot of a store of `slots` particles is owned: before the first exchange, or after
     /// a state of owned particles was put back.
     void own_all(std::size_t slots);
+    /// The slots where `gone` is 1 were removed from the store (which was compacted, keeping the
+    /// order of the others): their flags go too.
+    void drop(const std::vector<std::uint8_t>& gone);
 
     /// Migration and halo copies in one exchange (collective): each owned particle goes to the
     /// rank that owns its column now, a copy to every rank that needs that column as halo. What
@@ -45,13 +48,15 @@ public:
     /// The slots whose particles count in sums over the run (walls' tally): null on one rank, all.
     const std::vector<std::uint8_t>* counted_slots() const { return comm_.size() == 1 ? nullptr : &owned_; }
 
-    /// Every rank's owned particles, in id order, on rank 0 (ids 0 .. global_count - 1); empty on
-    /// the others; accelerations only `with_accelerations` (zero otherwise). Collective.
-    Particles gather(const Particles& particles, std::size_t global_count, bool with_accelerations = false) const;
+    /// Every rank's owned particles, `global_count` of them with ids below `id_range`, in id
+    /// order, on rank 0; empty on the others; accelerations only `with_accelerations` (zero
+    /// otherwise). Collective.
+    Particles gather(const Particles& particles, std::size_t global_count, std::size_t id_range,
+                     bool with_accelerations = false) const;
 
 private:
     template <typename Record>
-    Particles gather_as(const Particles& particles, std::size_t global_count) const;
+    Particles gather_as(const Particles& particles, std::size_t global_count, std::size_t id_range) const;
     template <typename Record>
     void exchange_as(Particles& particles, const StripDecomposition& strips, const CellGrid& grid);
 

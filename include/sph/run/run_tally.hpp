@@ -3,6 +3,7 @@
 // sums and reduced maxima, so the same on any number of ranks.
 
 #include <cstddef>
+#include <cstdint>
 
 #include "sph/data/exact_sum.hpp"
 #include "sph/parallel/comm.hpp"
@@ -23,6 +24,9 @@ struct RunTally {
     ExactSum density_deviation;  ///< this rank's, in units of 2^-30
     ExactSum wall_removed;       ///< this rank's sum of (1 - e^2) u^2 over wall hits [m^2/s^2]
     double max_density_deviation = 0.0, max_speed = 0.0, max_density = 0.0;
+    /// Particles removed for leaving the box (scene key exclude), over every rank: the same
+    /// number everywhere.
+    std::int64_t excluded = 0;
 
     void add(const MotionSurvey& survey);
     void add(const ForceSurvey& survey, double rho0);

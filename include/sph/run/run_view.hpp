@@ -13,8 +13,9 @@ namespace sph {
 class RunView {
 public:
     /// `loop_timers`: the stages the loop times itself ("observe"), reported after the solver's.
-    RunView(const Simulation& simulation, const StageTimers& loop_timers)
-        : simulation_(simulation), loop_timers_(loop_timers) {}
+    /// `failure`: where the loop says why an output failed (null: never).
+    RunView(const Simulation& simulation, const StageTimers& loop_timers, const std::string* failure = nullptr)
+        : simulation_(simulation), loop_timers_(loop_timers), failure_(failure) {}
 
     const Scene& scene() const { return simulation_.scene(); }
     const ModelParams& params() const { return simulation_.params(); }
@@ -23,6 +24,9 @@ public:
     double mass() const { return simulation_.mass(); }
     std::size_t particle_count() const { return simulation_.global_count(); }
     bool went_unstable() const { return simulation_.went_unstable(); }
+    /// Why the run stopped on an output's failure (a write, the X server); empty otherwise. The
+    /// observers' finish sees it set, on the rank that failed.
+    std::string failure() const { return failure_ != nullptr ? *failure_ : std::string(); }
     /// Whether the run was asked to stop and stopped early (known after the step it stopped at).
     bool interrupted() const { return simulation_.stop_requested(); }
     const std::string& instability() const { return simulation_.instability(); }
@@ -40,6 +44,13 @@ public:
 
     /// Every particle, in id order, on the rank that writes files; empty elsewhere. Collective.
     Particles gather() const { return simulation_.gather(); }
+    /// The particles the last step removed for leaving the box (the same count on every rank),
+    /// and over the run.
+    long excluded_by_last_step() const { return simulation_.excluded_count_of_last_step(); }
+    long excluded_total() const { return simulation_.excluded_total(); }
+    /// The last step's excluded particles as they left, in id order, on the rank that writes
+    /// files. Collective.
+    Particles gather_excluded() const { return simulation_.gather_excluded(); }
     /// Collective.
     ErrorProxies error_proxies() const { return simulation_.error_proxies(); }
     /// Seconds per stage on this rank: the step's, then the loop's.
@@ -50,6 +61,7 @@ public:
 private:
     const Simulation& simulation_;
     const StageTimers& loop_timers_;
+    const std::string* failure_;
 };
 
 }  // namespace sph

@@ -88,7 +88,7 @@ public:
     bool stop_requested() const { return motion_.stop_requested; }
 
     /// Every particle of every rank, in id order, on rank 0; empty on the others. Collective.
-    Particles gather() const { return halo_.gather(particles_, global_count_); }
+    Particles gather() const { return halo_.gather(particles_, global_count_, id_range_); }
 
     const Scene& scene() const { return scene_; }
     const ModelParams& params() const { return scene_.params; }
@@ -99,8 +99,16 @@ public:
     /// Whether particles()[k] is owned by this rank (always, on one rank).
     bool owned(std::size_t k) const { return halo_.owned(k); }
     std::size_t owned_count() const { return halo_.owned_count(); }
-    /// Particles over all ranks.
+    /// Particles over all ranks (fewer than at the start once some were excluded).
     std::size_t global_count() const { return global_count_; }
+    /// The particles the last step excluded for leaving the box (scene key exclude), over every
+    /// rank; excluded_by_last_step() lists this rank's share of them (their state as they left).
+    long excluded_count_of_last_step() const { return excluded_last_step_; }
+    const Particles& excluded_by_last_step() const { return excluded_; }
+    /// Particles excluded over the whole run.
+    long excluded_total() const { return static_cast<long>(tally_.excluded); }
+    /// Every rank's excluded_by_last_step(), in id order, on rank 0. Collective.
+    Particles gather_excluded() const;
     double mass() const { return mass_; }  ///< [kg per m of depth]
 
     const StepClock& clock() const { return controller_.clock(); }
@@ -139,6 +147,7 @@ private:
     void compute_forces();
     void survey_and_keep();
     void integrate(double dt);
+    void exclude_escaped();
     void measure_and_check();
 
     void keep_good_state();
@@ -156,6 +165,9 @@ private:
     Particles particles_;
     std::vector<double> volume_;
     std::size_t global_count_ = 0;
+    std::size_t id_range_ = 0;  // ids are below it: the initial count
+    Particles excluded_;        // this rank's share of the last step's exclusions
+    long excluded_last_step_ = 0;
     double mass_ = 1.0;
     double initial_elastic_ = 0.0;
     StabilityGuard guard_;
@@ -175,7 +187,8 @@ private:
 
     StageTimers timers_;
     struct {
-        int exchange_particles, bin, density, exchange_densities, pressure, forces, survey, integrate, walls, energies;
+        int exchange_particles, bin, density, exchange_densities, pressure, forces, survey, integrate, walls, exclude,
+            energies;
     } stage_{};
 };
 

@@ -21,6 +21,7 @@ struct Snapshot {
     /// Densities and pressures are not kept (their arrays are only sized): they follow from the
     /// positions, and Simulation::restore computes them again, to the same bits.
     Particles particles;
+    std::size_t particle_count = 0;  ///< over every rank (fewer than at the start after exclusions)
     double mass = 0.0;             ///< [kg per m of depth]
     StepController::State stepping;
     MotionSurvey motion;           ///< the state's energies and largest speed (the next acoustic limit)
