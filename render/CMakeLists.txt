@@ -10,6 +10,7 @@ add_library(sph_render
   src/energy_plot.cpp
   src/frame_renderer.cpp
   src/headless_display.cpp
+  src/movie.cpp
   src/output_worker.cpp
   src/visual_outputs.cpp
   src/vtk_files.cpp

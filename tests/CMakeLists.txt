@@ -81,7 +81,7 @@ if(SPH_WITH_VTK)
   target_compile_definitions(sph_render_tests PRIVATE SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(sph_render_tests PROPERTIES LABELS render TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
-  add_executable(sph_render_cli_tests render/test_render_cli.cpp)
+  add_executable(sph_render_cli_tests render/test_render_cli.cpp render/test_render_stops_cli.cpp)
   target_link_libraries(sph_render_cli_tests PRIVATE sph_render GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(sph_render_cli_tests PRIVATE
     SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>" SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")

@@ -3,24 +3,19 @@
 
 #include "sph/io/visual_outputs.hpp"
 
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <mutex>
 #include <regex>
 
 #include "sph/io/byte_codec.hpp"
-#include "sph/io/stop_signals.hpp"
 #include "sph/io/text.hpp"
 #include "sph/model/integrator.hpp"
 #include "sph/render/energy_plot.hpp"
 #include "sph/render/frame_renderer.hpp"
 #include "sph/render/headless_display.hpp"
+#include "sph/render/movie.hpp"
 #include "sph/render/output_worker.hpp"
 #include "sph/render/vtp_series.hpp"
 
@@ -61,39 +56,6 @@ std::array<double, 2> default_range(const Scene& scene, const Particles& initial
             return {-p.k * p.rho0 * compression, 2 * p.k * p.rho0 * compression};
     }
     return {0.0, 1.0};
-}
-
-// ffmpeg's arguments that assemble the frames into movie.mp4. yuv420p needs even sizes: odd ones
-// are padded. ffmpeg reads every % of the pattern as its own, so the folder's are doubled.
-std::vector<std::string> movie_arguments(const fs::path& output_dir) {
-    std::string frames;
-    for (const char c : (output_dir / "frames").string()) frames += c == '%' ? std::string("%%") : std::string(1, c);
-    return {"-framerate", "30", "-i", frames + "/frame_%06d.png", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-            "-pix_fmt", "yuv420p", (output_dir / "movie.mp4").string()};
-}
-
-// Runs `args` (found on the PATH) and waits for it; its exit code, or -1 when it could not start
-// or did not exit. posix_spawnp: nothing runs in the child between fork and exec. A stop signal
-// that arrives meanwhile (stop_signals.hpp) is passed on, so that ffmpeg does not outlive the run.
-int run_program(const std::vector<std::string>& args) {
-    std::vector<char*> argv;
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    pid_t child = 0;
-    if (posix_spawnp(&child, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
-    bool passed_on = false;
-    int status = 0;
-    while (true) {
-        const pid_t done = waitpid(child, &status, WNOHANG);
-        if (done == child) break;
-        if (done < 0 && errno != EINTR) return -1;
-        if (!passed_on && stop_signal() != 0) {
-            kill(child, SIGTERM);
-            passed_on = true;
-        }
-        usleep(20000);
-    }
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 // What the worker measured, read once the worker has finished.
@@ -341,25 +303,8 @@ public:
         pipeline_->drain();
         if (!wanted_.frames || run.interrupted()) return;  // a movie of part of a run is not asked for
         // The command the user is shown is the one --movie runs.
-        const std::vector<std::string> movie = movie_arguments(config_.output_dir);
-        if (!config_.quiet) {
-            std::string command = "ffmpeg";
-            for (const std::string& argument : movie) command += " " + shell_quoted(argument);
-            std::fprintf(stderr, "frames: %s\n", command.c_str());
-        }
-        if (!config_.movie) return;
-        if (render::find_program("ffmpeg").empty()) {
-            throw std::runtime_error("--movie: ffmpeg is not on the PATH (install the ffmpeg package)");
-        }
-        std::vector<std::string> command = {"ffmpeg", "-y", "-v", "error"};
-        command.insert(command.end(), movie.begin(), movie.end());
-        const int status = run_program(command);
-        if (status != 0) {
-            std::error_code ignored;
-            fs::remove(config_.output_dir / "movie.mp4", ignored);  // a movie cut short is no movie
-            if (stop_signal() != 0) throw std::runtime_error("--movie: stopped by a signal; no movie.mp4");
-            throw std::runtime_error("--movie: ffmpeg failed with exit code " + std::to_string(status));
-        }
+        if (!config_.quiet) std::fprintf(stderr, "frames: %s\n", render::movie_command(config_.output_dir).c_str());
+        if (config_.movie) render::make_movie(config_.output_dir);
     }
 
 private:

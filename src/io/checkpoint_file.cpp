@@ -19,16 +19,12 @@ namespace fs = std::filesystem;
 
 constexpr std::string_view magic = "sph-vis checkpoint\n";
 
-// A fingerprint compares exactly and its differences are read by people.
-std::string exact(double value) {
-    return shortest_number(value);
-}
-
+// A fingerprint compares exactly and its differences are read by people: shortest exact forms.
 std::string exact_list(std::initializer_list<double> values) {
     std::string text;
     for (const double v : values) {
         if (!text.empty()) text += ' ';
-        text += exact(v);
+        text += shortest_number(v);
     }
     return text;
 }
@@ -168,21 +164,21 @@ NamedValues scene_fingerprint(const Scene& scene) {
     const ModelParams& p = scene.params;
     const Stepping& st = scene.stepping;
     const ParticleSources& sources = scene.particles;
-    NamedValues keys = {{"k", exact(p.k)},
-                        {"rho0", exact(p.rho0)},
-                        {"mu", exact(p.mu)},
-                        {"g", exact(p.g)},
-                        {"h", exact(p.h)},
-                        {"e", exact(p.e)},
-                        {"dt", exact(p.dt)},
+    NamedValues keys = {{"k", shortest_number(p.k)},
+                        {"rho0", shortest_number(p.rho0)},
+                        {"mu", shortest_number(p.mu)},
+                        {"g", shortest_number(p.g)},
+                        {"h", shortest_number(p.h)},
+                        {"e", shortest_number(p.e)},
+                        {"dt", shortest_number(p.dt)},
                         {"box", exact_list({scene.box.x0, scene.box.x1, scene.box.y0, scene.box.y1})},
                         {"walls", std::string(to_string(scene.walls))},
                         {"exclude", scene.exclude ? "true" : "false"},
                         {"dt-mode", std::string(to_string(st.mode))},
-                        {"dt-max", exact(st.dt_max)},
+                        {"dt-max", shortest_number(st.dt_max)},
                         {"scheme", std::string(to_string(st.scheme))},
-                        {"blow-up-speed", exact(st.blow_up_speed)},
-                        {"blow-up-density", exact(st.blow_up_density)}};
+                        {"blow-up-speed", shortest_number(st.blow_up_speed)},
+                        {"blow-up-density", shortest_number(st.blow_up_density)}};
     std::string terms;
     for (const auto& [term, word] : Names<Term>::words) {
         if (!scene.terms.has(term)) continue;
@@ -193,8 +189,8 @@ NamedValues scene_fingerprint(const Scene& scene) {
     for (const auto& point : sources.points) keys.emplace_back("point", exact_list({point[0], point[1]}));
     for (const auto& b : sources.blocks) keys.emplace_back("block", exact_list({b.x0, b.x1, b.y0, b.y1}));
     for (const auto& d : sources.discs) keys.emplace_back("disc", exact_list({d.cx, d.cy, d.r}));
-    keys.emplace_back("spacing", exact(sources.spacing));
-    keys.emplace_back("noise", exact(sources.noise));
+    keys.emplace_back("spacing", shortest_number(sources.spacing));
+    keys.emplace_back("noise", shortest_number(sources.noise));
     keys.emplace_back("seed", std::to_string(sources.seed));
     keys.emplace_back("velocity", exact_list({sources.velocity[0], sources.velocity[1]}));
     return keys;

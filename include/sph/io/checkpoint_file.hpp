@@ -20,13 +20,12 @@
 #include <vector>
 
 #include "sph/data/scene.hpp"
+#include "sph/run/observer.hpp"  // NamedValues
 #include "sph/run/snapshot.hpp"
 
 namespace sph {
 
 constexpr std::uint32_t checkpoint_version = 1;
-
-using NamedValues = std::vector<std::pair<std::string, std::string>>;
 
 struct Checkpoint {
     /// The scene as resolved, key by key (scene_fingerprint).

@@ -1,11 +1,10 @@
 #pragma once
 
 #include <chrono>
-#include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
+#include "sph/io/line_file.hpp"
 #include "sph/run/observer.hpp"
 
 namespace sph {
@@ -23,12 +22,8 @@ public:
 
 private:
     void flush();
-    void open(std::ios::openmode mode);
 
-    std::filesystem::path path_;
-    std::ofstream file_;
-    std::uint64_t written_ = 0;  // bytes in the file
-    bool failed_ = false;
+    LineFile file_;
     std::string pending_;  // lines not yet written: one write per ~64 KiB or second, not per step
     std::chrono::steady_clock::time_point flushed_ = std::chrono::steady_clock::now();
 };

@@ -1,10 +1,9 @@
 #pragma once
 
-#include <cstdint>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
+#include "sph/io/line_file.hpp"
 #include "sph/run/observer.hpp"
 
 namespace sph {
@@ -13,7 +12,7 @@ namespace sph {
 /// step removed for leaving the box, as it left, in id order within the step.
 class ExclusionLog final : public Observer {
 public:
-    explicit ExclusionLog(std::filesystem::path file) : Observer({.at_start = true, .every_step = 1}), path_(std::move(file)) {}
+    explicit ExclusionLog(std::filesystem::path file) : Observer({.at_start = true, .every_step = 1}), file_(std::move(file)) {}
     void observe(const RunView& run) override;
     void finish(const RunView& run) override;
     std::string_view name() const override { return "excluded.txt"; }
@@ -21,11 +20,7 @@ public:
     void resume(const RunView& run, const std::string& saved) override;
 
 private:
-    void open(std::ios::openmode mode);
-
-    std::filesystem::path path_;
-    std::ofstream file_;
-    std::uint64_t written_ = 0;
+    LineFile file_;
 };
 
 }  // namespace sph
