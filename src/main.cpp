@@ -178,7 +178,14 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
         if (*unstable.what() != '\0') std::fprintf(stderr, "sph-vis: %s\n", unstable.what());
         return exit_unstable;
     } catch (const sph::RankFailure& failure) {
-        if (*failure.what() != '\0') report(comm, failure.what());
+        if (*failure.what() != '\0') {
+            std::string line = failure.what();
+            if (failure.checkpoint_kept) {
+                line += "; the state the run reached is in checkpoint/: continue with --restart " +
+                        sph::shell_quoted(config.output_dir.string());
+            }
+            report(comm, line.c_str());
+        }
         return exit_runtime_error;
     } catch (const std::exception& error) {
         // A failure the other ranks cannot know of: they may be waiting for this one.

@@ -45,6 +45,7 @@ std::vector<std::array<double, 2>> random_points(std::size_t n, double lo, doubl
 struct PointSet {
     const char* name;
     std::vector<std::array<double, 2>> points;
+    double h = sph::h;
 };
 
 std::vector<PointSet> point_sets() {
@@ -73,6 +74,14 @@ std::vector<PointSet> point_sets() {
     auto far = random_points(300, 0.97, 1.04, 5);
     outside.insert(outside.end(), far.begin(), far.end());
     sets.push_back({"outside the box", outside});
+    // Two clusters at opposite corners of a box of 1e5 x 1e5 cells, and a line across many rows
+    // and columns: only occupied cells are stored, and the neighbourhoods of the sparse rows are right.
+    constexpr double fine = 1e-5;
+    auto corners = random_points(150, 0.001, 0.001 + 6 * fine, 6);
+    const auto opposite = random_points(150, 0.999 - 6 * fine, 0.999, 7);
+    corners.insert(corners.end(), opposite.begin(), opposite.end());
+    for (int k = 0; k < 200; ++k) corners.push_back({0.3 + k * 0.6 * fine, 0.7 - k * 0.45 * fine});
+    sets.push_back({"sparse in a box of 1e10 cells", corners, fine});
     return sets;
 }
 
@@ -85,25 +94,21 @@ std::set<std::int64_t> ids_of(const Particles& particles, const std::vector<std:
 TEST(CellGrid, FindsExactlyTheNeighboursOfBruteForce) {
     for (const auto& set : point_sets()) {
         Particles particles = make_particles(set.points, 9);
-        CellGrid grid(h);
+        CellGrid grid(set.h);
         grid.bin(particles);
-        const auto truth = oracle::neighbours(particles, h);
+        const auto truth = oracle::neighbours(particles, set.h);
         std::size_t pairs = 0;
-        for (int row = 0; row < grid.rows(); ++row) {
-            for (int column = 0; column < grid.columns(); ++column) {
-                const IndexRange cell = grid.cell(column, row);
-                const Neighbourhood around = grid.neighbourhood(column, row);
-                for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
-                    std::vector<std::size_t> found;
-                    for (int k = 0; k < around.count; ++k) {
-                        for (std::uint32_t j = around.rows[k].begin; j < around.rows[k].end; ++j) {
-                            const double dx = particles.x[i] - particles.x[j], dy = particles.y[i] - particles.y[j];
-                            if (j != i && dx * dx + dy * dy < h * h) found.push_back(j);
-                        }
+        for (const Cell& cell : grid.cells()) {
+            for (std::uint32_t i = cell.particles.begin; i < cell.particles.end; ++i) {
+                std::vector<std::size_t> found;
+                for (int k = 0; k < cell.around.count; ++k) {
+                    for (std::uint32_t j = cell.around.rows[k].begin; j < cell.around.rows[k].end; ++j) {
+                        const double dx = particles.x[i] - particles.x[j], dy = particles.y[i] - particles.y[j];
+                        if (j != i && dx * dx + dy * dy < set.h * set.h) found.push_back(j);
                     }
-                    EXPECT_EQ(ids_of(particles, found), ids_of(particles, truth[i])) << set.name << ", slot " << i;
-                    pairs += found.size();
                 }
+                EXPECT_EQ(ids_of(particles, found), ids_of(particles, truth[i])) << set.name << ", slot " << i;
+                pairs += found.size();
             }
         }
         EXPECT_GT(pairs, 0u) << set.name << " has no pairs: the test would prove nothing";
@@ -113,22 +118,29 @@ TEST(CellGrid, FindsExactlyTheNeighboursOfBruteForce) {
 TEST(CellGrid, OrdersParticlesByCellThenId) {
     for (const auto& set : point_sets()) {
         Particles particles = make_particles(set.points, 9);
-        CellGrid grid(h);
+        CellGrid grid(set.h);
         grid.bin(particles);
         ASSERT_EQ(particles.size(), set.points.size());
+        // Memory follows the particles: at most one cell each, whatever the size of the box.
+        EXPECT_LE(grid.cells().size(), particles.size()) << set.name;
         std::size_t seen = 0;
-        for (int row = 0; row < grid.rows(); ++row) {
-            for (int column = 0; column < grid.columns(); ++column) {
-                const IndexRange cell = grid.cell(column, row);
-                EXPECT_EQ(cell.begin, seen) << set.name;
-                for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
-                    EXPECT_EQ(grid.column_of(particles.x[i]), grid.column_of(particles.x[cell.begin]));
-                    if (i > cell.begin) {
-                        EXPECT_LT(particles.id[i - 1], particles.id[i]) << set.name;
-                    }
-                }
-                seen = cell.end;
+        const Cell* previous = nullptr;
+        for (const Cell& cell : grid.cells()) {
+            EXPECT_EQ(cell.particles.begin, seen) << set.name;
+            EXPECT_LT(cell.particles.begin, cell.particles.end) << set.name << ": an empty cell is listed";
+            if (previous != nullptr) {
+                EXPECT_TRUE(previous->row < cell.row || (previous->row == cell.row && previous->column < cell.column))
+                    << set.name << ": cells out of (row, column) order";
             }
+            for (std::uint32_t i = cell.particles.begin; i < cell.particles.end; ++i) {
+                EXPECT_EQ(grid.column_of(particles.x[i]), cell.column) << set.name;
+                EXPECT_EQ(grid.row_of(particles.y[i]), cell.row) << set.name;
+                if (i > cell.particles.begin) {
+                    EXPECT_LT(particles.id[i - 1], particles.id[i]) << set.name;
+                }
+            }
+            seen = cell.particles.end;
+            previous = &cell;
         }
         EXPECT_EQ(seen, particles.size()) << set.name;
         // Sorting kept every particle with its own data.
@@ -139,7 +151,6 @@ TEST(CellGrid, OrdersParticlesByCellThenId) {
 
 TEST(CellGrid, DensityAndAccelerationsMatchTheAllPairsOracleForEverySubsetOfTheTerms) {
     ModelParams params;
-    const Kernels kernels(params.h);
     // Every subset of the terms is its own instantiation of the pair loop.
     for (std::uint32_t bits = 0; bits <= all_of<Term>().bits(); ++bits) {
         Terms terms;
@@ -148,6 +159,8 @@ TEST(CellGrid, DensityAndAccelerationsMatchTheAllPairsOracleForEverySubsetOfTheT
         }
         SCOPED_TRACE("terms: " + words_of(terms));
         for (const auto& set : point_sets()) {
+            params.h = set.h;
+            const Kernels kernels(params.h);
             Particles particles = make_particles(set.points, 13);
             CellGrid grid(params.h);
             grid.bin(particles);

@@ -29,8 +29,6 @@ TEST_F(Cli, BadInputGivesOneLineExitCode2AndNoOutput) {
     std::ofstream(bad_file) << "k = 2000\ncolour = blue\npoint = 0.5 0.5\n";
     const fs::path malformed = dir_ / "malformed.ini";
     std::ofstream(malformed) << "point = 0.5 0.5\nmu = lots\n";
-    const fs::path far_apart = dir_ / "far.ini";
-    std::ofstream(far_apart) << "point = 0.001 0.001\npoint = 0.999 0.999\nh = 1e-5\n";
     const std::vector<std::vector<std::string>> bad = {
         {"--case", "dam-break", "--frobnicate"},
         {"--case", "dam-break", "--h", "0"},
@@ -46,7 +44,6 @@ TEST_F(Cli, BadInputGivesOneLineExitCode2AndNoOutput) {
         {"--case", "dam-break", "--T", "0.01", "0.5"},        // a word that is no option's
         {"--case", "dam-break", "--spacing", "0.0002"},       // 2518 particles in one cell of h
         {"--case", "dam-break", "--T", "1e7"},                // 1e11 lines of energy.txt: 7.4 TB
-        {"--case", far_apart.string()},                       // 1e10 cells of h in the box
         {"--case", "nowhere"},
         {"--case", bad_file.string()},
         {"--case", malformed.string()},
@@ -68,7 +65,6 @@ TEST_F(Cli, BadInputGivesOneLineExitCode2AndNoOutput) {
     EXPECT_NE(run({"--case", "dam-break", "--spacing", "0.0002"}).err.find("puts 2518 particles in one cell"),
               std::string::npos);
     EXPECT_NE(run({"--case", "dam-break", "--T", "1e7"}).err.find("the run would write about 7.4 TB"), std::string::npos);
-    EXPECT_NE(run({"--case", far_apart.string()}).err.find("10000000000 cells of h"), std::string::npos);
 }
 
 TEST_F(Cli, ARunOfADayOrMoreSaysSoAtOnce) {
@@ -216,6 +212,23 @@ TEST_F(Cli, FluidsRestingOnTheFloorCompleteWithoutABlowUp) {
         const auto report = nlohmann::json::parse(read_file(dir_ / "out" / "run.json"));
         EXPECT_EQ(report["outcome"], "completed");
         EXPECT_GT(report["energy_check"]["energy_scale"].get<double>(), 0.0);
+    }
+}
+
+TEST_F(Cli, TwoParticlesInABoxOf1e10CellsFallToTheFloor) {
+    // h = 1e-5 in a unit box: 1e10 cells of h, which a dense grid could not hold. Far apart, the
+    // two particles never pair: each falls on its own to the floor clamp, h above the floor.
+    const fs::path far_apart = dir_ / "far.ini";
+    std::ofstream(far_apart) << "point = 0.001 0.001\npoint = 0.999 0.999\nh = 1e-5\n";
+    const fs::path out = dir_ / "out";
+    const Result result = run({"--case", far_apart.string(), "--quiet", "--outputs", "positions", "--output", out.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    std::istringstream positions(read_file(out / "output.txt"));
+    for (const double x0 : {0.001, 0.999}) {
+        double x = 0, y = 0;
+        ASSERT_TRUE(positions >> x >> y);
+        EXPECT_DOUBLE_EQ(x, x0);
+        EXPECT_DOUBLE_EQ(y, 1e-5);
     }
 }
 

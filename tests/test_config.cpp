@@ -180,8 +180,9 @@ TEST(RunEstimate, MemoryAndFilesFollowTheSceneAndARunThatCannotFitIsRefused) {
     EXPECT_EQ(one.particles, 651u);
     EXPECT_EQ(one.outputs, 20000u);
     EXPECT_EQ(one.frames, 20000u / 50 + 2);
-    EXPECT_EQ(one.cells, 101u * 101u);
-    // Four ranks on this machine hold four processes' cells; the particles are shared.
+    EXPECT_EQ(one.columns, 101u);
+    EXPECT_EQ(one.rows, 101u);
+    // Four ranks on this machine are four processes, each with its strips; the particles are shared.
     const RunEstimate four = estimate_run(scene, 4, 4);
     EXPECT_GT(four.memory_bytes, one.memory_bytes);
     EXPECT_EQ(four.disk_bytes, one.disk_bytes);

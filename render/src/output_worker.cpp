@@ -28,6 +28,11 @@ void OutputWorker::finish() {
     if (failure_) std::rethrow_exception(failure_);
 }
 
+void OutputWorker::settle() {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return in_flight_ == 0; });
+}
+
 void OutputWorker::run() {
     std::unique_lock lock(mutex_);
     for (;;) {

@@ -3,7 +3,7 @@
 
 #include "sph/io/visual_outputs.hpp"
 
-
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <mutex>
@@ -63,6 +63,7 @@ struct Statistics {
     long frames = 0, vtp_files = 0, plots = 0;
     double render_seconds = 0, png_seconds = 0, vtp_seconds = 0, plot_seconds = 0;
     double waiting_seconds = 0;  ///< the solver's wait for the worker (on the ranks' side)
+    long whole_frames = 0;       ///< snapshots numbered below it are written whole
 };
 
 struct Wanted {
@@ -127,21 +128,19 @@ public:
     // range (from the initial state unless the scene gives one) and the .pvd's entries.
     std::string saved_series() {
         drain();  // every file of the series so far is whole before a checkpoint counts on it
-        ByteWriter out;
-        out.i64(frame_);
-        out.f64(style_.range[0]);
-        out.f64(style_.range[1]);
-        out.u64(pvd_.entries().size());
-        for (const auto& [time, file] : pvd_.entries()) {
-            out.f64(time);
-            out.text(file);
-        }
-        return out.take();
+        return series_up_to(frame_);
+    }
+    // After a failure (a lost display, a failed write): the series as far as it is whole, which
+    // a restart continues with the next frame numbers from its checkpoint's state on.
+    std::string saved_series_after_failure() {
+        worker_->settle();
+        return series_up_to(statistics().whole_frames);
     }
     void resume_series(const std::string& saved) {
         if (saved.empty()) return;  // no series then: this one starts at the restart
         ByteReader in(saved);
         frame_ = static_cast<long>(in.i64());
+        count([&](Statistics& s) { s.whole_frames = frame_; });
         const Scene& scene = config_.scene;
         style_ = {scene.visuals.color_by, {in.f64(), in.f64()}, scene.visuals.width, scene.visuals.height,
                   scene.params.h,         valid_utf8(scene.name), scene.box};
@@ -176,6 +175,22 @@ public:
     }
 
 private:
+    // The next frame's number, the colour range and the .pvd's entries of the frames before `next`.
+    std::string series_up_to(long next) const {
+        ByteWriter out;
+        out.i64(next);
+        out.f64(style_.range[0]);
+        out.f64(style_.range[1]);
+        const auto& entries = pvd_.entries();
+        const std::size_t kept = std::min(entries.size(), static_cast<std::size_t>(next));
+        out.u64(kept);
+        for (std::size_t k = 0; k < kept; ++k) {
+            out.f64(entries[k].first);
+            out.text(entries[k].second);
+        }
+        return out.take();
+    }
+
     // Frames and .vtp files numbered from `first` on are an earlier run's (or came after the
     // checkpoint a run continues from): they would join this run's series.
     void clear_series_from(long first) {
@@ -222,6 +237,7 @@ private:
                 ++s.frames;
             });
         }
+        count([&](Statistics& s) { s.whole_frames = frame + 1; });
     }
 
     void plot(const std::vector<render::EnergySample>& samples) {
@@ -294,6 +310,9 @@ public:
     }
     std::string_view name() const override { return "snapshots"; }
     std::string checkpoint(const RunView&) override { return pipeline_ ? pipeline_->saved_series() : std::string(); }
+    std::string checkpoint_after_failure(const RunView&) override {
+        return pipeline_ ? pipeline_->saved_series_after_failure() : std::string();
+    }
     void resume(const RunView&, const std::string& saved) override {
         if (pipeline_) pipeline_->resume_series(saved);
     }

@@ -4,6 +4,17 @@
 #include <limits>
 
 namespace sph {
+namespace {
+
+// A cell's key orders cells by (row, column) as one integer; key + offset moves by columns and
+// key + rows_apart * row_step by rows.
+constexpr std::int64_t row_step = std::int64_t{1} << 32;
+
+std::int64_t key_of(int column, int row) {
+    return row * row_step + column;
+}
+
+}  // namespace
 
 CellGrid::CellGrid(double h, const Domain& box)
     : inverse_cell_size_(1.0 / (h * (1.0 + 1e-12))),
@@ -21,63 +32,50 @@ int CellGrid::coordinate(double offset, int last) const {
 }
 
 void CellGrid::bin(Particles& particles, const std::vector<std::uint8_t>* keep) {
+    sort_by_cell(particles, keep);
+    particles.permute(order_, scratch_, id_scratch_);
+    link_neighbourhoods();
+}
+
+void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::uint8_t>* keep) {
     const std::size_t n = particles.size();
-    const auto kept = [keep](std::size_t i) { return keep == nullptr || (*keep)[i] != 0; };
-    std::size_t kept_count = n;
-    if (keep != nullptr) kept_count = static_cast<std::size_t>(std::count(keep->begin(), keep->begin() + n, 1));
-    if (kept_count == 0) {
-        particles.permute({}, scratch_, id_scratch_);
-        order_.clear();
-        columns_ = rows_ = 0;
-        cell_start_.assign(1, 0);
-        return;
-    }
-    int column_min = std::numeric_limits<int>::max(), column_max = std::numeric_limits<int>::min();
-    int row_min = column_min, row_max = column_max;
-    cell_of_.resize(n);
+    column_of_.resize(n);
     row_of_.resize(n);
+    int column_min = std::numeric_limits<int>::max(), column_max = -1;
+    int row_min = column_min, row_max = -1;
+    order_.resize(n);
+    std::size_t kept = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        if (!kept(i)) continue;
+        if (keep != nullptr && (*keep)[i] == 0) continue;
         const int column = column_of(particles.x[i]);
         const int row = row_of(particles.y[i]);
-        cell_of_[i] = static_cast<std::uint32_t>(column);
+        column_of_[i] = static_cast<std::uint32_t>(column);
         row_of_[i] = static_cast<std::uint32_t>(row);
         column_min = std::min(column_min, column);
         column_max = std::max(column_max, column);
         row_min = std::min(row_min, row);
         row_max = std::max(row_max, row);
+        order_[kept++] = static_cast<std::uint32_t>(i);
     }
-    column0_ = column_min;
-    row0_ = row_min;
-    columns_ = column_max - column_min + 1;
-    rows_ = row_max - row_min + 1;
-    const std::size_t cells = static_cast<std::size_t>(columns_) * rows_;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (!kept(i)) continue;
-        const std::size_t column = cell_of_[i] - column0_;
-        const std::size_t row = row_of_[i] - row0_;
-        cell_of_[i] = static_cast<std::uint32_t>(row * columns_ + column);
+    order_.resize(kept);
+    cells_.clear();
+    if (kept == 0) return;
+
+    // Where the bounding box of the occupied cells holds few cells per particle (a fluid, however
+    // it is spread), one counting sort over that box; where the particles are sparse in a wide
+    // box (two far apart), a comparison sort, so that time and memory follow the particles.
+    const std::size_t columns = column_max - column_min + 1, rows = row_max - row_min + 1;
+    if (columns * rows <= 4 * kept + 4096) {
+        sort_in_box(column_min, row_min, columns, rows);
+    } else {
+        sort_sparse();
     }
 
-    // Counting sort: histogram, exclusive prefix sum, stable scatter.
-    cell_start_.assign(cells + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-        if (kept(i)) ++cell_start_[cell_of_[i] + 1];
-    }
-    for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-    order_.resize(kept_count);
-    {
-        std::vector<std::uint32_t>& next = scratch_cursor_;
-        next.assign(cell_start_.begin(), cell_start_.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) {
-            if (kept(i)) order_[next[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-        }
-    }
     // Within a cell, order by id. Cells hold a handful of particles, mostly already in order from
     // the previous step, so insertion sort is the cheap choice.
     const auto& id = particles.id;
-    for (std::size_t c = 0; c < cells; ++c) {
-        const std::uint32_t begin = cell_start_[c], end = cell_start_[c + 1];
+    for (const Cell& cell : cells_) {
+        const std::uint32_t begin = cell.particles.begin, end = cell.particles.end;
         for (std::uint32_t k = begin + 1; k < end; ++k) {
             const std::uint32_t moving = order_[k];
             std::uint32_t slot = k;
@@ -88,7 +86,79 @@ void CellGrid::bin(Particles& particles, const std::vector<std::uint8_t>* keep) 
             order_[slot] = moving;
         }
     }
-    particles.permute(order_, scratch_, id_scratch_);
+}
+
+void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std::size_t rows) {
+    // Histogram, exclusive prefix sum, stable scatter: slots in (row, column, slot) order.
+    count_.assign(columns * rows + 1, 0);
+    for (const std::uint32_t slot : order_) {
+        const std::size_t cell = (row_of_[slot] - row_min) * columns + (column_of_[slot] - column_min);
+        column_of_[slot] = static_cast<std::uint32_t>(cell);  // the column is not needed again
+        ++count_[cell + 1];
+    }
+    for (std::size_t c = 0; c < columns * rows; ++c) count_[c + 1] += count_[c];
+    sorted_.resize(order_.size());
+    for (const std::uint32_t slot : order_) sorted_[count_[column_of_[slot]]++] = slot;
+    order_.swap(sorted_);
+    // After the scatter, count_[c] is where cell c + 1 starts.
+    std::uint32_t begin = 0;
+    for (std::size_t c = 0; c < columns * rows; ++c) {
+        const std::uint32_t end = count_[c];
+        if (end == begin) continue;
+        const int column = column_min + static_cast<int>(c % columns), row = row_min + static_cast<int>(c / columns);
+        cells_.push_back({column, row, {begin, end}, {}});
+        begin = end;
+    }
+}
+
+void CellGrid::sort_sparse() {
+    std::stable_sort(order_.begin(), order_.end(), [this](std::uint32_t a, std::uint32_t b) {
+        return row_of_[a] < row_of_[b] || (row_of_[a] == row_of_[b] && column_of_[a] < column_of_[b]);
+    });
+    const auto kept = static_cast<std::uint32_t>(order_.size());
+    for (std::uint32_t begin = 0; begin < kept;) {
+        const std::uint32_t first = order_[begin];
+        std::uint32_t end = begin + 1;
+        while (end < kept && column_of_[order_[end]] == column_of_[first] && row_of_[order_[end]] == row_of_[first]) {
+            ++end;
+        }
+        cells_.push_back({static_cast<int>(column_of_[first]), static_cast<int>(row_of_[first]), {begin, end}, {}});
+        begin = end;
+    }
+}
+
+void CellGrid::link_neighbourhoods() {
+    // The cells are in key order, and so is the first cell the rows below and above can
+    // contribute, (row -+ 1, column - 1): one cursor for each walks the keys once. A last key
+    // larger than any cell's stops every walk without a bound check.
+    const std::size_t count = cells_.size();
+    keys_.resize(count + 1);
+    starts_.resize(count + 1);
+    for (std::size_t c = 0; c < count; ++c) {
+        keys_[c] = key_of(cells_[c].column, cells_[c].row);
+        starts_[c] = cells_[c].particles.begin;
+    }
+    keys_[count] = std::numeric_limits<std::int64_t>::max();
+    starts_[count] = count == 0 ? 0 : cells_[count - 1].particles.end;
+    std::size_t below = 0, above = 0;
+    const auto row_range = [this](std::size_t& from, std::int64_t middle) -> IndexRange {
+        while (keys_[from] < middle - 1) ++from;
+        std::size_t last = from;
+        while (keys_[last] <= middle + 1) ++last;
+        return {starts_[from], starts_[last]};
+    };
+    for (std::size_t c = 0; c < count; ++c) {
+        Neighbourhood around;
+        const IndexRange lower = row_range(below, keys_[c] - row_step);
+        if (lower.begin < lower.end) around.rows[around.count++] = lower;
+        // In its own row, the cell's neighbours are next to it in the list, if anywhere.
+        const std::size_t first = c > 0 && keys_[c - 1] == keys_[c] - 1 ? c - 1 : c;
+        const std::size_t last = keys_[c + 1] == keys_[c] + 1 ? c + 2 : c + 1;
+        around.rows[around.count++] = {starts_[first], starts_[last]};
+        const IndexRange upper = row_range(above, keys_[c] + row_step);
+        if (upper.begin < upper.end) around.rows[around.count++] = upper;
+        cells_[c].around = around;
+    }
 }
 
 }  // namespace sph

@@ -38,8 +38,8 @@ void EnergyLog::finish(const RunView& run) {
 }
 
 std::string EnergyLog::checkpoint(const RunView& run) {
-    if (!run.writes_files() || file_.failed()) return {};
-    flush();
+    if (!run.writes_files()) return {};
+    if (!file_.failed()) flush();
     flushed_ = std::chrono::steady_clock::now();
     return file_.saved();
 }

@@ -36,6 +36,9 @@ void LineFile::close() {
 }
 
 std::string LineFile::saved() const {
+    // Lines were lost: no restart could continue the file as if never stopped.
+    if (failed_)
+        throw std::runtime_error(path_.string() + ": lines were lost in a failed write; no checkpoint continues it");
     ByteWriter state;
     state.u64(length_);
     return state.take();

@@ -16,18 +16,16 @@ namespace sph {
 namespace {
 
 // Measured with /usr/bin/time -v (maximum resident set) on dam breaks of 102,400 and 409,600
-// particles (196 bytes per particle) and on two points in boxes of 6.25e6 and 2.5e7 cells
-// (8 bytes per cell); a process holds 31 MB before its first particle. Rank 0 also gathers the
-// whole set for its outputs.
-constexpr double bytes_per_particle = 196, bytes_per_cell = 8, bytes_per_process = 31e6, bytes_gathered = 72;
+// particles (209 bytes per particle, its cell included) and on two points in boxes of 1e3 and 1e5
+// cells across, on 1 and 2 ranks (7 to 10 bytes per column or row of cells a process holds: the
+// strips' owners, the load balance, the sort's histograms); a process holds 31 MB before its first
+// particle. Rank 0 also gathers the whole set for its outputs.
+constexpr double bytes_per_particle = 209, bytes_per_line = 10, bytes_per_process = 31e6, bytes_gathered = 72;
 // Measured on the coursework scenes' outputs: a line of energy.txt, a particle in output.txt, in
 // a .vtp file (LZ4) and in a checkpoint; a pixel of a PNG frame (they compress well; 0.19 bytes
 // at 128 x 128, 0.026 at 1024 x 1024).
 constexpr double bytes_per_energy_line = 74, bytes_per_position = 40, bytes_per_vtp_particle = 80,
                  bytes_per_checkpoint_particle = 56, bytes_per_pixel = 0.2, bytes_per_file = 4096;
-// Cells are indexed by 32-bit integers.
-constexpr double most_cells = 2147483647.0;
-
 double available_memory() {
     std::ifstream meminfo("/proc/meminfo");
     for (std::string key; meminfo >> key;) {
@@ -70,14 +68,14 @@ RunEstimate estimate_run(const Scene& scene, int ranks, int local_ranks) {
     RunEstimate e;
     const ModelParams& p = scene.params;
     e.particles = particle_count(scene);
-    const double columns = std::floor(scene.box.width() / p.h) + 1, rows = std::floor(scene.box.height() / p.h) + 1;
-    e.cells = static_cast<std::uint64_t>(std::min(columns * rows, 1e19));
+    e.columns = static_cast<std::uint64_t>(std::floor(scene.box.width() / p.h)) + 1;
+    e.rows = static_cast<std::uint64_t>(std::floor(scene.box.height() / p.h)) + 1;
     e.outputs = static_cast<std::uint64_t>(std::min(std::llround(p.T / p.dt), std::numeric_limits<long long>::max()));
     const double n = static_cast<double>(e.particles);
     if (scene.visuals.snapshots()) e.frames = e.outputs / static_cast<std::uint64_t>(scene.visuals.frame_every) + 2;
 
     const double share = static_cast<double>(local_ranks) / static_cast<double>(ranks);
-    e.memory_bytes = local_ranks * (bytes_per_process + bytes_per_cell * static_cast<double>(e.cells)) +
+    e.memory_bytes = local_ranks * (bytes_per_process + bytes_per_line * static_cast<double>(e.columns + e.rows)) +
                      share * bytes_per_particle * n + bytes_gathered * n;
     const Outputs& out = scene.outputs;
     const double frames = static_cast<double>(e.frames);
@@ -88,22 +86,19 @@ RunEstimate estimate_run(const Scene& scene, int ranks, int local_ranks) {
     if (out.has(Output::frames)) {
         disk += frames * (bytes_per_file + bytes_per_pixel * scene.visuals.width * scene.visuals.height);
     }
-    if (scene.checkpoint_every > 0) disk += 2 * (bytes_per_file + bytes_per_checkpoint_particle * n);  // and its partial
-    e.disk_bytes = disk + 4 * bytes_per_file;  // run.json, energy.png, the .pvd, the lock
+    if (scene.checkpoint_every > 0)
+        disk += 2 * (bytes_per_file + bytes_per_checkpoint_particle * n);  // and its partial
+    e.disk_bytes = disk + 4 * bytes_per_file;                              // run.json, energy.png, the .pvd, the lock
     return e;
 }
 
 void check_resources(const RunEstimate& e, const std::filesystem::path& output_dir, bool check_disk) {
     const std::string particles = std::to_string(e.particles) + " particles";
-    if (static_cast<double>(e.cells) > most_cells) {
-        throw ConfigError("the box holds " + std::to_string(e.cells) + " cells of h (at most 2^31 - 1): use a larger h " +
-                          "or a smaller box");
-    }
     const double memory = available_memory();
     if (e.memory_bytes > memory) {
-        throw ConfigError("the run would need about " + bytes_text(e.memory_bytes) + " of memory (" + particles + ", " +
-                          std::to_string(e.cells) + " cells of h in the box), more than the " + bytes_text(memory) +
-                          " available here: use a larger h or spacing, or a smaller box");
+        throw ConfigError("the run would need about " + bytes_text(e.memory_bytes) + " of memory (" + particles +
+                          "), more than the " + bytes_text(memory) +
+                          " available here: use a larger spacing, fewer particles or fewer ranks");
     }
     if (!check_disk) return;
     const double disk = free_disk(output_dir);

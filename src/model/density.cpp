@@ -7,24 +7,20 @@ void compute_density(Particles& particles, const CellGrid& grid, const Kernels& 
     const double* __restrict y = particles.y.data();
     double* __restrict rho = particles.rho.data();
     const double scale = mass * kernels.density_coefficient;
-    for (int row = 0; row < grid.rows(); ++row) {
-        for (int column = 0; column < grid.columns(); ++column) {
-            const IndexRange cell = grid.cell(column, row);
-            if (cell.begin == cell.end) continue;
-            const Neighbourhood around = grid.neighbourhood(column, row);
-            for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
-                const double xi = x[i], yi = y[i];
-                double sum = 0.0;
-                for (int k = 0; k < around.count; ++k) {
-                    const std::uint32_t end = around.rows[k].end;
-                    for (std::uint32_t j = around.rows[k].begin; j < end; ++j) {
-                        const double dx = xi - x[j];
-                        const double dy = yi - y[j];
-                        sum += kernels.density_shape(dx * dx + dy * dy);
-                    }
+    for (const Cell& cell : grid.cells()) {
+        const Neighbourhood around = cell.around;
+        for (std::uint32_t i = cell.particles.begin; i < cell.particles.end; ++i) {
+            const double xi = x[i], yi = y[i];
+            double sum = 0.0;
+            for (int k = 0; k < around.count; ++k) {
+                const std::uint32_t end = around.rows[k].end;
+                for (std::uint32_t j = around.rows[k].begin; j < end; ++j) {
+                    const double dx = xi - x[j];
+                    const double dy = yi - y[j];
+                    sum += kernels.density_shape(dx * dx + dy * dy);
                 }
-                rho[i] = scale * sum;
             }
+            rho[i] = scale * sum;
         }
     }
 }

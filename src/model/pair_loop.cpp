@@ -64,31 +64,27 @@ private:
         // instructions than the hand-written loop it replaced, with them 1 % fewer, callgrind).
         const std::tuple<Ts...> terms = terms_;
         const PairFields f = fields;
-        for (int row = 0; row < grid.rows(); ++row) {
-            for (int column = 0; column < grid.columns(); ++column) {
-                const IndexRange cell = grid.cell(column, row);
-                if (cell.begin == cell.end) continue;
-                const Neighbourhood around = grid.neighbourhood(column, row);
-                for (std::uint32_t i = cell.begin; i < cell.end; ++i) {
-                    const double xi = f.x[i], yi = f.y[i];
-                    const std::tuple<typename Ts::Own...> own{std::get<I>(terms).own(i, f)...};
-                    std::tuple<typename Ts::Sum...> sum{};
-                    for (int k = 0; k < around.count; ++k) {
-                        const std::uint32_t end = around.rows[k].end;
-                        for (std::uint32_t j = around.rows[k].begin; j < end; ++j) {
-                            const double dx = xi - f.x[j];
-                            const double dy = yi - f.y[j];
-                            const double r2 = dx * dx + dy * dy;
-                            const bool in_support = (r2 < h2) & (j != i);
-                            const PairGeometry pair{dx, dy, r2, std::sqrt(r2) * inverse_h, in_support};
-                            (add(std::get<I>(terms), std::get<I>(sum), std::get<I>(own), pair, j, f), ...);
-                        }
+        for (const Cell& cell : grid.cells()) {
+            const Neighbourhood around = cell.around;
+            for (std::uint32_t i = cell.particles.begin; i < cell.particles.end; ++i) {
+                const double xi = f.x[i], yi = f.y[i];
+                const std::tuple<typename Ts::Own...> own{std::get<I>(terms).own(i, f)...};
+                std::tuple<typename Ts::Sum...> sum{};
+                for (int k = 0; k < around.count; ++k) {
+                    const std::uint32_t end = around.rows[k].end;
+                    for (std::uint32_t j = around.rows[k].begin; j < end; ++j) {
+                        const double dx = xi - f.x[j];
+                        const double dy = yi - f.y[j];
+                        const double r2 = dx * dx + dy * dy;
+                        const bool in_support = (r2 < h2) & (j != i);
+                        const PairGeometry pair{dx, dy, r2, std::sqrt(r2) * inverse_h, in_support};
+                        (add(std::get<I>(terms), std::get<I>(sum), std::get<I>(own), pair, j, f), ...);
                     }
-                    Force force;
-                    (std::get<I>(terms).apply(std::get<I>(sum), std::get<I>(own), f.rho[i], i, force), ...);
-                    ax[i] = force.x / f.rho[i];
-                    ay[i] = force.y / f.rho[i];
                 }
+                Force force;
+                (std::get<I>(terms).apply(std::get<I>(sum), std::get<I>(own), f.rho[i], i, force), ...);
+                ax[i] = force.x / f.rho[i];
+                ay[i] = force.y / f.rho[i];
             }
         }
     }

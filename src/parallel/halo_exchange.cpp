@@ -129,29 +129,18 @@ void HaloExchange::plan(std::size_t slots, const CellGrid& grid, const StripDeco
         send_slots_[r].clear();
         recv_slots_[r].clear();
     }
-    // Only columns that another rank owns or needs as halo have slots to list: the strip's edges.
-    std::vector<int> edge_columns;
-    for (int column = 0; column < grid.columns(); ++column) {
-        const int global = grid.first_column() + column;
-        if (strips.owner_of_column(global) != self || !strips.halo_ranks(global).empty()) {
-            edge_columns.push_back(column);
-        }
-    }
-    // Rows outer, columns inner: slots come out in ascending (cell, id) order.
-    for (int row = 0; row < grid.rows(); ++row) {
-        for (const int column : edge_columns) {
-            const IndexRange cell = grid.cell(column, row);
-            const int global = grid.first_column() + column;
-            const int owner = strips.owner_of_column(global);
-            if (owner == self) {
-                for (const int r : strips.halo_ranks(global)) {
-                    for (std::uint32_t k = cell.begin; k < cell.end; ++k) send_slots_[r].push_back(k);
-                }
-            } else {
-                for (std::uint32_t k = cell.begin; k < cell.end; ++k) recv_slots_[owner].push_back(k);
-                std::fill(owned_.begin() + cell.begin, owned_.begin() + cell.end, 0);
-                owned_count_ -= cell.end - cell.begin;
+    // The cells are in (row, column) order: slots come out in ascending (cell, id) order.
+    for (const Cell& cell : grid.cells()) {
+        const int owner = strips.owner_of_column(cell.column);
+        const IndexRange slots = cell.particles;
+        if (owner == self) {
+            for (const int r : strips.halo_ranks(cell.column)) {
+                for (std::uint32_t k = slots.begin; k < slots.end; ++k) send_slots_[r].push_back(k);
             }
+        } else {
+            for (std::uint32_t k = slots.begin; k < slots.end; ++k) recv_slots_[owner].push_back(k);
+            std::fill(owned_.begin() + slots.begin, owned_.begin() + slots.end, 0);
+            owned_count_ -= slots.end - slots.begin;
         }
     }
 }

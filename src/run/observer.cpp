@@ -10,7 +10,8 @@ namespace sph {
 std::vector<std::pair<std::string, double>> RunView::stage_seconds() const {
     std::vector<std::pair<std::string, double>> stages;
     for (const StageTimers* timers : {&simulation_.timers(), &loop_timers_}) {
-        for (std::size_t s = 0; s < timers->names().size(); ++s) stages.emplace_back(timers->names()[s], timers->seconds()[s]);
+        for (std::size_t s = 0; s < timers->names().size(); ++s)
+            stages.emplace_back(timers->names()[s], timers->seconds()[s]);
     }
     return stages;
 }
@@ -51,9 +52,10 @@ void agree(Comm& comm, const std::string& failure) {
 
 }  // namespace
 
-// The loop itself; run_to_end adds what happens when an output fails.
+// The loop itself; run_to_end adds what happens when an output fails. `kept_at_failure` says
+// whether a failed run's state was kept in a checkpoint.
 void run_observed(Simulation& simulation, Observers& observers, const RunControl& control, StageTimers& loop_timers,
-                  int observe, int keep, const RunView& view) {
+                  int observe, int keep, const RunView& view, bool& kept_at_failure) {
     Comm& comm = simulation.comm();
     std::string failure;
     // The step count at which each observer last acted, so that the final state is seen once.
@@ -62,17 +64,22 @@ void run_observed(Simulation& simulation, Observers& observers, const RunControl
         observer.observe(view);
         acted[k] = simulation.steps_done();
     };
-    const auto make_checkpoint = [&] {
-        if (!control.write_checkpoint) return;
+    // A checkpoint of the current state. Normally false when an observer failed on any rank
+    // meanwhile; after a failure, whether one was written: observers whose files cannot be
+    // continued refuse, and the last periodic checkpoint stays.
+    const auto make_checkpoint = [&](bool after_failure) {
+        if (!control.write_checkpoint) return !after_failure;
         auto timer = loop_timers.time(keep);
         NamedValues states;
-        notify(observers, failure, [&](std::size_t, Observer& o) {
-            std::string state = o.checkpoint(view);
+        std::string refused;
+        notify(observers, after_failure ? refused : failure, [&](std::size_t, Observer& o) {
+            std::string state = after_failure ? o.checkpoint_after_failure(view) : o.checkpoint(view);
             if (!o.name().empty()) states.emplace_back(std::string(o.name()), std::move(state));
         });
         // The observers' files are whole up to this state before the checkpoint says so.
-        agree(comm, failure);
+        if (comm.any(!(after_failure ? refused : failure).empty())) return false;
         on_all_ranks(comm, [&] { control.write_checkpoint(simulation, states); });
+        return true;
     };
     {
         auto timer = loop_timers.time(observe);
@@ -93,14 +100,13 @@ void run_observed(Simulation& simulation, Observers& observers, const RunControl
         }
         agree(comm, failure);
     }
-    // A failure is held on its rank and the ranks agree every few steps: meanwhile every rank
-    // keeps calling every observer, so all take part in the same collectives, and the agreement
-    // costs one reduction per interval instead of one per step.
-    constexpr long agreement_interval = 64;
     std::optional<Unstable> unstable;
-    bool interrupted = false;
+    bool stopped = false;  // by a signal, or by a failure
     while (!simulation.finished()) {
-        if (control.stop_wanted && control.stop_wanted()) simulation.request_stop();
+        // A failure held on its rank goes to the others in the next step's own reduction, like a
+        // signal: every rank keeps calling every observer until then, so all take part in the
+        // same collectives, and all stop after the same step at no cost of their own.
+        if (!failure.empty() || (control.stop_wanted && control.stop_wanted())) simulation.request_stop();
         try {
             simulation.step();
         } catch (const Unstable& stop) {
@@ -114,28 +120,36 @@ void run_observed(Simulation& simulation, Observers& observers, const RunControl
             notify(observers, failure, [&](std::size_t k, Observer& o) {
                 if (o.trigger().fires_after(simulation.clock())) act(k, o);
             });
-            if (simulation.steps_done() % agreement_interval == 0) agree(comm, failure);
         }
         // Every rank learnt of a stop after the same step, from the step's own reduction.
         if (simulation.stop_requested()) {
-            interrupted = true;
+            stopped = true;
             break;
         }
         const StepClock& clock = simulation.clock();
         if (control.checkpoint_every > 0 && clock.at_output && clock.outputs % control.checkpoint_every == 0 &&
-            !simulation.finished()) {
-            make_checkpoint();
+            !simulation.finished() && !make_checkpoint(false)) {
+            stopped = true;
+            break;
         }
     }
     // The state a stopped run continues from, and that of a completed run, which a restart with a
     // longer T extends: kept before the final state's own frame, which a run that goes on past
-    // this state would not have made.
-    if (interrupted || (!unstable && control.checkpoint_every > 0)) {
-        agree(comm, failure);
-        make_checkpoint();
+    // this state would not have made. A failed run keeps the state it reached, so that once the
+    // disk or the display is back it goes on from there.
+    if (!unstable) {
+        bool failed = comm.any(!failure.empty());
+        if (!failed && (stopped || control.checkpoint_every > 0)) failed = !make_checkpoint(false);
+        if (failed) {
+            try {
+                kept_at_failure = make_checkpoint(true);
+            } catch (const RankFailure&) {  // the checkpoint's own write failed: the first failure is the one told
+            }
+            agree(comm, failure);  // throws on every rank; run_to_end has the observers finish
+        }
     }
     auto timer = loop_timers.time(observe);
-    if (!unstable && !interrupted) {
+    if (!unstable && !stopped) {
         notify(observers, failure, [&](std::size_t k, Observer& o) {
             if (o.trigger().at_final_state && acted[k] != simulation.steps_done()) act(k, o);
         });
@@ -143,7 +157,7 @@ void run_observed(Simulation& simulation, Observers& observers, const RunControl
     notify(observers, failure, [&](std::size_t, Observer& o) { o.finish(view); });
     agree(comm, failure);
     if (unstable) throw *unstable;
-    if (interrupted) {
+    if (stopped) {
         throw Interrupted("stopped by a signal after step " + std::to_string(simulation.steps_done()) +
                           ", with a checkpoint");
     }
@@ -155,9 +169,11 @@ void run_to_end(Simulation& simulation, Observers& observers, const RunControl& 
     const int keep = loop_timers.add("checkpoint");
     std::string failed;
     const RunView view(simulation, loop_timers, &failed);
+    bool kept_at_failure = false;
     try {
-        run_observed(simulation, observers, control, loop_timers, observe, keep, view);
-    } catch (const RankFailure& failure) {
+        run_observed(simulation, observers, control, loop_timers, observe, keep, view, kept_at_failure);
+    } catch (RankFailure& failure) {
+        failure.checkpoint_kept = kept_at_failure;
         // Every rank is here, from the same agreement: the observers still finish, each on its
         // own (the one that failed may fail again), so that every file is consistent up to this
         // state and run.json says "failed" with the message; then the failure goes on.

@@ -157,16 +157,15 @@ TEST_F(RenderCli, SigtermWhileFfmpegRunsStopsItAndLeavesNoMovie) {
     EXPECT_FALSE(fs::exists(out / "movie.mp4"));
 }
 
-TEST_F(RenderCli, AnXvfbLostMidRunStopsTheRunLikeAFailedWrite) {
+TEST_F(RenderCli, AnXvfbLostMidRunStopsLikeAFailedWriteAndKeepsTheStateItReached) {
     const char* display = std::getenv("DISPLAY");
     if (display != nullptr && *display != '\0') GTEST_SKIP() << "frames go to the display " << display << ", not to an Xvfb";
-    const fs::path out = dir_ / "lost";
-    // The run's own Xvfb (its child) killed after the first checkpoint (step 1000, before frame
-    // 60 at step 1200), while frames are being written: the run must stop
-    // with one line and exit 1, not hang and not print Xlib's "X connection broken".
-    const std::string start = std::string(SPH_VIS_EXECUTABLE) +
-                              " --case block-drop --T 20 --frame-every 20 --frame-size 128x128 --quiet"
-                              " --checkpoint-every 1000 --output " + sph::shell_quoted(out.string());
+    const fs::path out = dir_ / "lost", whole = dir_ / "whole";
+    // The run's own Xvfb (its child) killed once frame 60 (step 1200) is written, while frames
+    // are being written, in a run without periodic checkpoints: the run must stop with one line
+    // and exit 1, not hang and not print Xlib's "X connection broken", and keep its state.
+    const std::string scene = " --case block-drop --frame-every 20 --frame-size 128x128 --quiet";
+    const std::string start = std::string(SPH_VIS_EXECUTABLE) + scene + " --T 20 --output " + sph::shell_quoted(out.string());
     const std::string frames = sph::shell_quoted((out / "frames" / "frame_000060.png").string());
     const Result result = run(
         "sh", {"-c", "timeout 120 " + start + " & run=$!; i=0; until [ -e " + frames + " ] || [ $i -ge 600 ]; do "
@@ -174,16 +173,42 @@ TEST_F(RenderCli, AnXvfbLostMidRunStopsTheRunLikeAFailedWrite) {
                      "wait $run; echo exit=$? >&2"});
     EXPECT_NE(result.err.find("exit=1"), std::string::npos) << result.err;
     EXPECT_NE(result.err.find("went away during the run"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("continue with --restart"), std::string::npos) << result.err;
     EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 2) << "one line and the exit code: " << result.err;
     for (const auto& entry : fs::recursive_directory_iterator(out)) {
         if (entry.is_regular_file()) {
             EXPECT_EQ(not_whole(entry.path()), "") << fs::relative(entry.path(), out);
         }
     }
-    EXPECT_TRUE(fs::exists(out / "checkpoint" / "state.ckpt"));
+    ASSERT_TRUE(fs::exists(out / "checkpoint" / "state.ckpt"));
     const auto report = nlohmann::json::parse(read_file(out / "run.json"));
     EXPECT_EQ(report["outcome"], "failed");
     EXPECT_NE(report["failure"].get<std::string>().find("went away during the run"), std::string::npos);
+
+    // With a display again, the restart goes on from the state the run reached: energy.txt as if
+    // never stopped, and the series numbered on without a gap from the last whole frame.
+    char T[32];
+    std::snprintf(T, sizeof T, "%.4f", report["simulated_time_s"].get<double>() + 0.05);
+    const Result restarted = run("sh", {"-c", std::string(SPH_VIS_EXECUTABLE) + scene + " --T " + T + " --restart " +
+                                                  sph::shell_quoted(out.string())});
+    ASSERT_EQ(restarted.exit_code, 0) << restarted.err;
+    ASSERT_EQ(run("sh", {"-c", std::string(SPH_VIS_EXECUTABLE) + " --case block-drop --quiet --outputs energy --T " + T +
+                                   " --output " + sph::shell_quoted(whole.string())})
+                  .exit_code,
+              0);
+    EXPECT_TRUE(read_file(out / "energy.txt") == read_file(whole / "energy.txt")) << "energy.txt differs";
+    const std::size_t frame_count = sph::testing::count_files(out / "frames", std::regex(R"(frame_\d{6}\.png)"));
+    EXPECT_GT(frame_count, 61u);
+    for (std::size_t k = 0; k < frame_count; ++k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%06zu.png", k);
+        EXPECT_TRUE(fs::exists(out / "frames" / name)) << name << " is missing";
+    }
+    EXPECT_EQ(sph::testing::count_files(out / "vtp", std::regex(R"(particles_\d{6}\.vtp)")), frame_count);
+    const std::string pvd = read_file(out / "particles.pvd");
+    std::size_t entries = 0;
+    for (std::size_t at = pvd.find("<DataSet"); at != std::string::npos; at = pvd.find("<DataSet", at + 1)) ++entries;
+    EXPECT_EQ(entries, frame_count);
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ public:
     /// Whether an append failed: the run is then about to stop, and nothing more is written.
     bool failed() const { return failed_; }
 
-    /// What a checkpoint keeps: the file's length.
+    /// What a checkpoint keeps: the file's length. Throws std::runtime_error after a failed write.
     std::string saved() const;
     /// Continues from `saved` (a saved() of the run that wrote the checkpoint): the lines written
     /// after it are dropped and appends follow. Empty: that run kept no such file, a fresh one.

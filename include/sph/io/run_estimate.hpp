@@ -1,6 +1,6 @@
 #pragma once
 // What a run will need, estimated from the scene before anything is allocated or written: the
-// memory of its particles and cells, and the size of its files. A run that cannot fit is bad
+// memory of its particles and of the strips of cells, and the size of its files. A run that cannot fit is bad
 // input (exit 2, with the estimate); a very long one says so in its first line.
 
 #include <cstdint>
@@ -13,7 +13,8 @@ namespace sph {
 
 struct RunEstimate {
     std::uint64_t particles = 0;
-    std::uint64_t cells = 0;    ///< of the whole box at cell size h: where the particles may go
+    std::uint64_t columns = 0;  ///< cells of h across the box (only occupied cells are stored)
+    std::uint64_t rows = 0;     ///< cells of h up the box
     std::uint64_t outputs = 0;  ///< output times (lines of energy.txt); steps, in fixed mode
     std::uint64_t frames = 0;   ///< snapshots (frames and .vtp files)
     double memory_bytes = 0;    ///< on this machine, for its `local_ranks` ranks
@@ -24,7 +25,7 @@ struct RunEstimate {
 RunEstimate estimate_run(const Scene& scene, int ranks, int local_ranks);
 
 /// Throws ConfigError with the estimate when the run would need more memory than this machine
-/// has available, more cells than the grid can index, or (`check_disk`: the rank that writes)
+/// has available or (`check_disk`: the rank that writes)
 /// more disk than is free where `output_dir` goes.
 void check_resources(const RunEstimate& estimate, const std::filesystem::path& output_dir, bool check_disk);
 

@@ -54,6 +54,11 @@ public:
     /// trigger fired): make the files whole up to it and return what is needed to continue from
     /// it (rank 0's is kept). Collective, like observe.
     virtual std::string checkpoint(const RunView&) { return {}; }
+    /// The same after an output failed (this observer's or another's), so that a restart can go
+    /// on from the state the run reached instead of the last periodic checkpoint: what is needed
+    /// to continue with this observer's files as they are; throws if they are not whole up to a
+    /// point a restart can continue from. Collective.
+    virtual std::string checkpoint_after_failure(const RunView& run) { return checkpoint(run); }
     /// The run continues from a checkpoint instead of starting: `saved` is what checkpoint()
     /// returned then (empty if nothing). Instead of the at_start observation.
     virtual void resume(const RunView&, const std::string& /*saved*/) {}
@@ -69,6 +74,8 @@ using Observers = std::vector<std::unique_ptr<Observer>>;
 class RankFailure : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
+    /// Whether the state the run reached was kept in a checkpoint despite the failure.
+    bool checkpoint_kept = false;
 };
 
 /// Runs `action` on every rank and agrees on its outcome: if it threw on any rank, every rank
@@ -107,10 +114,11 @@ struct RunControl {
 };
 
 /// Runs the simulation to its last step, calling the observers when their triggers fire; their
-/// time counts as the stage "observe". Throws RankFailure on every rank if an observer failed on
-/// any. When the run goes unstable the observers still finish, with the last good state, and
-/// then Unstable is rethrown. When a rank is asked to stop, every rank stops after the same step,
-/// a checkpoint is written, the observers finish and Interrupted is thrown.
+/// time counts as the stage "observe". When an observer fails on any rank, every rank stops after
+/// the next step, a checkpoint of that state is written if every observer can continue from it,
+/// the observers finish and RankFailure is thrown on every rank. When the run goes unstable the observers still finish,
+/// with the last good state, and then Unstable is rethrown. When a rank is asked to stop, every rank stops after the
+/// same step, a checkpoint is written, the observers finish and Interrupted is thrown.
 void run_to_end(Simulation& simulation, Observers& observers, const RunControl& control = {});
 
 }  // namespace sph

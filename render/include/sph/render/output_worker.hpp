@@ -26,6 +26,8 @@ public:
     void submit(Job job);
     /// Waits until every queued job has run; rethrows the first failure.
     void finish();
+    /// Waits until no job is queued or running (after a failure the rest are skipped); no rethrow.
+    void settle();
 
 private:
     void run();
