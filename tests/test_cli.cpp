@@ -247,10 +247,14 @@ TEST_F(Cli, NamesStayInsideTheOutputFolderAndAnyEncodingGivesValidJson) {
 }
 
 TEST_F(Cli, ASecondRunIntoAFolderInUseIsRefusedAndTheFirstIsUntouched) {
+    // The second starts once the first has written run.json (it holds the lock from before
+    // then) and while it still has some 30,000 steps to go, seconds on any machine.
     const fs::path out = dir_ / "shared";
+    const std::string report = sph::shell_quoted((out / "run.json").string());
     const std::string first = std::string(SPH_VIS_EXECUTABLE) +
-                              " --case block-drop --T 1 --quiet --outputs energy positions --output " +
-                              sph::shell_quoted(out.string()) + " & first=$!; sleep 0.5; ";
+                              " --case block-drop --T 3 --quiet --outputs energy positions --output " +
+                              sph::shell_quoted(out.string()) + " & first=$!; i=0; until [ -e " + report +
+                              " ] || [ $i -ge 2000 ]; do sleep 0.005; i=$((i+1)); done; ";
     const std::string second = std::string(SPH_VIS_EXECUTABLE) + " --case dam-break --T 0.01 --output " +
                                sph::shell_quoted(out.string()) + "; echo second=$? >&2; wait $first";
     const Result result = run("sh", {"-c", first + second});
@@ -258,7 +262,7 @@ TEST_F(Cli, ASecondRunIntoAFolderInUseIsRefusedAndTheFirstIsUntouched) {
     EXPECT_NE(result.err.find("second=2"), std::string::npos) << result.err;
     EXPECT_NE(result.err.find(out.string() + ": another sph-vis run is writing there"), std::string::npos) << result.err;
     const std::string energy = read_file(out / "energy.txt");
-    EXPECT_EQ(std::count(energy.begin(), energy.end(), '\n'), 10001);
+    EXPECT_EQ(std::count(energy.begin(), energy.end(), '\n'), 30001);
     EXPECT_EQ(nlohmann::json::parse(read_file(out / "run.json"))["scene"], "block-drop");
 }
 

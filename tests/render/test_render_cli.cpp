@@ -145,11 +145,16 @@ TEST_F(RenderCli, AKilledRunLeavesOnlyWholeFiles) {
     // renamed; energy.txt holds whole lines, flushed at least once a second; run.json is there
     // from the start and says the run did not end.
     const fs::path out = dir_ / "killed";
+    // Killed once 50 frames and the first flush of energy.txt are out, with some 20,000 frames to
+    // go: in the middle of writing them.
+    const std::string frames = sph::shell_quoted((out / "frames" / "frame_000050.png").string());
+    const std::string energy_file = sph::shell_quoted((out / "energy.txt").string());
     const std::string command =
-        std::string(SPH_VIS_EXECUTABLE) + " --case block-drop --frame-every 10 --frame-size 160x160 --quiet --output " +
-        sph::shell_quoted(out.string()) + " 2>/dev/null & pid=$!; sleep 2.5; kill -KILL $pid; wait $pid";
+        std::string(SPH_VIS_EXECUTABLE) + " --case block-drop --T 20 --frame-every 10 --frame-size 160x160 --quiet " +
+        "--output " + sph::shell_quoted(out.string()) + " 2>/dev/null & pid=$!; i=0; until [ -e " + frames + " ] && [ -s " +
+        energy_file + " ] || [ $i -ge 1200 ]; do sleep 0.05; i=$((i+1)); done; sleep 0.2; kill -KILL $pid; wait $pid";
     const Result killed = run("sh", {"-c", command});
-    EXPECT_EQ(killed.exit_code, 128 + 9) << "the run should still have been going after 2.5 s";
+    EXPECT_EQ(killed.exit_code, 128 + 9) << "the run should still have been going";
     std::size_t vtp = 0, png = 0;
     for (const auto& entry : fs::directory_iterator(out / "vtp")) {
         if (entry.path().extension() != ".vtp") continue;
