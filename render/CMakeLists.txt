@@ -4,6 +4,10 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingContextOpenGL2
   ChartsCore ViewsContext2D InteractionStyle)
 find_package(X11)
+# libspng encodes frames (Debian: libspng-dev), several times faster than vtkPNGWriter's libpng
+# path at the settings chosen in src/png_file.cpp.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPNG REQUIRED IMPORTED_TARGET spng)
 
 add_library(sph_render
   src/chart.cpp
@@ -12,12 +16,14 @@ add_library(sph_render
   src/headless_display.cpp
   src/movie.cpp
   src/output_worker.cpp
+  src/png_file.cpp
   src/visual_outputs.cpp
+  src/visual_pipeline.cpp
   src/vtk_files.cpp
   src/vtp_series.cpp
 )
 target_include_directories(sph_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sph_render PUBLIC sph_core ${VTK_LIBRARIES} PRIVATE Threads::Threads)
+target_link_libraries(sph_render PUBLIC sph_core ${VTK_LIBRARIES} PRIVATE Threads::Threads PkgConfig::SPNG)
 if(X11_FOUND)
   target_link_libraries(sph_render PRIVATE X11::X11 X11::Xau)
 endif()

@@ -39,6 +39,21 @@ for trial in 1 2 3 4 5; do
     --frame-every 50 --output "$work/insitu-on-$trial"
 done
 
+# Frames at the solver's pace: the block drop with 401 frames at 1024 x 1024, with only
+# energy.png, and with neither, whole processes alternated (Xvfb start included).
+TIMEFORMAT=%R
+for trial in 1 2 3; do
+  for kind in plain plot frames; do
+    case $kind in
+      plain) extra=(--outputs energy positions) ;;
+      plot) extra=() ;;
+      frames) extra=(--frame-every 50) ;;
+    esac
+    { time "$build/sph-vis" --case block-drop "${extra[@]}" --quiet --output "$work/pace-$kind-$trial" ; } \
+      2>"$work/pace-$kind-$trial.seconds"
+  done
+done
+
 python3 - "$work" "$out" <<'PY'
 import json, platform, statistics, subprocess, sys
 work, out = sys.argv[1], sys.argv[2]
@@ -101,9 +116,33 @@ lines += ["", "## In-situ output (1 rank, dam break refined to 102,400 particles
           f"| in-situ overhead | {compared(walls_on, walls_off, 's')} |",
           f"| solver's wait for the output thread | {rendering('seconds_waiting_for_output'):.3f} s |",
           f"| one frame: render | {1000 * rendering('seconds_per_frame_render'):.1f} ms |",
-          f"| one frame: PNG write | {1000 * rendering('seconds_per_frame_png'):.1f} ms |",
+          f"| one frame: read-back | {1000 * rendering('seconds_per_frame_readback'):.1f} ms |",
+          f"| one frame: PNG encoding | {1000 * rendering('seconds_per_frame_encode'):.1f} ms |",
+          f"| one frame: PNG write | {1000 * rendering('seconds_per_frame_png_write'):.1f} ms |",
           f"| one `.vtp` write | {1000 * rendering('seconds_per_vtp'):.1f} ms |",
           f"| energy plot | {1000 * rendering('seconds_per_energy_plot'):.1f} ms |"]
+pace = {kind: [float(open(f"{work}/pace-{kind}-{t}.seconds").read().split()[-1]) for t in (1, 2, 3)]
+        for kind in ("plain", "plot", "frames")}
+best = {kind: min(times) for kind, times in pace.items()}
+frames_report = json.load(open(f"{work}/pace-frames-{min(range(3), key=lambda t: pace['frames'][t]) + 1}/run.json"))
+figure = lambda key: frames_report["rendering"][key]
+lines += ["", "## Frames at the solver's pace (block drop, 1 rank, 1024 x 1024)", "",
+          "Whole processes, three of each alternated, best of three: `--frame-every 50` (401 frames and `.vtp` files,",
+          "and `energy.png`), the default outputs with no frames (`energy.png` only), and `--outputs energy positions`.", "",
+          f"Rendering mode: {frames_report['rendering']['mode']}, {int(figure('encoder_threads'))} encoder thread(s).", "",
+          "| run | best (all three) | against no frames and no plot |", "| --- | --- | --- |"]
+for kind, label in (("plain", "no frames, no plot"), ("plot", "`energy.png` only"), ("frames", "401 frames")):
+    times = ", ".join(f"{t:.2f}" for t in pace[kind])
+    lines.append(f"| {label} | {best[kind]:.2f} s ({times}) | {best[kind] / best['plain']:.2f} x |")
+lines += ["", "Per frame in the best run with frames (`run.json`; the render thread renders and reads back, the encoders",
+          "write the PNG and the `.vtp`, so these overlap each other and the solver):", "",
+          "| figure | value |", "| --- | --- |",
+          f"| render | {1000 * figure('seconds_per_frame_render'):.1f} ms |",
+          f"| read-back | {1000 * figure('seconds_per_frame_readback'):.1f} ms |",
+          f"| PNG encoding | {1000 * figure('seconds_per_frame_encode'):.1f} ms |",
+          f"| PNG write | {1000 * figure('seconds_per_frame_png_write'):.1f} ms |",
+          f"| `.vtp` write | {1000 * figure('seconds_per_vtp'):.1f} ms |",
+          f"| solver's wait for the outputs | {figure('seconds_waiting_for_output'):.2f} s |"]
 open(out, "w").write("\n".join(lines) + "\n")
 PY
 echo "wrote $out" >&2

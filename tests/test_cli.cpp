@@ -44,6 +44,8 @@ TEST_F(Cli, BadInputGivesOneLineExitCode2AndNoOutput) {
         {"--case", "dam-break", "--T", "0.01", "0.5"},        // a word that is no option's
         {"--case", "dam-break", "--spacing", "0.0002"},       // 2518 particles in one cell of h
         {"--case", "dam-break", "--T", "1e7"},                // 1e11 lines of energy.txt: 7.4 TB
+        {"--case", "dam-break", "--encoders", "0"},
+        {"--case", "dam-break", "--encoders", "two"},
         {"--case", "nowhere"},
         {"--case", bad_file.string()},
         {"--case", malformed.string()},

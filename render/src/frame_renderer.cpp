@@ -12,7 +12,6 @@
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkOutlineSource.h>
-#include <vtkPNGWriter.h>
 #include <vtkPointData.h>
 #include <vtkPointGaussianMapper.h>
 #include <vtkPoints.h>
@@ -24,7 +23,7 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
-#include <vtkWindowToImageFilter.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cmath>
@@ -97,8 +96,7 @@ struct FrameRenderer::Pipeline {
     vtkNew<vtkTextActor> caption;
     vtkNew<vtkRenderer> renderer;
     vtkNew<vtkRenderWindow> window;
-    vtkNew<vtkWindowToImageFilter> grab;
-    vtkNew<vtkPNGWriter> png;
+    vtkNew<vtkUnsignedCharArray> read_back;
     vtkLookupTable* table = nullptr;
     ~Pipeline() {
         if (table != nullptr) table->Delete();
@@ -159,7 +157,8 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     p.walls->GetProperty()->LightingOff();
 
     p.colour_bar->SetLookupTable(p.table);
-    p.colour_bar->SetTitle((std::string(to_string(style.field)) + " [" + std::string(unit_of(style.field)) + "]").c_str());
+    p.colour_bar->SetTitle(
+        (std::string(to_string(style.field)) + " [" + std::string(unit_of(style.field)) + "]").c_str());
     p.colour_bar->SetNumberOfLabels(5);
     p.colour_bar->SetLabelFormat("%-#6.3g");
     p.colour_bar->SetPosition(0.84, 0.08);
@@ -189,13 +188,6 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     p.window->SetMultiSamples(0);  // exact colours: the render tests read them back
     p.window->SetSize(style.width, style.height);
     p.window->AddRenderer(p.renderer);
-
-    // The window was just rendered: read it back without rendering it again.
-    p.grab->SetInput(p.window);
-    p.grab->ShouldRerenderOff();
-    p.grab->ReadFrontBufferOff();
-    p.grab->SetInputBufferTypeToRGB();
-    p.png->SetInputConnection(p.grab->GetOutputPort());
 }
 
 FrameRenderer::~FrameRenderer() = default;
@@ -229,11 +221,23 @@ void FrameRenderer::render(const Particles& particles, double time) {
     throw_if_display_lost();
 }
 
-void FrameRenderer::write_png(const std::filesystem::path& file) {
+void FrameRenderer::read_pixels(RgbImage& image) {
     throw_if_display_lost();
     Pipeline& p = *pipeline_;
-    p.grab->Modified();
-    write_whole(*p.png, file);
+    // The back buffer the last render drew into: read as it is, without rendering again.
+    const int width = style_.width, height = style_.height;
+    p.window->GetPixelData(0, 0, width - 1, height - 1, 0, p.read_back, 0);
+    throw_if_display_lost();
+    image.width = width;
+    image.height = height;
+    image.pixels.resize(static_cast<std::size_t>(width) * height * 3);
+    // GL counts rows from the bottom; images from the top.
+    const std::size_t row_bytes = static_cast<std::size_t>(width) * 3;
+    const std::uint8_t* bottom_up = p.read_back->GetPointer(0);
+    for (int row = 0; row < height; ++row) {
+        std::copy_n(bottom_up + static_cast<std::size_t>(height - 1 - row) * row_bytes, row_bytes,
+                    image.pixels.data() + static_cast<std::size_t>(row) * row_bytes);
+    }
 }
 
 std::array<int, 2> FrameRenderer::pixel_of(double x, double y) const {

@@ -241,6 +241,11 @@ std::string find_program(const std::string& program) {
 }
 
 std::unique_ptr<HeadlessDisplay> HeadlessDisplay::prepare(int width, int height) {
+    // Mesa's software rasteriser (llvmpipe, under OSMesa and Xvfb alike) starts a thread per core
+    // by default, which then compete with the solver and the frame encoders for the same cores:
+    // rasterising on the render thread alone made the block drop with 401 frames 10 % faster on
+    // 2 cores (4.69-4.76 s against 5.13-5.42 s). A value the user set is kept.
+    setenv("LP_NUM_THREADS", "0", 0);
 #ifdef VTK_OPENGL_HAS_OSMESA
     (void)width;
     (void)height;

@@ -2,15 +2,26 @@
 
 namespace sph::render {
 
-OutputWorker::OutputWorker(std::size_t capacity) : capacity_(capacity), thread_([this] { run(); }) {}
+OutputWorker::OutputWorker(std::size_t capacity, std::size_t threads) : capacity_(capacity) {
+    try {
+        for (std::size_t t = 0; t < threads; ++t) threads_.emplace_back([this] { run(); });
+    } catch (...) {  // no destructor runs: stop the threads that started
+        stop();
+        throw;
+    }
+}
 
 OutputWorker::~OutputWorker() {
+    stop();
+}
+
+void OutputWorker::stop() {
     {
         std::lock_guard lock(mutex_);
         stopping_ = true;
     }
     changed_.notify_all();
-    thread_.join();
+    for (std::thread& thread : threads_) thread.join();
 }
 
 void OutputWorker::submit(Job job) {

@@ -1,17 +1,8 @@
 #include "sph/render/vtk_files.hpp"
 
 #include <vtkErrorCode.h>
-#include <vtkObject.h>
 
 namespace sph::render {
-
-QuietVtkMessages::QuietVtkMessages() : was_on_(vtkObject::GetGlobalWarningDisplay() != 0) {
-    vtkObject::GlobalWarningDisplayOff();
-}
-
-QuietVtkMessages::~QuietVtkMessages() {
-    vtkObject::SetGlobalWarningDisplay(was_on_ ? 1 : 0);
-}
 
 std::string describe_vtk_write_error(unsigned long code) {
     switch (code) {

@@ -1,5 +1,7 @@
 #include "sph/io/run_config.hpp"
 
+#include <charconv>
+
 #include "sph/io/case_lookup.hpp"
 #include "sph/io/checkpoint_file.hpp"
 #include "sph/io/options.hpp"
@@ -15,7 +17,12 @@ OptionTable run_options() {
                        {"case", OptionSpec::value, "NAME|PATH", "scene: a name from cases/ or a path to an .ini file"},
                        {"output", OptionSpec::value, "DIR", "output folder (default: output/<scene name>)"},
                        {"quiet", OptionSpec::flag, "", "no progress line and no summary"},
-                       {"movie", OptionSpec::flag, "", "assemble the frames into movie.mp4 with ffmpeg at the end"},
+                       {"movie", OptionSpec::flag, "",
+                        "assemble the frames into movie.mp4 with ffmpeg at the end (without frames in outputs: "
+                        "stream them into ffmpeg as they are rendered)"},
+                       {"encoders", OptionSpec::value, "N",
+                        "threads that encode and write frames beside the render thread (default: the cores this "
+                        "process may use, less one; at least 1)"},
                        {"restart", OptionSpec::value, "DIR",
                         "continue the run whose checkpoint is in DIR (its output folder), in that folder; the "
                         "scene must be the same but T may be longer"}}};
@@ -75,6 +82,15 @@ RunConfig load_run_config(const std::vector<std::string>& args) {
     }
     config.quiet = command_line.count("quiet") > 0;
     config.movie = command_line.count("movie") > 0;
+    if (const auto encoders = command_line.find("encoders"); encoders != command_line.end()) {
+        const std::string& text = encoders->second.front().text;
+        unsigned count = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), count);
+        if (error != std::errc() || end != text.data() + text.size() || count < 1 || count > 64) {
+            throw ConfigError("--encoders: expected a whole number from 1 to 64, got '" + text + "'");
+        }
+        config.encoders = count;
+    }
     return config;
 }
 

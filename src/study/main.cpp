@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "sph/io/options.hpp"
-#include "sph/render/headless_display.hpp"
 
 namespace sph::study {
 int stability_map(const std::string& case_name, double T, const std::filesystem::path& docs);
@@ -80,8 +79,6 @@ int main(int argc, char** argv) {
         return config.help ? 0 : 2;
     }
     try {
-        // The charts render like frames do: through OSMesa, the display, or a private Xvfb.
-        const auto display = sph::render::HeadlessDisplay::prepare(1024, 768);
         if (config.study == "stability-map") return sph::study::stability_map(config.case_name, config.T, config.docs);
         return sph::study::accuracy_study(config.docs, config.data);
     } catch (const std::exception& error) {

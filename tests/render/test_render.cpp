@@ -21,9 +21,11 @@
 #include <random>
 #include <regex>
 
+#include "sph/render/chart.hpp"
 #include "sph/render/energy_plot.hpp"
 #include "sph/render/frame_renderer.hpp"
 #include "sph/render/headless_display.hpp"
+#include "sph/render/png_file.hpp"
 #include "sph/render/vtp_series.hpp"
 
 #ifndef VTK_OPENGL_HAS_OSMESA
@@ -99,11 +101,33 @@ Particles four_particles() {
 
 const FrameStyle four_style{ColorField::speed, {0.0, 3.0}, 400, 400, 0.05, "four particles", Domain{}};
 
+// The frame as the run writes it: read back, encoded, written.
+void write_frame(FrameRenderer& renderer, const fs::path& file) {
+    RgbImage image;
+    renderer.read_pixels(image);
+    write_png(encode_png(image), file);
+}
+
 fs::path render_four(FrameRenderer& renderer) {
     renderer.render(four_particles(), 0.25);
     const fs::path file = scratch("four.png");
-    renderer.write_png(file);
+    write_frame(renderer, file);
     return file;
+}
+
+TEST(Render, PngFilesDecodeToTheirPixelsThroughAnotherDecoder) {
+    // Noise and flat runs, at a size with odd rows: libspng writes, VTK's libpng reader reads.
+    std::mt19937 random(5);
+    RgbImage image{123, 77, std::vector<std::uint8_t>(123 * 77 * 3)};
+    for (std::size_t k = 0; k < image.pixels.size(); ++k) {
+        image.pixels[k] = k < image.pixels.size() / 2 ? static_cast<std::uint8_t>(random()) : static_cast<std::uint8_t>(k / 999);
+    }
+    const fs::path file = scratch("noise.png");
+    write_png(encode_png(image), file);
+    const Image read = read_png(file);
+    ASSERT_EQ(read.width, image.width);
+    ASSERT_EQ(read.height, image.height);
+    EXPECT_TRUE(read.rgb == image.pixels);
 }
 
 TEST(Render, FrameMatchesItsBaseline) {
@@ -165,7 +189,7 @@ TEST(Render, AWideBoxIsFramedWholeWithItsWalls) {
     p.x = {-0.8, 0.5, 2.0, 2.9};
     renderer.render(p, 0.0);
     const fs::path file = scratch("wide.png");
-    renderer.write_png(file);
+    write_frame(renderer, file);
     const Image image = read_png(file);
     ASSERT_EQ(image.width, 800);
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -214,6 +238,54 @@ TEST(Render, EnergyPlotHasItsSizeAndThreeCurves) {
     }
     EXPECT_GT(not_white, image.rgb.size() / 3 / 100) << "the plot is blank";
     for (int c = 0; c < 3; ++c) EXPECT_GT(curve_pixels[c], 300u) << "curve " << c << " missing";
+}
+
+TEST(Render, ChartsDrawUnbrokenLinesLogAxesAndMarkersWithoutADisplay) {
+    // A flat line of 20,001 samples (drawn dashed when every sub-pixel step was stroked) must
+    // cover every pixel column of the plot; points with markers on log axes keep their colours.
+    Chart chart;
+    chart.width = 640;
+    chart.height = 480;
+    Series flat{"flat", {}, {}, {200, 30, 30}, Series::line, Series::circle, 2.0f};
+    Series rising{"rising", {}, {}, {30, 30, 200}, Series::line_and_points, Series::square, 2.0f};
+    for (int i = 0; i <= 20000; ++i) {
+        flat.x.push_back(1e-3 + i * 1e-4);
+        flat.y.push_back(5.0);
+    }
+    for (int i = 0; i <= 10; ++i) {
+        rising.x.push_back(std::pow(10.0, -3 + 0.3 * i));
+        rising.y.push_back(std::pow(10.0, 0.2 * i));
+    }
+    Series crosses{"crosses", {0.01, 0.1}, {2.0, 20.0}, {30, 160, 30}, Series::points, Series::cross, 3.0f};
+    chart.series = {flat, rising, crosses};
+    chart.log_x = chart.log_y = true;
+    const RgbImage image = draw_chart(chart);
+    ASSERT_EQ(image.width, 640);
+    ASSERT_EQ(image.height, 480);
+    const auto pixel = [&](int column, int row) {
+        const auto* p = &image.pixels[3 * (static_cast<std::size_t>(row) * image.width + column)];
+        return std::array<int, 3>{p[0], p[1], p[2]};
+    };
+    std::array<std::size_t, 3> found{};
+    std::size_t flat_columns = 0;
+    for (int column = 0; column < image.width; ++column) {
+        bool flat_here = false;
+        for (int row = 0; row < image.height; ++row) {
+            for (std::size_t s = 0; s < 3; ++s) {
+                const Colour& c = chart.series[s].colour;
+                if (distance(pixel(column, row), {c[0], c[1], c[2]}) <= 20) {
+                    ++found[s];
+                    flat_here = flat_here || s == 0;
+                }
+            }
+        }
+        flat_columns += flat_here;
+    }
+    // The plot spans most of the width; the line from x = 0.001 to 2 covers about half its log
+    // range, and the legend's sample adds a few columns.
+    EXPECT_GT(flat_columns, static_cast<std::size_t>(image.width / 4)) << "the flat line is broken";
+    EXPECT_GT(found[1], 300u) << "the rising line and its squares";
+    EXPECT_GT(found[2], 20u) << "the crosses";
 }
 
 TEST(Render, VtpReadsBackWithEveryArray) {

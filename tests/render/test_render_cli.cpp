@@ -198,6 +198,73 @@ TEST_F(RenderCli, MovieIsMadeWithFfmpeg) {
     EXPECT_GT(fs::file_size(out / "movie.mp4"), 1000u);
 }
 
+TEST_F(RenderCli, WithoutPngFramesTheMovieIsStreamedIntoFfmpegAsTheRunGoes) {
+    if (sph::render::find_program("ffprobe").empty()) GTEST_SKIP() << "ffmpeg is not installed";
+    // Odd sizes are padded to even ones, as for the movie made of PNG files.
+    const fs::path out = dir_ / "streamed";
+    const std::vector<std::string> scene = {"--case", "block-drop", "--frame-every", "20", "--frame-size", "127x95",
+                                            "--outputs", "energy", "vtp", "--movie", "--quiet"};
+    std::vector<std::string> args = scene;
+    args.insert(args.end(), {"--T", "0.1", "--output", out.string()});
+    const Result result = run(SPH_VIS_EXECUTABLE, args);
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_FALSE(fs::exists(out / "frames")) << "no PNG frames were asked for";
+    EXPECT_FALSE(fs::exists(out / "movie.mp4.partial"));
+    // Steps 0, 20, ..., 1000: 51 frames, in the .vtp series too.
+    const Result probe = run("ffprobe", {"-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                                         "stream=nb_read_frames,width,height", "-of", "csv=p=0",
+                                         (out / "movie.mp4").string()});
+    EXPECT_EQ(probe.out, "128,96,51\n") << probe.err;
+    EXPECT_EQ(pvd_times(out / "particles.pvd").size(), 51u);
+    // Stopped by a signal, it leaves no movie; a restart could not continue one, and is refused.
+    const fs::path stopped = dir_ / "stopped";
+    std::string command = SPH_VIS_EXECUTABLE;
+    for (const std::string& word : scene) {
+        command += ' ';
+        command += word;
+    }
+    command += " --T 50 --output " + sph::shell_quoted(stopped.string());
+    const Result interrupted = run("sh", {"-c", sph::testing::sigterm_once_written(command, stopped / "energy.txt")});
+    EXPECT_NE(interrupted.err.find("exit=5"), std::string::npos) << interrupted.err;
+    EXPECT_FALSE(fs::exists(stopped / "movie.mp4"));
+    EXPECT_FALSE(fs::exists(stopped / "movie.mp4.partial"));
+    args = scene;
+    args.insert(args.end(), {"--T", "60", "--restart", stopped.string()});
+    const Result restart = run(SPH_VIS_EXECUTABLE, args);
+    EXPECT_EQ(restart.exit_code, 2) << restart.err;
+    EXPECT_NE(restart.err.find("--restart cannot continue"), std::string::npos) << restart.err;
+}
+
+TEST_F(RenderCli, FramesAreTheSameBytesWithAnyNumberOfEncodersAndThePlotNeedsNoDisplay) {
+    // Encoders finish frames in any order: the files must not depend on how many there are.
+    const std::vector<std::string> scene = {"--case", "block-drop", "--T", "0.1", "--frame-every", "20",
+                                            "--frame-size", "200x150", "--quiet"};
+    std::vector<fs::path> outs;
+    for (const char* encoders : {"1", "3"}) {
+        outs.push_back(dir_ / (std::string("encoders-") + encoders));
+        std::vector<std::string> args = scene;
+        args.insert(args.end(), {"--encoders", encoders, "--output", outs.back().string()});
+        const Result result = run(SPH_VIS_EXECUTABLE, args);
+        ASSERT_EQ(result.exit_code, 0) << result.err;
+        const auto report = nlohmann::json::parse(read_file(outs.back() / "run.json"));
+        EXPECT_EQ(report["rendering"]["encoder_threads"].get<double>(), std::stod(encoders));
+    }
+    ASSERT_EQ(count_files(outs[0] / "frames", std::regex(R"(frame_\d{6}\.png)")), 51u);
+    for (const auto& entry : fs::recursive_directory_iterator(outs[0])) {
+        const fs::path file = fs::relative(entry.path(), outs[0]);
+        if (!entry.is_regular_file() || file == "run.json" || file == ".sph-vis.lock") continue;
+        EXPECT_TRUE(read_file(outs[0] / file) == read_file(outs[1] / file)) << file << " differs";
+    }
+    // Without frames, energy.png is drawn with no display at all: no DISPLAY and no Xvfb on the PATH.
+    const fs::path plot = dir_ / "plot";
+    const Result result = run("env -u DISPLAY PATH=/nonexistent " SPH_VIS_EXECUTABLE,
+                              {"--case", "block-drop", "--T", "0.1", "--frame-size", "200x150", "--quiet", "--output",
+                               plot.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_TRUE(fs::exists(plot / "energy.png"));
+    EXPECT_TRUE(read_file(plot / "energy.png") == read_file(outs[0] / "energy.png")) << "the same plot either way";
+}
+
 TEST_F(RenderCli, NoWayToRenderIsRefusedBeforeTheFirstStep) {
     if (sph::render::HeadlessDisplay::prepare(64, 64)->mode() == "osmesa") GTEST_SKIP() << "OSMesa needs no display";
     // No DISPLAY and no Xvfb on the PATH.

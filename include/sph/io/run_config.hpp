@@ -16,6 +16,8 @@ struct RunConfig {
     std::filesystem::path output_dir;
     bool quiet = false;
     bool movie = false;  ///< --movie: run ffmpeg on the frames at the end
+    /// --encoders: threads that encode and write frames; 0: the cores this process may use, less one.
+    unsigned encoders = 0;
     /// --restart: the checkpoint (file, checkpoint/ folder or output folder) to continue from.
     std::filesystem::path restart;
     bool help = false;   ///< --help was given; help_text holds what to print

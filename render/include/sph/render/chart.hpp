@@ -1,11 +1,14 @@
 #pragma once
-// Line and point charts drawn with VTK's charts into a PNG: the energy plot of every run and the
-// figures of the studies (stability map, error against run time) share this one piece.
+// Line and point charts drawn on the CPU into a PNG (text by VTK's FreeType renderer, no GL, no
+// display, any thread): the energy plot of every run and the figures of the studies (stability
+// map, error against run time) share this one piece.
 
 #include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "sph/render/png_file.hpp"
 
 namespace sph::render {
 
@@ -27,6 +30,8 @@ struct Chart {
     std::vector<Series> series;
 };
 
+/// Draws `chart`; on a canvas too small for its titles, labels and legend, only the curves.
+RgbImage draw_chart(const Chart& chart);
 /// Draws `chart` into a PNG. Throws std::runtime_error when the file cannot be written.
 void draw_chart(const Chart& chart, const std::filesystem::path& file);
 

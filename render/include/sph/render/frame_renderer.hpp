@@ -11,6 +11,7 @@
 
 #include "sph/data/particles.hpp"
 #include "sph/data/scene.hpp"
+#include "sph/render/png_file.hpp"
 
 class vtkLookupTable;
 
@@ -40,8 +41,8 @@ public:
 
     /// Renders the particles at simulated time `time` [s] into the window's buffer.
     void render(const Particles& particles, double time);
-    /// Writes the last rendered image as a PNG.
-    void write_png(const std::filesystem::path& file);
+    /// The last rendered image, read back from the window into `image` (its buffer reused).
+    void read_pixels(RgbImage& image);
 
     /// The pixel (column from the left, row from the top) at the centre of world point (x, y).
     std::array<int, 2> pixel_of(double x, double y) const;

@@ -1,7 +1,8 @@
 #pragma once
-// A thread of its own for rendering and file writing on rank 0, so that the ranks keep stepping.
-// At most `capacity` jobs are in flight: a snapshot taken while the worker is that far behind
-// waits, and that wait is what the solver loses to output.
+// Threads of their own for rendering and file writing on rank 0, so that the ranks keep stepping:
+// one for everything VTK renders (its GL context lives on one thread), a pool for the encoding
+// and writing of frames. At most `capacity` jobs are in flight: a snapshot taken while the
+// workers are that far behind waits, and that wait is what the solver loses to output.
 
 #include <condition_variable>
 #include <deque>
@@ -9,13 +10,15 @@
 #include <functional>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 namespace sph::render {
 
 class OutputWorker {
 public:
     using Job = std::function<void()>;
-    explicit OutputWorker(std::size_t capacity = 2);
+    /// `threads` run the jobs, in the order they were queued when there is one.
+    explicit OutputWorker(std::size_t capacity = 2, std::size_t threads = 1);
     /// Stops after the queued jobs; a failure not yet reported is dropped (finish reports it).
     ~OutputWorker();
     OutputWorker(const OutputWorker&) = delete;
@@ -31,6 +34,7 @@ public:
 
 private:
     void run();
+    void stop();
 
     std::size_t capacity_;
     std::mutex mutex_;
@@ -39,7 +43,7 @@ private:
     std::size_t in_flight_ = 0;  // queued plus running
     bool stopping_ = false;
     std::exception_ptr failure_;
-    std::thread thread_;  // last: starts once everything it uses exists
+    std::vector<std::thread> threads_;  // last: start once everything they use exists
 };
 
 }  // namespace sph::render

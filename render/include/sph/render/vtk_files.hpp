@@ -1,28 +1,32 @@
 #pragma once
 // Files written by VTK writers, whole or not at all: written beside their name and renamed once
-// whole (io/files.hpp), with VTK's own error printing silenced while they write, so that a
-// failure (a full disk) is one line from sph-vis that names the file, not VTK's multi-line log.
+// whole (io/files.hpp), with the writer's own error printing taken, so that a failure (a full
+// disk) is one line from sph-vis that names the file, not VTK's multi-line log.
 
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
+#include <vtkCommand.h>
+#include <vtkExecutive.h>
+#include <vtkNew.h>
+
 #include "sph/io/files.hpp"
 
 namespace sph::render {
 
-/// Turns VTK's printing of errors and warnings off while it lives (on the one thread that uses
-/// VTK): the callers check the writers' error codes themselves.
-class QuietVtkMessages {
+/// Takes the error and warning messages of the VTK objects it observes, which VTK then does not
+/// print: per object, so writers on different threads share no switch (VTK's global one would be
+/// a data race). The callers check the objects' error codes themselves.
+class VtkMessageCatcher : public vtkCommand {
 public:
-    QuietVtkMessages();
-    ~QuietVtkMessages();
-    QuietVtkMessages(const QuietVtkMessages&) = delete;
-    QuietVtkMessages& operator=(const QuietVtkMessages&) = delete;
-
-private:
-    bool was_on_;
+    static VtkMessageCatcher* New() { return new VtkMessageCatcher; }
+    void Execute(vtkObject*, unsigned long, void*) override {}
+    void watch(vtkObject& object) {
+        object.AddObserver(vtkCommand::ErrorEvent, this);
+        object.AddObserver(vtkCommand::WarningEvent, this);
+    }
 };
 
 /// What a VTK error code means for a user ("the disk is full"), for the one-line message.
@@ -35,13 +39,13 @@ void write_whole(Writer& writer, const std::filesystem::path& file) {
     const auto partial = partial_path(file);
     writer.SetFileName(partial.c_str());
     bool written = true;
-    {
-        QuietVtkMessages quiet;
-        if constexpr (std::is_same_v<decltype(writer.Write()), void>) {
-            writer.Write();
-        } else {
-            written = writer.Write() == 1;
-        }
+    vtkNew<VtkMessageCatcher> quiet;
+    quiet->watch(writer);
+    quiet->watch(*writer.GetExecutive());  // which reports the writer's failure again
+    if constexpr (std::is_same_v<decltype(writer.Write()), void>) {
+        writer.Write();
+    } else {
+        written = writer.Write() == 1;
     }
     const unsigned long code = writer.GetErrorCode();
     if (!written || code != 0) {

@@ -1,0 +1,322 @@
+#include "visual_pipeline.hpp"
+
+#include <sched.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+
+#include "sph/io/byte_codec.hpp"
+#include "sph/io/files.hpp"
+#include "sph/io/text.hpp"
+#include "sph/model/integrator.hpp"
+#include "sph/render/headless_display.hpp"
+#include "sph/render/png_file.hpp"
+
+namespace sph::visuals {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// The cores this process may run on, less the one its solver steps on: the encoders' default.
+std::size_t idle_cores() {
+    cpu_set_t allowed;
+    const int cores = sched_getaffinity(0, sizeof allowed, &allowed) == 0 ? CPU_COUNT(&allowed) : 1;
+    return static_cast<std::size_t>(std::max(1, cores - 1));
+}
+
+std::string numbered(const char* stem, long number, const char* extension) {
+    char name[64];
+    std::snprintf(name, sizeof name, "%s_%06ld.%s", stem, number, extension);
+    return name;
+}
+
+// The colour range of the run when the scene gives none, from its scales: the speed of a free
+// fall from the highest particle, and the compression that speed causes at sound speed sqrt(k).
+std::array<double, 2> default_range(const Scene& scene, const Particles& initial) {
+    const ModelParams& p = scene.params;
+    const double g = scene.terms.has(Term::gravity) ? p.g : 0.0;
+    double fall = 0.0, fastest = 0.0;
+    for (std::size_t i = 0; i < initial.size(); ++i) {
+        fall = std::max(fall, fall_height(scene.box, p.h, g, initial.y[i]));
+        fastest = std::max(fastest, std::hypot(initial.vx[i], initial.vy[i]));
+    }
+    const double speed = std::sqrt(2 * std::abs(g) * fall) + fastest;
+    const double compression = p.k > 0 ? std::clamp(speed / std::sqrt(p.k), 0.01, 0.5) : 0.05;
+    switch (scene.visuals.color_by) {
+        case ColorField::speed:
+            return {0.0, speed > 0 ? speed : 1.0};
+        case ColorField::density:
+            return {p.rho0 * (1 - compression), p.rho0 * (1 + 2 * compression)};
+        case ColorField::pressure:
+            return {-p.k * p.rho0 * compression, 2 * p.k * p.rho0 * compression};
+    }
+    return {0.0, 1.0};
+}
+
+}  // namespace
+
+VisualPipeline::VisualPipeline(const RunConfig& config, Wanted wanted)
+    : config_(config), wanted_(wanted), pvd_(config.output_dir / "particles.pvd") {
+    if (wanted_.frames) fs::create_directories(config_.output_dir / "frames");
+    if (wanted_.vtp) fs::create_directories(config_.output_dir / "vtp");
+    if (wanted_.stream) {
+        movie_ = std::make_unique<render::MovieStream>(config_.output_dir, config.scene.visuals.width,
+                                                       config.scene.visuals.height);
+    }
+    const std::size_t encoders = config.encoders > 0 ? config.encoders : idle_cores();
+    statistics_.encoders = encoders;
+    // Each encoder holds a frame's PNG and .vtp jobs and has as many waiting: a frame of
+    // 1024 x 1024 is 3 MB.
+    encoders_ = std::make_unique<render::OutputWorker>(4 * encoders, encoders);
+    worker_ = std::make_unique<render::OutputWorker>(2);
+}
+
+VisualPipeline::~VisualPipeline() {
+    // A window on an X server that went away cannot be closed (Xlib would wait for the
+    // server forever): it is left to the end of the process.
+    if (render::display_was_lost()) (void)renderer_.release();
+    // The frame pipeline holds a GL context made on the worker: release it there too.
+    try {
+        worker_->submit([this] { renderer_.reset(); });
+    } catch (...) {  // the worker failed earlier; the renderer then goes with this object
+    }
+}
+
+Statistics VisualPipeline::statistics() const {
+    const std::lock_guard<std::mutex> lock(statistics_mutex_);
+    return statistics_;
+}
+
+void VisualPipeline::snapshot(Particles all, double time) {
+    if (!series_cleared_) clear_series_from(frame_);
+    if (frame_ == 0) {
+        const Scene& scene = config_.scene;
+        style_ = {scene.visuals.color_by,
+                  scene.visuals.color_range,
+                  scene.visuals.width,
+                  scene.visuals.height,
+                  scene.params.h,
+                  valid_utf8(scene.name),
+                  scene.box};
+        if (style_.range[0] == style_.range[1]) style_.range = default_range(scene, all);
+    }
+    auto samples =
+        config_.scene.visuals.refresh_energy_plot && wanted_.plot ? samples_ : std::vector<render::EnergySample>{};
+    submit([this, all = std::make_shared<const Particles>(std::move(all)), time, frame = frame_++,
+            samples = std::move(samples)] {
+        write(all, time, frame);
+        if (!samples.empty()) plot(samples);
+    });
+}
+
+void VisualPipeline::submit_plot() {
+    submit([this, samples = samples_] { plot(samples); });
+}
+
+std::string VisualPipeline::saved_series() {
+    drain();  // every file of the series so far is whole before a checkpoint counts on it
+    return series_up_to(frame_);
+}
+
+std::string VisualPipeline::saved_series_after_failure() {
+    worker_->settle();
+    encoders_->settle();
+    return series_up_to(statistics().whole_frames);
+}
+
+void VisualPipeline::resume_series(const std::string& saved) {
+    if (saved.empty()) return;  // no series then: this one starts at the restart
+    ByteReader in(saved);
+    frame_ = static_cast<long>(in.i64());
+    count([&](Statistics& s) {
+        s.whole_frames = frame_;
+        s.whole_later.clear();
+    });
+    const Scene& scene = config_.scene;
+    style_ = {scene.visuals.color_by,
+              {in.f64(), in.f64()},
+              scene.visuals.width,
+              scene.visuals.height,
+              scene.params.h,
+              valid_utf8(scene.name),
+              scene.box};
+    render::PvdCollection::Entries entries(in.u64());
+    for (auto& [time, file] : entries) {
+        time = in.f64();
+        file = in.text();
+    }
+    {
+        const std::lock_guard<std::mutex> lock(series_mutex_);
+        next_in_series_ = static_cast<long>(entries.size());
+        if (wanted_.vtp) pvd_.restore(std::move(entries));
+    }
+    clear_series_from(frame_);
+}
+
+std::string VisualPipeline::saved_samples() const {
+    ByteWriter out;
+    out.u64(samples_.size());
+    for (const auto& s : samples_) {
+        for (const double v : {s.time, s.kinetic, s.potential, s.total}) out.f64(v);
+    }
+    return out.take();
+}
+
+void VisualPipeline::resume_samples(const std::string& saved) {
+    if (saved.empty()) return;
+    ByteReader in(saved);
+    samples_.resize(in.u64());
+    for (auto& s : samples_) s = {in.f64(), in.f64(), in.f64(), in.f64()};
+}
+
+void VisualPipeline::drain() {
+    const auto start = Clock::now();
+    worker_->finish();  // first: its jobs hand frames to the encoders
+    encoders_->finish();
+    count([&](Statistics& s) { s.waiting_seconds += seconds_since(start); });
+}
+
+std::string VisualPipeline::series_up_to(long next) const {
+    ByteWriter out;
+    out.i64(next);
+    out.f64(style_.range[0]);
+    out.f64(style_.range[1]);
+    const std::lock_guard<std::mutex> lock(series_mutex_);
+    const auto& entries = pvd_.entries();
+    const std::size_t kept = std::min(entries.size(), static_cast<std::size_t>(next));
+    out.u64(kept);
+    for (std::size_t k = 0; k < kept; ++k) {
+        out.f64(entries[k].first);
+        out.text(entries[k].second);
+    }
+    return out.take();
+}
+
+void VisualPipeline::clear_series_from(long first) {
+    const auto clear = [first](const fs::path& dir, const std::regex& pattern) {
+        if (!fs::is_directory(dir)) return;
+        for (const auto& entry : fs::directory_iterator(dir)) {
+            std::smatch match;
+            const std::string name = entry.path().filename().string();
+            if (std::regex_match(name, match, pattern) && std::stol(match[1]) >= first) fs::remove(entry.path());
+        }
+    };
+    if (wanted_.frames) clear(config_.output_dir / "frames", std::regex(R"(frame_(\d{6})\.png(\.partial)?)"));
+    if (wanted_.vtp) clear(config_.output_dir / "vtp", std::regex(R"(particles_(\d{6})\.vtp(\.partial)?)"));
+    series_cleared_ = true;
+}
+
+void VisualPipeline::submit(render::OutputWorker::Job job) {
+    const auto start = Clock::now();
+    worker_->submit(std::move(job));
+    count([&](Statistics& s) { s.waiting_seconds += seconds_since(start); });
+}
+
+void VisualPipeline::write(const std::shared_ptr<const Particles>& all, double time, long frame) {
+    if (wanted_.vtp) {
+        encoders_->submit([this, all, time, frame] {
+            const auto start = Clock::now();
+            const std::string name = numbered("particles", frame, "vtp");
+            render::write_vtp(*all, config_.output_dir / "vtp" / name);
+            add_to_series(frame, time, "vtp/" + name);
+            count([&](Statistics& s) {
+                s.vtp_seconds += seconds_since(start);
+                ++s.vtp_files;
+                part_written(s, frame);
+            });
+        });
+    }
+    if (!wanted_.renders()) return;
+    if (!renderer_) renderer_ = std::make_unique<render::FrameRenderer>(style_);
+    auto start = Clock::now();
+    renderer_->render(*all, time);
+    count([&](Statistics& s) { s.render_seconds += seconds_since(start); });
+    start = Clock::now();
+    render::RgbImage image = spare_image();
+    renderer_->read_pixels(image);
+    count([&](Statistics& s) { s.readback_seconds += seconds_since(start); });
+    if (movie_) movie_->add(image);  // here, in frame order
+    if (!wanted_.frames) {
+        give_back(std::move(image));
+        return;
+    }
+    encoders_->submit([this, image = std::move(image), frame]() mutable {
+        const auto encoding = Clock::now();
+        const std::vector<std::uint8_t> png = render::encode_png(image);
+        give_back(std::move(image));
+        const auto writing = Clock::now();
+        render::write_png(png, config_.output_dir / "frames" / numbered("frame", frame, "png"));
+        count([&](Statistics& s) {
+            s.encode_seconds += std::chrono::duration<double>(writing - encoding).count();
+            s.png_write_seconds += seconds_since(writing);
+            ++s.frames;
+            part_written(s, frame);
+        });
+    });
+}
+
+void VisualPipeline::finish_movie() {
+    drain();
+    if (movie_) movie_->finish();
+}
+
+// Encoders write the .vtp files in any order; the .pvd lists them in frame order, each once the
+// files before it are listed, so that it never names a file that is not whole.
+void VisualPipeline::add_to_series(long frame, double time, const std::string& file) {
+    const std::lock_guard<std::mutex> lock(series_mutex_);
+    waiting_for_series_.emplace(frame, std::make_pair(time, file));
+    while (!waiting_for_series_.empty() && waiting_for_series_.begin()->first == next_in_series_) {
+        const auto& [entry_time, entry_file] = waiting_for_series_.begin()->second;
+        pvd_.add(entry_time, entry_file);
+        waiting_for_series_.erase(waiting_for_series_.begin());
+        ++next_in_series_;
+    }
+}
+
+// Frames' buffers go round between the render thread and the encoders: a fresh 3 MB buffer per
+// frame costs its page faults every time.
+render::RgbImage VisualPipeline::spare_image() {
+    const std::lock_guard<std::mutex> lock(spare_mutex_);
+    if (spare_images_.empty()) return {};
+    render::RgbImage image = std::move(spare_images_.back());
+    spare_images_.pop_back();
+    return image;
+}
+
+void VisualPipeline::give_back(render::RgbImage image) {
+    const std::lock_guard<std::mutex> lock(spare_mutex_);
+    spare_images_.push_back(std::move(image));
+}
+
+void VisualPipeline::part_written(Statistics& s, long frame) const {
+    const int parts = (wanted_.vtp ? 1 : 0) + (wanted_.frames ? 1 : 0);
+    if (++s.parts_written[frame] < parts) return;
+    s.parts_written.erase(frame);
+    s.whole_later.insert(frame);
+    while (!s.whole_later.empty() && *s.whole_later.begin() == s.whole_frames) {
+        s.whole_later.erase(s.whole_later.begin());
+        ++s.whole_frames;
+    }
+}
+
+void VisualPipeline::plot(const std::vector<render::EnergySample>& samples) {
+    if (samples.size() < 2) return;  // a curve needs two points (a run of T = 0 has one)
+    const auto start = Clock::now();
+    render::draw_energy_plot(samples, valid_utf8(config_.scene.name), config_.scene.visuals.width,
+                             config_.scene.visuals.height, config_.output_dir / "energy.png");
+    count([&](Statistics& s) {
+        s.plot_seconds += seconds_since(start);
+        ++s.plots;
+    });
+}
+
+}  // namespace sph::visuals

@@ -1,0 +1,124 @@
+#pragma once
+// The VTK outputs' machinery on rank 0, behind the observers of visual_outputs.cpp.
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "sph/data/particles.hpp"
+#include "sph/io/run_config.hpp"
+#include "sph/render/energy_plot.hpp"
+#include "sph/render/frame_renderer.hpp"
+#include "sph/render/movie.hpp"
+#include "sph/render/output_worker.hpp"
+#include "sph/render/png_file.hpp"
+#include "sph/render/vtp_series.hpp"
+#include "sph/run/run_view.hpp"
+
+namespace sph::visuals {
+
+// What the workers measured.
+struct Statistics {
+    long frames = 0, vtp_files = 0, plots = 0;
+    double render_seconds = 0, readback_seconds = 0, encode_seconds = 0, png_write_seconds = 0;
+    double vtp_seconds = 0, plot_seconds = 0;
+    double waiting_seconds = 0;         ///< the solver's wait for the workers (on the ranks' side)
+    long whole_frames = 0;              ///< snapshots numbered below it are written whole
+    std::set<long> whole_later;         ///< snapshots numbered above it written whole (encoders finish in any order)
+    std::map<long, int> parts_written;  ///< of the snapshots not yet whole: files written (.vtp, PNG)
+    std::size_t encoders = 0;
+};
+
+struct Wanted {
+    bool frames, vtp, plot, movie;
+    bool stream = false;  ///< --movie without PNG frames: rendered frames go straight to ffmpeg
+    bool renders() const { return frames || stream; }
+};
+
+// What the visual observers share on rank 0: the render thread, which owns every VTK object and
+// writes the .vtp series (at most two snapshots in flight), the encoders, which write the frames,
+// and what they measured.
+class VisualPipeline {
+public:
+    VisualPipeline(const RunConfig& config, Wanted wanted);
+
+    ~VisualPipeline();
+    VisualPipeline(const VisualPipeline&) = delete;
+    VisualPipeline& operator=(const VisualPipeline&) = delete;
+
+    // Read while the worker runs (run.json is written at the start and at every checkpoint).
+    Statistics statistics() const;
+
+    void record(double time, const Energies& e) { samples_.push_back({time, e.kinetic, e.potential, e.total}); }
+
+    // A .vtp file and a frame of the gathered particles, and the energy plot so far when the scene
+    // redraws it at every frame.
+    void snapshot(Particles all, double time);
+
+    void submit_plot();
+
+    // What the series needs to continue after a restart: the next frame's number, the colour
+    // range (from the initial state unless the scene gives one) and the .pvd's entries.
+    std::string saved_series();
+    // After a failure (a lost display, a failed write): the series as far as it is whole, which
+    // a restart continues with the next frame numbers from its checkpoint's state on.
+    std::string saved_series_after_failure();
+    void resume_series(const std::string& saved);
+    std::string saved_samples() const;
+    void resume_samples(const std::string& saved);
+
+    // Waits until every file is written; rethrows the workers' first failure.
+    void drain();
+    // Ends the streamed movie (Wanted::stream), after every frame.
+    void finish_movie();
+
+private:
+    // The next frame's number, the colour range and the .pvd's entries of the frames before `next`.
+    std::string series_up_to(long next) const;
+
+    // Frames and .vtp files numbered from `first` on are an earlier run's (or came after the
+    // checkpoint a run continues from): they would join this run's series.
+    void clear_series_from(long first);
+
+    void submit(render::OutputWorker::Job job);
+
+    // On the worker thread: the only thread that touches VTK. The frame's pixels go to an
+    // encoder, so that the next frame renders while this one is encoded and written.
+    void write(const std::shared_ptr<const Particles>& all, double time, long frame);
+    void add_to_series(long frame, double time, const std::string& file);
+
+    void part_written(Statistics& s, long frame) const;
+    render::RgbImage spare_image();
+    void give_back(render::RgbImage image);
+
+    void plot(const std::vector<render::EnergySample>& samples);
+
+    const RunConfig& config_;
+    Wanted wanted_;
+    template <typename Change>
+    void count(Change&& change) {
+        const std::lock_guard<std::mutex> lock(statistics_mutex_);
+        change(statistics_);
+    }
+    mutable std::mutex statistics_mutex_;
+    Statistics statistics_;
+    mutable std::mutex series_mutex_;  // the .pvd, which encoders add to
+    render::PvdCollection pvd_;
+    std::map<long, std::pair<double, std::string>> waiting_for_series_;
+    long next_in_series_ = 0;
+    render::FrameStyle style_;
+    std::vector<render::EnergySample> samples_;
+    long frame_ = 0;
+    bool series_cleared_ = false;
+    std::unique_ptr<render::MovieStream> movie_;  // fed by the render thread
+    std::mutex spare_mutex_;
+    std::vector<render::RgbImage> spare_images_;
+    std::unique_ptr<render::FrameRenderer> renderer_;
+    std::unique_ptr<render::OutputWorker> encoders_;  // joined after the worker, which feeds them
+    std::unique_ptr<render::OutputWorker> worker_;    // last: joined first, while the rest still exists
+};
+
+}  // namespace sph::visuals
