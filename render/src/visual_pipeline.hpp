@@ -38,9 +38,9 @@ struct Wanted {
     bool renders() const { return frames || stream; }
 };
 
-// What the visual observers share on rank 0: the render thread, which owns every VTK object and
-// writes the .vtp series (at most two snapshots in flight), the encoders, which write the frames,
-// and what they measured.
+// What the visual observers share on rank 0: the render thread, which owns every GL object and
+// renders the frames (at most two snapshots in flight), the encoders, which write the PNG and
+// .vtp files, the movie stream, and what they measured.
 class VisualPipeline {
 public:
     VisualPipeline(const RunConfig& config, Wanted wanted);
