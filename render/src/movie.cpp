@@ -151,6 +151,7 @@ MovieStream::~MovieStream() {
     if (child_ <= 0) return;
     // Not finished (the run stopped or failed): a movie of part of a run is no movie.
     close(input_);
+    input_ = -1;
     kill(child_, SIGTERM);
     int status = 0;
     waitpid(child_, &status, 0);
@@ -171,7 +172,9 @@ void MovieStream::add(const RgbImage& frame) {
 }
 
 void MovieStream::finish() {
-    close(input_);  // the end of the movie
+    if (child_ <= 0) return;  // finished already (observers may finish twice after a failure)
+    close(input_);            // the end of the movie
+    input_ = -1;
     const int status = wait_for(child_);
     child_ = 0;
     std::error_code ignored;

@@ -65,7 +65,12 @@ void write_vtp(const Particles& particles, const std::filesystem::path& file) {
 
 void PvdCollection::add(double time, const std::string& relative_path) {
     entries_.emplace_back(time, relative_path);
-    write();
+    try {
+        write();
+    } catch (...) {  // not listed: a later add must not list it twice
+        entries_.pop_back();
+        throw;
+    }
 }
 
 void PvdCollection::restore(Entries entries) {
