@@ -224,7 +224,7 @@ std::vector<std::array<double, 2>> line_pixels(const std::vector<std::array<doub
         kept.push_back(points[begin]);
         const auto [first, second] = std::minmax(lowest, highest);
         for (const std::size_t k : {first, second, end - 1}) {
-            if (k != begin && (kept.empty() || kept.back() != points[k])) kept.push_back(points[k]);
+            if (k != begin && kept.back() != points[k]) kept.push_back(points[k]);
         }
         begin = end;
     }

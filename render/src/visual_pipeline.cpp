@@ -130,7 +130,7 @@ std::string VisualPipeline::saved_series() {
 std::string VisualPipeline::saved_series_after_failure() {
     worker_->settle();
     encoders_->settle();
-    return series_up_to(statistics().whole_frames);
+    return series_up_to(statistics().whole.next());
 }
 
 void VisualPipeline::resume_series(const std::string& saved) {
@@ -138,8 +138,7 @@ void VisualPipeline::resume_series(const std::string& saved) {
     ByteReader in(saved);
     frame_ = static_cast<long>(in.i64());
     count([&](Statistics& s) {
-        s.whole_frames = frame_;
-        s.whole_later.clear();
+        s.whole.continue_at(frame_);
     });
     const Scene& scene = config_.scene;
     style_ = {scene.visuals.color_by,
@@ -156,7 +155,7 @@ void VisualPipeline::resume_series(const std::string& saved) {
     }
     {
         const std::lock_guard<std::mutex> lock(series_mutex_);
-        next_in_series_ = static_cast<long>(entries.size());
+        series_order_.continue_at(static_cast<long>(entries.size()));
         if (wanted_.vtp) pvd_.restore(std::move(entries));
     }
     clear_series_from(frame_);
@@ -273,13 +272,7 @@ void VisualPipeline::finish_movie() {
 // files before it are listed, so that it never names a file that is not whole.
 void VisualPipeline::add_to_series(long frame, double time, const std::string& file) {
     const std::lock_guard<std::mutex> lock(series_mutex_);
-    waiting_for_series_.emplace(frame, std::make_pair(time, file));
-    while (!waiting_for_series_.empty() && waiting_for_series_.begin()->first == next_in_series_) {
-        const auto& [entry_time, entry_file] = waiting_for_series_.begin()->second;
-        pvd_.add(entry_time, entry_file);
-        waiting_for_series_.erase(waiting_for_series_.begin());
-        ++next_in_series_;
-    }
+    series_order_.arrive(frame, {time, file}, [this](const auto& entry) { pvd_.add(entry.first, entry.second); });
 }
 
 // Frames' buffers go round between the render thread and the encoders: a fresh 3 MB buffer per
@@ -301,11 +294,7 @@ void VisualPipeline::part_written(Statistics& s, long frame) const {
     const int parts = (wanted_.vtp ? 1 : 0) + (wanted_.frames ? 1 : 0);
     if (++s.parts_written[frame] < parts) return;
     s.parts_written.erase(frame);
-    s.whole_later.insert(frame);
-    while (!s.whole_later.empty() && *s.whole_later.begin() == s.whole_frames) {
-        s.whole_later.erase(s.whole_later.begin());
-        ++s.whole_frames;
-    }
+    s.whole.arrive(frame, {}, [](std::monostate) {});
 }
 
 void VisualPipeline::plot(const std::vector<render::EnergySample>& samples) {

@@ -4,8 +4,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <set>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "sph/data/particles.hpp"
@@ -17,6 +17,7 @@
 #include "sph/render/png_file.hpp"
 #include "sph/render/vtp_series.hpp"
 #include "sph/run/run_view.hpp"
+#include "in_frame_order.hpp"
 
 namespace sph::visuals {
 
@@ -26,9 +27,8 @@ struct Statistics {
     double render_seconds = 0, readback_seconds = 0, encode_seconds = 0, png_write_seconds = 0;
     double vtp_seconds = 0, plot_seconds = 0;
     double waiting_seconds = 0;         ///< the solver's wait for the workers (on the ranks' side)
-    long whole_frames = 0;              ///< snapshots numbered below it are written whole
-    std::set<long> whole_later;         ///< snapshots numbered above it written whole (encoders finish in any order)
-    std::map<long, int> parts_written;  ///< of the snapshots not yet whole: files written (.vtp, PNG)
+    InFrameOrder<std::monostate> whole;  ///< snapshots written whole; whole.next(): all below it are
+    std::map<long, int> parts_written;   ///< of the snapshots not yet whole: files written (.vtp, PNG)
     std::size_t encoders = 0;
 };
 
@@ -107,8 +107,7 @@ private:
     Statistics statistics_;
     mutable std::mutex series_mutex_;  // the .pvd, which encoders add to
     render::PvdCollection pvd_;
-    std::map<long, std::pair<double, std::string>> waiting_for_series_;
-    long next_in_series_ = 0;
+    InFrameOrder<std::pair<double, std::string>> series_order_;
     render::FrameStyle style_;
     std::vector<render::EnergySample> samples_;
     long frame_ = 0;

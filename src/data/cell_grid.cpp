@@ -90,15 +90,14 @@ void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::u
 
 void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std::size_t rows) {
     // Histogram, exclusive prefix sum, stable scatter: slots in (row, column, slot) order.
+    const auto cell_in_box = [&](std::uint32_t slot) {
+        return (row_of_[slot] - row_min) * columns + (column_of_[slot] - column_min);
+    };
     count_.assign(columns * rows + 1, 0);
-    for (const std::uint32_t slot : order_) {
-        const std::size_t cell = (row_of_[slot] - row_min) * columns + (column_of_[slot] - column_min);
-        column_of_[slot] = static_cast<std::uint32_t>(cell);  // the column is not needed again
-        ++count_[cell + 1];
-    }
+    for (const std::uint32_t slot : order_) ++count_[cell_in_box(slot) + 1];
     for (std::size_t c = 0; c < columns * rows; ++c) count_[c + 1] += count_[c];
     sorted_.resize(order_.size());
-    for (const std::uint32_t slot : order_) sorted_[count_[column_of_[slot]]++] = slot;
+    for (const std::uint32_t slot : order_) sorted_[count_[cell_in_box(slot)]++] = slot;
     order_.swap(sorted_);
     // After the scatter, count_[c] is where cell c + 1 starts.
     std::uint32_t begin = 0;
