@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <random>
 #include <set>
@@ -149,6 +150,23 @@ TEST(CellGrid, OrdersParticlesByCellThenId) {
     }
 }
 
+// Binned, with densities, pressures and the accelerations of `terms` as a step computes them.
+struct Evaluated {
+    Particles particles;
+    PairList pairs;
+    std::vector<double> volume;
+};
+Evaluated evaluate_on_the_grid(const PointSet& set, std::uint64_t seed, const ModelParams& params, const Terms& terms,
+                               double mass) {
+    Evaluated e{make_particles(set.points, seed), {}, {}};
+    CellGrid grid(params.h);
+    grid.bin(e.particles);
+    compute_density(e.particles, grid, Kernels(params.h), mass, e.pairs);
+    compute_pressure(e.particles, params.k, params.rho0, mass, e.volume);
+    Accelerations(params, terms).compute(e.particles, e.pairs, e.volume);
+    return e;
+}
+
 TEST(CellGrid, DensityAndAccelerationsMatchTheAllPairsOracleForEverySubsetOfTheTerms) {
     ModelParams params;
     // Every subset of the terms is its own instantiation of the pair loop.
@@ -160,15 +178,8 @@ TEST(CellGrid, DensityAndAccelerationsMatchTheAllPairsOracleForEverySubsetOfTheT
         SCOPED_TRACE("terms: " + words_of(terms));
         for (const auto& set : point_sets()) {
             params.h = set.h;
-            const Kernels kernels(params.h);
-            Particles particles = make_particles(set.points, 13);
-            CellGrid grid(params.h);
-            grid.bin(particles);
             const double mass = 0.07;
-            compute_density(particles, grid, kernels, mass);
-            std::vector<double> volume;
-            compute_pressure(particles, params.k, params.rho0, mass, volume);
-            Accelerations(params, terms).compute(particles, grid, volume);
+            const Particles particles = evaluate_on_the_grid(set, 13, params, terms, mass).particles;
             const auto truth = oracle::evaluate(particles, params, terms, mass);
             for (std::size_t i = 0; i < particles.size(); ++i) {
                 EXPECT_NEAR(particles.rho[i], truth.rho[i], 1e-12 * truth.rho[i]) << set.name;
@@ -179,6 +190,60 @@ TEST(CellGrid, DensityAndAccelerationsMatchTheAllPairsOracleForEverySubsetOfTheT
                 EXPECT_TRUE(std::isfinite(particles.ax[i]) && std::isfinite(particles.ay[i])) << set.name;
             }
         }
+    }
+}
+
+// The pair list visits each pair once and gives both particles their terms; the sums must keep
+// the bits of summing each particle's neighbours on its own, in slot order (pair_list.hpp). The
+// truth here is that sum over every other particle in slot order, with the pair functions of
+// kernels.hpp; particles outside the support add exact zeros, which leave the bits alone.
+TEST(CellGrid, ThePairPassesGiveTheBitsOfEachParticlesOwnSumInSlotOrder) {
+    ModelParams params;
+    const Terms terms = all_of<Term>();
+    for (const auto& set : point_sets()) {
+        params.h = set.h;
+        const Kernels kernels(params.h);
+        const double mass = 0.07;
+        const auto [particles, pairs, volume] = evaluate_on_the_grid(set, 17, params, terms, mass);
+
+        const std::size_t n = particles.size();
+        const auto& x = particles.x;
+        const auto& y = particles.y;
+        const auto bits = [](double value) { return std::bit_cast<std::uint64_t>(value); };
+        std::size_t mismatches = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            double density = 0.0;
+            double pressure_x = 0.0, pressure_y = 0.0, viscous_x = 0.0, viscous_y = 0.0;
+            for (std::size_t j = 0; j < n; ++j) {
+                const double dx = x[i] - x[j], dy = y[i] - y[j];
+                const double r2 = dx * dx + dy * dy;
+                density += kernels.density_shape(r2);
+                if (j == i) continue;
+                const bool in_support = r2 < kernels.h2;
+                const double q = std::sqrt(r2) * kernels.inverse_h;
+                const double s_p = pressure_pair(in_support && r2 > 0.0, q, volume[j], particles.p[i], particles.p[j]);
+                pressure_x += s_p * dx;
+                pressure_y += s_p * dy;
+                const double s_v = viscous_pair(in_support, q, volume[j]);
+                viscous_x += s_v * (particles.vx[i] - particles.vx[j]);
+                viscous_y += s_v * (particles.vy[i] - particles.vy[j]);
+            }
+            const double rho = mass * kernels.density_coefficient * density;
+            double force_x = 0.0, force_y = 0.0;
+            force_x += pressure_scale(kernels) * pressure_x;
+            force_y += pressure_scale(kernels) * pressure_y;
+            force_x += viscous_scale(kernels, params.mu) * viscous_x;
+            force_y += viscous_scale(kernels, params.mu) * viscous_y;
+            force_y += -rho * params.g;
+            mismatches += bits(particles.rho[i]) != bits(rho);
+            mismatches += bits(particles.ax[i]) != bits(force_x / rho);
+            mismatches += bits(particles.ay[i]) != bits(force_y / rho);
+        }
+        EXPECT_EQ(mismatches, 0u) << set.name;
+        // The list holds each interacting pair once: half of the oracle's neighbour count.
+        std::size_t neighbours = 0;
+        for (const auto& list : oracle::neighbours(particles, params.h)) neighbours += list.size();
+        EXPECT_EQ(2 * pairs.first.back(), neighbours) << set.name;
     }
 }
 

@@ -13,10 +13,18 @@
 namespace sph {
 namespace {
 
+// Every case adds its terms to an ExactSum one by one and through ExactSumBins: the two must
+// give the same bits.
 double exact_sum_of(const std::vector<double>& values) {
     ExactSum sum;
-    for (const double v : values) sum.add(v);
-    return sum.value();
+    ExactSumBins bins;
+    for (const double v : values) {
+        sum.add(v);
+        bins.add(v);
+    }
+    const double one_by_one = sum.value(), binned = bins.sum().value();
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(binned), std::bit_cast<std::uint64_t>(one_by_one));
+    return one_by_one;
 }
 
 TEST(ExactSum, CancellationThatNaiveSummationLoses) {
@@ -78,6 +86,22 @@ TEST(ExactSum, SameBitsInAnyOrderAndAnySplit) {
     long double wide = 0;
     for (const double v : values) wide += v;
     EXPECT_NEAR(reference, static_cast<double>(wide), 1e-12 * std::abs(reference));
+}
+
+// The bins hold 1024 of the largest mantissas of one exponent before they empty into the sum.
+TEST(ExactSum, BinsFullOfTheLargestMantissasOfOneExponent) {
+    const double largest = std::nextafter(2.0, 0.0);  // (2^53 - 1) * 2^-52
+    for (const double sign : {1.0, -1.0}) {
+        for (const std::size_t count : {1023u, 1024u, 1025u, 5000u}) {
+            const std::vector<double> values(count, sign * largest);
+            // count * (2^53 - 1) * 2^-52 is exact in a long double's 64-bit mantissa.
+            const long double truth = static_cast<long double>(count) * sign * largest;
+            EXPECT_EQ(exact_sum_of(values), static_cast<double>(truth)) << count;
+        }
+    }
+    // Subnormals (the bin of exponent 0, no implicit bit) beside normal numbers.
+    const double subnormal = std::numeric_limits<double>::denorm_min() * 3;
+    EXPECT_EQ(exact_sum_of({subnormal, 1.0, subnormal, -1.0}), 2 * subnormal);
 }
 
 }  // namespace

@@ -1,28 +1,52 @@
 #include "sph/model/density.hpp"
 
+#include <algorithm>
+
 namespace sph {
 
-void compute_density(Particles& particles, const CellGrid& grid, const Kernels& kernels, double mass) {
+void compute_density(Particles& particles, const CellGrid& grid, const Kernels& kernels, double mass, PairList& pairs) {
+    const std::size_t n = particles.size();
     const double* __restrict x = particles.x.data();
     const double* __restrict y = particles.y.data();
     double* __restrict rho = particles.rho.data();
     const double scale = mass * kernels.density_coefficient;
+    const double h2 = kernels.h2;
+    const double self = kernels.density_shape(0.0);
+    // rho[j] holds the partial sum of j's neighbours below it until j's own turn (pair_list.hpp).
+    std::fill(rho, rho + n, 0.0);
+    pairs.first.resize(n + 1);
+    std::size_t count = 0;
     for (const Cell& cell : grid.cells()) {
         const Neighbourhood around = cell.around;
+        // Room for every candidate of every particle of the cell, at most.
+        std::size_t candidates = 0;
+        for (int k = 0; k < around.count; ++k) candidates += around.rows[k].end - around.rows[k].begin;
+        const std::size_t room = count + candidates * (cell.particles.end - cell.particles.begin);
+        if (pairs.partner.size() < room) pairs.partner.resize(2 * room);
+        std::uint32_t* __restrict partner = pairs.partner.data();
         for (std::uint32_t i = cell.particles.begin; i < cell.particles.end; ++i) {
+            pairs.first[i] = count;
             const double xi = x[i], yi = y[i];
-            double sum = 0.0;
+            double sum = rho[i] + self;
             for (int k = 0; k < around.count; ++k) {
                 const std::uint32_t end = around.rows[k].end;
-                for (std::uint32_t j = around.rows[k].begin; j < end; ++j) {
+                // The candidates above i: the rows below it hold none, its own row those after it.
+                for (std::uint32_t j = std::max(around.rows[k].begin, i + 1); j < end; ++j) {
                     const double dx = xi - x[j];
                     const double dy = yi - y[j];
-                    sum += kernels.density_shape(dx * dx + dy * dy);
+                    const double r2 = dx * dx + dy * dy;
+                    const double shape = kernels.density_shape(r2);
+                    sum += shape;
+                    rho[j] += shape;
+                    // Every candidate is written; only those in the support advance the count.
+                    partner[count] = j;
+                    count += r2 < h2;
                 }
             }
             rho[i] = scale * sum;
         }
     }
+    pairs.first[n] = count;
 }
 
 void compute_pressure(Particles& particles, double k, double rho0, double mass, std::vector<double>& volume) {

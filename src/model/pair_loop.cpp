@@ -5,6 +5,8 @@
 #include <tuple>
 #include <type_traits>
 #include <utility>
+#include <variant>
+#include <vector>
 
 #include "sph/data/names.hpp"
 #include "sph/model/terms.hpp"
@@ -30,62 +32,65 @@ static_assert(kinds_of(AllTerms{}) == all_of<Term>().bits(), "every Term needs e
 class Accelerations::Pass {
 public:
     virtual ~Pass() = default;
-    virtual void run(Particles& particles, const CellGrid& grid, const PairFields& fields) const = 0;
+    virtual void run(Particles& particles, const PairList& pairs, const PairFields& fields) = 0;
 };
 
 namespace {
 
-// The loop for the evaluators Ts, in this order. It walks the cells with plain loops rather than
-// through a visitor taking a lambda: with the lambda, GCC 12 kept the array pointers in memory and
-// the pass ran twice as slow. Candidates outside the support add exact zeros, which leave a sum's
-// bits unchanged: the result is the same as visiting only the interacting pairs, in the same order.
+// The loop for the evaluators Ts, in this order, over the step's interacting pairs. Each pair is
+// visited once and gives both of its particles their terms; a particle's sums are complete when
+// its own turn ends, because its partners below it have added theirs before (pair_list.hpp).
 template <typename... Ts>
 class PassOf final : public Accelerations::Pass {
 public:
     PassOf(const ModelParams& params, const Kernels& kernels) : kernels_(kernels), terms_(Ts({params, kernels_})...) {}
 
-    void run(Particles& particles, const CellGrid& grid, const PairFields& fields) const override {
+    void run(Particles& particles, const PairList& pairs, const PairFields& fields) override {
         constexpr bool any_pairwise = (false || ... || Ts::pairwise);
         if constexpr (any_pairwise) {
-            pair_pass(particles, grid, fields, std::index_sequence_for<Ts...>{});
+            pair_pass(particles, pairs, fields, std::index_sequence_for<Ts...>{});
         } else {
             body_pass(particles, fields, std::index_sequence_for<Ts...>{});
         }
     }
 
 private:
+    // A pair term's sums, one per particle; nothing for a body term.
+    template <typename T>
+    using SumsOf = std::conditional_t<T::pairwise, std::vector<typename T::Sum>, std::monostate>;
+
     template <std::size_t... I>
-    void pair_pass(Particles& particles, const CellGrid& grid, const PairFields& fields, std::index_sequence<I...>) const {
+    void pair_pass(Particles& particles, const PairList& pairs, const PairFields& fields, std::index_sequence<I...>) {
+        const std::uint32_t n = static_cast<std::uint32_t>(particles.size());
+        const std::tuple<typename Ts::Sum*...> sums{prepare<Ts>(std::get<I>(sums_), n)...};
         double* __restrict ax = particles.ax.data();
         double* __restrict ay = particles.ay.data();
-        const double h2 = kernels_.h2, inverse_h = kernels_.inverse_h;
-        // Local copies of the terms and the arrays: GCC 12 then keeps more of them in registers
-        // (the inner loop is 57 instructions instead of 61; without copies the pass ran 4 % more
-        // instructions than the hand-written loop it replaced, with them 1 % fewer, callgrind).
+        const std::size_t* first = pairs.first.data();
+        const std::uint32_t* partner = pairs.partner.data();
+        const double inverse_h = kernels_.inverse_h;
+        // Local copies of the terms and the arrays: GCC 12 then keeps more of them in registers.
         const std::tuple<Ts...> terms = terms_;
         const PairFields f = fields;
-        for (const Cell& cell : grid.cells()) {
-            const Neighbourhood around = cell.around;
-            for (std::uint32_t i = cell.particles.begin; i < cell.particles.end; ++i) {
-                const double xi = f.x[i], yi = f.y[i];
-                const std::tuple<typename Ts::Own...> own{std::get<I>(terms).own(i, f)...};
-                std::tuple<typename Ts::Sum...> sum{};
-                for (int k = 0; k < around.count; ++k) {
-                    const std::uint32_t end = around.rows[k].end;
-                    for (std::uint32_t j = around.rows[k].begin; j < end; ++j) {
-                        const double dx = xi - f.x[j];
-                        const double dy = yi - f.y[j];
-                        const double r2 = dx * dx + dy * dy;
-                        const bool in_support = (r2 < h2) & (j != i);
-                        const PairGeometry pair{dx, dy, r2, std::sqrt(r2) * inverse_h, in_support};
-                        (add(std::get<I>(terms), std::get<I>(sum), std::get<I>(own), pair, j, f), ...);
-                    }
-                }
-                Force force;
-                (std::get<I>(terms).apply(std::get<I>(sum), std::get<I>(own), f.rho[i], i, force), ...);
-                ax[i] = force.x / f.rho[i];
-                ay[i] = force.y / f.rho[i];
+        for (std::uint32_t i = 0; i < n; ++i) {
+            const double xi = f.x[i], yi = f.y[i];
+            const std::tuple<typename Ts::Own...> own{std::get<I>(terms).own(i, f)...};
+            std::tuple<typename Ts::Sum...> sum{load(std::get<I>(sums), i)...};
+            const std::size_t end = first[i + 1];
+            for (std::size_t k = first[i]; k < end; ++k) {
+                const std::uint32_t j = partner[k];
+                const double dx = xi - f.x[j];
+                const double dy = yi - f.y[j];
+                const double r2 = dx * dx + dy * dy;
+                const PairGeometry pair{dx, dy, r2, std::sqrt(r2) * inverse_h};
+                const std::tuple<typename Ts::Own...> other{std::get<I>(terms).own(j, f)...};
+                (add(std::get<I>(terms), std::get<I>(sum), std::get<I>(sums), std::get<I>(own), std::get<I>(other),
+                     pair, j),
+                 ...);
             }
+            Force force;
+            (std::get<I>(terms).apply(std::get<I>(sum), std::get<I>(own), f.rho[i], i, force), ...);
+            ax[i] = force.x / f.rho[i];
+            ay[i] = force.y / f.rho[i];
         }
     }
 
@@ -101,13 +106,33 @@ private:
         }
     }
 
+    template <typename T>
+    static typename T::Sum* prepare(SumsOf<T>& sums, std::uint32_t n) {
+        if constexpr (T::pairwise) {
+            sums.assign(n, typename T::Sum{});
+            return sums.data();
+        } else {
+            return nullptr;
+        }
+    }
+    template <typename Sum>
+    static Sum load(const Sum* sums, std::uint32_t i) {
+        if constexpr (std::is_empty_v<Sum>) {
+            return {};
+        } else {
+            return sums[i];
+        }
+    }
+
     template <typename T, typename Sum, typename Own>
-    static void add(const T& term, Sum& sum, const Own& own, const PairGeometry& pair, std::uint32_t j, const PairFields& f) {
-        if constexpr (T::pairwise) term.add(sum, own, pair, j, f);
+    static void add(const T& term, Sum& on_i, Sum* sums, const Own& i, const Own& j, const PairGeometry& pair,
+                    std::uint32_t slot_j) {
+        if constexpr (T::pairwise) term.add(on_i, sums[slot_j], i, j, pair);
     }
 
     Kernels kernels_;
     std::tuple<Ts...> terms_;
+    std::tuple<SumsOf<Ts>...> sums_;  // scratch, kept between steps so that a step allocates nothing
 };
 
 // The pass for the subset of AllTerms whose kinds are the bits of Mask.
@@ -148,11 +173,11 @@ Accelerations::~Accelerations() = default;
 Accelerations::Accelerations(Accelerations&&) noexcept = default;
 Accelerations& Accelerations::operator=(Accelerations&&) noexcept = default;
 
-void Accelerations::compute(Particles& particles, const CellGrid& grid, const std::vector<double>& volume,
-                            const double* viscous_vx, const double* viscous_vy) const {
+void Accelerations::compute(Particles& particles, const PairList& pairs, const std::vector<double>& volume,
+                            const double* viscous_vx, const double* viscous_vy) {
     const PairFields fields{particles.x.data(),   particles.y.data(), viscous_vx,   viscous_vy,
                             particles.p.data(),   particles.rho.data(), volume.data()};
-    pass_->run(particles, grid, fields);
+    pass_->run(particles, pairs, fields);
 }
 
 }  // namespace sph

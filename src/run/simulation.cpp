@@ -64,7 +64,7 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
     sum_all(comm_, {&density_sum});
     mass_ = static_cast<double>(global_count_) * scene_.params.rho0 / density_sum.value();
     // The positions (and the halo) are those of the first pass: only the densities change.
-    compute_density(particles_, grid_, kernels_, mass_);
+    compute_density(particles_, grid_, kernels_, mass_, pairs_);
     halo_.exchange_field(particles_.rho);
     compute_pressure(particles_, scene_.params.k, scene_.params.rho0, mass_, volume_);
     const double g = scene_.terms.has(Term::gravity) ? scene_.params.g : 0.0;
@@ -152,7 +152,7 @@ void Simulation::prepare_neighbours(double mass, bool balance) {
     }
     {
         auto timer = timers_.time(stage_.density);
-        compute_density(particles_, grid_, kernels_, mass);
+        compute_density(particles_, grid_, kernels_, mass, pairs_);
     }
     {
         auto timer = timers_.time(stage_.exchange_densities);
@@ -169,7 +169,7 @@ void Simulation::prepare_neighbours(double mass, bool balance) {
 void Simulation::compute_forces() {
     auto timer = timers_.time(stage_.forces);
     if (!predict_velocities_) {
-        accelerations_.compute(particles_, grid_, volume_);
+        accelerations_.compute(particles_, pairs_, volume_);
         return;
     }
     // Velocities at the whole step, predicted with the step before's acceleration: the viscous
@@ -187,7 +187,7 @@ void Simulation::compute_forces() {
         predicted_vx_[i] = particles_.vx[i] + half * previous_ax_[i];
         predicted_vy_[i] = particles_.vy[i] + half * previous_ay_[i];
     }
-    accelerations_.compute(particles_, grid_, volume_, predicted_vx_.data(), predicted_vy_.data());
+    accelerations_.compute(particles_, pairs_, volume_, predicted_vx_.data(), predicted_vy_.data());
 }
 
 void Simulation::survey_and_keep() {

@@ -10,18 +10,19 @@ namespace sph {
 
 MotionSurvey survey_motion(const Particles& particles, const std::vector<std::uint8_t>& owned, double mass, double g,
                            Comm& comm, bool stop_requested) {
-    ExactSum speed_squared, height;
+    ExactSumBins speed_squared_bins, height_bins;
     double fastest2 = 0.0;
     bool non_finite = false;
     const std::size_t n = particles.size();
     for (std::size_t i = 0; i < n; ++i) {
         if (!owned[i]) continue;
         const double speed2 = particles.vx[i] * particles.vx[i] + particles.vy[i] * particles.vy[i];
-        speed_squared.add(speed2);
-        height.add(particles.y[i]);
+        speed_squared_bins.add(speed2);
+        height_bins.add(particles.y[i]);
         fastest2 = std::max(fastest2, speed2);
         non_finite |= !std::isfinite(particles.x[i] + particles.y[i] + speed2);
     }
+    ExactSum speed_squared = speed_squared_bins.sum(), height = height_bins.sum();
     sum_all(comm, {&speed_squared, &height});
     double reduced[] = {fastest2, non_finite ? 1.0 : 0.0, stop_requested ? 1.0 : 0.0};
     comm.max_all(reduced);

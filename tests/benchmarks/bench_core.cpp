@@ -68,34 +68,39 @@ void BM_GridBinShuffled(benchmark::State& state) {
     bin_benchmark(state, shuffled);
 }
 
-void BM_Density(benchmark::State& state) {
-    const auto& simulation = developed().simulation;
-    sph::Particles particles = simulation.particles();
-    sph::CellGrid grid(simulation.params().h);
-    grid.bin(particles);
-    const sph::Kernels kernels(simulation.params().h);
-    for (auto _ : state) {
-        sph::compute_density(particles, grid, kernels, simulation.mass());
-        benchmark::DoNotOptimize(particles.rho.data());
+// The developed state binned, with its densities and pairs, as the force pass meets it.
+struct Binned {
+    Binned() : particles(developed().simulation.particles()), grid(developed().simulation.params().h) {
+        grid.bin(particles);
+        sph::compute_density(particles, grid, kernels, simulation.mass(), pairs);
     }
-    state.SetItemsProcessed(state.iterations() * static_cast<long>(particles.size()));
+    const sph::Simulation& simulation = developed().simulation;
+    const sph::Kernels kernels{simulation.params().h};
+    sph::Particles particles;
+    sph::CellGrid grid;
+    sph::PairList pairs;
+};
+
+void BM_Density(benchmark::State& state) {
+    Binned binned;
+    for (auto _ : state) {
+        sph::compute_density(binned.particles, binned.grid, binned.kernels, binned.simulation.mass(), binned.pairs);
+        benchmark::DoNotOptimize(binned.particles.rho.data());
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<long>(binned.particles.size()));
 }
 
 void BM_Forces(benchmark::State& state) {
-    const auto& simulation = developed().simulation;
-    sph::Particles particles = simulation.particles();
-    sph::CellGrid grid(simulation.params().h);
-    grid.bin(particles);
-    const sph::Kernels kernels(simulation.params().h);
-    sph::compute_density(particles, grid, kernels, simulation.mass());
+    Binned binned;
+    const auto& params = binned.simulation.params();
     std::vector<double> volume;
-    sph::compute_pressure(particles, simulation.params().k, simulation.params().rho0, simulation.mass(), volume);
-    const sph::Accelerations accelerations(simulation.params(), simulation.scene().terms);
+    sph::compute_pressure(binned.particles, params.k, params.rho0, binned.simulation.mass(), volume);
+    sph::Accelerations accelerations(params, binned.simulation.scene().terms);
     for (auto _ : state) {
-        accelerations.compute(particles, grid, volume);
-        benchmark::DoNotOptimize(particles.ax.data());
+        accelerations.compute(binned.particles, binned.pairs, volume);
+        benchmark::DoNotOptimize(binned.particles.ax.data());
     }
-    state.SetItemsProcessed(state.iterations() * static_cast<long>(particles.size()));
+    state.SetItemsProcessed(state.iterations() * static_cast<long>(binned.particles.size()));
 }
 
 void BM_Step(benchmark::State& state) {

@@ -4,6 +4,7 @@
 // whatever the order of the terms or how they are split among MPI ranks. That is how the mass
 // rescaling and the energies stay bitwise identical on any number of ranks (model.md).
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cstdint>
@@ -17,6 +18,9 @@ public:
     using Limbs = std::array<std::int64_t, limb_count>;
 
     void add(double value);
+    /// Adds multiple * 2^(shift - 1074) exactly, |multiple| < 2^63, 0 <= shift < 2046: a double is
+    /// its signed integer mantissa at the shift of its exponent.
+    void add_multiple(std::int64_t multiple, int shift);
     /// Adds another accumulator (for example another rank's) exactly.
     void merge(const ExactSum& other);
     /// The exact sum rounded to the nearest double; NaN if a non-finite term was added.
@@ -38,7 +42,18 @@ private:
     bool non_finite_ = false;
 };
 
-// Inline: the energies add two terms per particle every step.
+inline void ExactSum::add_multiple(std::int64_t multiple, int shift) {
+    const std::int64_t sign = multiple < 0 ? -1 : 1;
+    const std::uint64_t magnitude = multiple < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(multiple)
+                                                 : static_cast<std::uint64_t>(multiple);
+    __extension__ const unsigned __int128 wide = static_cast<unsigned __int128>(magnitude) << (shift % 32);
+    const int limb = shift / 32;
+    limbs_[limb] += sign * static_cast<std::int64_t>(wide & 0xffffffffu);
+    limbs_[limb + 1] += sign * static_cast<std::int64_t>((wide >> 32) & 0xffffffffu);
+    limbs_[limb + 2] += sign * static_cast<std::int64_t>(wide >> 64);
+    if (++adds_since_carry_ == adds_between_carries) carry();
+}
+
 inline void ExactSum::add(double value) {
     const auto bits = std::bit_cast<std::uint64_t>(value);
     const auto biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
@@ -54,13 +69,66 @@ inline void ExactSum::add(double value) {
         mantissa |= std::uint64_t{1} << 52;
         shift = biased_exponent - 1;
     }
-    __extension__ const unsigned __int128 wide = static_cast<unsigned __int128>(mantissa) << (shift % 32);
-    const int limb = shift / 32;
-    const std::int64_t sign = (bits >> 63) ? -1 : 1;
-    limbs_[limb] += sign * static_cast<std::int64_t>(wide & 0xffffffffu);
-    limbs_[limb + 1] += sign * static_cast<std::int64_t>((wide >> 32) & 0xffffffffu);
-    limbs_[limb + 2] += sign * static_cast<std::int64_t>(wide >> 64);
-    if (++adds_since_carry_ == adds_between_carries) carry();
+    const auto multiple = static_cast<std::int64_t>(mantissa);
+    add_multiple((bits >> 63) ? -multiple : multiple, shift);
 }
+
+/// Many terms into an ExactSum, at a few operations each, for the loops that add one or two terms
+/// per particle every step. A term's signed integer mantissa goes into a 64-bit bin of its
+/// exponent; integer additions are exact and their order does not matter, so the bins, added into
+/// the ExactSum every 1024 terms (1024 mantissas below 2^53 stay below 2^63) and at the end, give
+/// the same exact sum as adding every term to the ExactSum.
+class ExactSumBins {
+public:
+    ExactSumBins() {}  // the bins are set as the exponents seen reach them: 16 kB are not cleared per use
+
+    void add(double value) {
+        const auto bits = std::bit_cast<std::uint64_t>(value);
+        const auto exponent = static_cast<unsigned>((bits >> 52) & 0x7ff);
+        if (exponent == 0x7ff) {  // infinity or NaN: the sum records it
+            sum_.add(value);
+            return;
+        }
+        if (exponent < lowest_ || exponent > highest_) widen(exponent);
+        const auto mantissa = static_cast<std::int64_t>((bits & ((std::uint64_t{1} << 52) - 1)) |
+                                                        (static_cast<std::uint64_t>(exponent != 0) << 52));
+        const std::int64_t negative = -static_cast<std::int64_t>(bits >> 63);  // 0 or all ones
+        bins_[exponent] += (mantissa ^ negative) - negative;
+        if (++pending_ == 1024) empty_bins();
+    }
+    /// The exact sum of every term added so far.
+    const ExactSum& sum() {
+        empty_bins();
+        return sum_;
+    }
+
+private:
+    // Bins lowest_ to highest_ are in use (none when lowest_ > highest_); a new exponent clears
+    // the bins between it and them.
+    void widen(unsigned exponent) {
+        if (lowest_ > highest_) {
+            lowest_ = highest_ = exponent;
+            bins_[exponent] = 0;
+            return;
+        }
+        for (unsigned e = exponent; e < lowest_; ++e) bins_[e] = 0;
+        for (unsigned e = highest_ + 1; e <= exponent; ++e) bins_[e] = 0;
+        lowest_ = std::min(lowest_, exponent);
+        highest_ = std::max(highest_, exponent);
+    }
+    void empty_bins() {
+        for (unsigned e = lowest_; e <= highest_; ++e) {
+            if (bins_[e] != 0) sum_.add_multiple(bins_[e], e == 0 ? 0 : static_cast<int>(e) - 1);
+        }
+        lowest_ = 1;
+        highest_ = 0;
+        pending_ = 0;
+    }
+
+    std::array<std::int64_t, 0x7ff> bins_;  // by biased exponent, finite values only
+    ExactSum sum_;
+    unsigned lowest_ = 1, highest_ = 0;
+    std::uint32_t pending_ = 0;
+};
 
 }  // namespace sph

@@ -4,14 +4,16 @@
 #include <vector>
 
 #include "sph/data/cell_grid.hpp"
+#include "sph/data/pair_list.hpp"
 #include "sph/data/particles.hpp"
 #include "sph/model/kernels.hpp"
 
 namespace sph {
 
-/// Step 1: rho_i = sum_j m phi_d(r_ij), self term included, for every particle [kg/m^3].
-/// `particles` must be in the grid's order (CellGrid::bin).
-void compute_density(Particles& particles, const CellGrid& grid, const Kernels& kernels, double mass);
+/// Step 1: rho_i = sum_j m phi_d(r_ij), self term included, for every particle [kg/m^3], and the
+/// interacting pairs found on the way, for the force pass. `particles` must be in the grid's order
+/// (CellGrid::bin).
+void compute_density(Particles& particles, const CellGrid& grid, const Kernels& kernels, double mass, PairList& pairs);
 
 /// Step 2, and the volumes m / rho_j that the pair terms use [m^3].
 void compute_pressure(Particles& particles, double k, double rho0, double mass, std::vector<double>& volume);

@@ -1,7 +1,7 @@
 #pragma once
 // The three kernels of model.md (steps 1, 3 and 4) and the pair terms built on them. Each function
-// is pure and works on one pair, so tests can check it in isolation and the loops in forces.cpp
-// only decide which pairs to visit.
+// is pure and works on one pair, so tests can check it in isolation and the loops (density.cpp,
+// pair_loop.cpp) only decide which pairs to visit.
 
 #include <bit>
 #include <cstdint>
@@ -66,9 +66,21 @@ inline double pressure_of(double rho, double k, double rho0) {
 /// s_ij = (m / rho_j) (p_i + p_j) (1 - q)^2 / q. `interacts` is false for pairs at q >= 1 and for
 /// coincident particles (r = 0), whose direction is undefined: they add exactly zero, never NaN.
 /// Written without branches, so the loop over candidates has no unpredictable jumps.
-inline double pressure_pair(bool interacts, double q, double volume_j, double p_i, double p_j) {
+inline double pressure_pair(bool interacts, double q, double volume_j, double p_i, double p_j);
+
+/// The factors of one pair for both of its particles: s_ij (on i) and s_ji (on j).
+struct PairFactors {
+    double on_i, on_j;
+};
+
+/// pressure_pair for (i, j) and (j, i) at once: they share p_i + p_j and the shape in q.
+inline PairFactors pressure_pairs(bool interacts, double q, double volume_i, double volume_j, double p_i, double p_j) {
     const double one_minus_q = 1.0 - q;
-    return keep_if(interacts, volume_j * (p_i + p_j) * (one_minus_q * one_minus_q / q));
+    const double pressures = p_i + p_j, shape = one_minus_q * one_minus_q / q;
+    return {keep_if(interacts, volume_j * pressures * shape), keep_if(interacts, volume_i * pressures * shape)};
+}
+inline double pressure_pair(bool interacts, double q, double volume_j, double p_i, double p_j) {
+    return pressure_pairs(interacts, q, volume_j, volume_j, p_i, p_j).on_i;
 }
 /// 1/2 * 30 / (pi h^3): the two minus signs of step 3 cancel.
 inline double pressure_scale(const Kernels& kernels) {
@@ -78,8 +90,13 @@ inline double pressure_scale(const Kernels& kernels) {
 /// Step 4, one pair, without the constant factor: F^v_i = -mu sum_j (m / rho_j) v_ij lap phi_v with
 /// lap phi_v = 40 / (pi h^4) (1 - q) equals viscous_scale * sum_j s_ij v_ij, s_ij = (m / rho_j) (1 - q).
 /// Well defined at r = 0, so coincident particles interact.
+/// viscous_pair for (i, j) and (j, i) at once, both in the support.
+inline PairFactors viscous_pairs(double q, double volume_i, double volume_j) {
+    const double shape = 1.0 - q;
+    return {volume_j * shape, volume_i * shape};
+}
 inline double viscous_pair(bool in_support, double q, double volume_j) {
-    return keep_if(in_support, volume_j * (1.0 - q));
+    return keep_if(in_support, viscous_pairs(q, volume_j, volume_j).on_i);
 }
 /// -mu * 40 / (pi h^4).
 inline double viscous_scale(const Kernels& kernels, double mu) {

@@ -1,12 +1,12 @@
 #pragma once
-// Steps 3 to 6 of model.md for the terms a scene has: one generic loop over the cell grid,
+// Steps 3 to 6 of model.md for the terms a scene has: one generic loop over the interacting pairs,
 // instantiated for every subset of the evaluators in terms.hpp and chosen once, at construction.
 // A scene without viscosity never runs viscous code; one with no pair term runs no pair loop.
 
 #include <memory>
 #include <vector>
 
-#include "sph/data/cell_grid.hpp"
+#include "sph/data/pair_list.hpp"
 #include "sph/data/particles.hpp"
 #include "sph/data/scene.hpp"
 
@@ -20,13 +20,14 @@ public:
     Accelerations& operator=(Accelerations&&) noexcept;
 
     /// a_i = (sum of the terms' forces on i) / rho_i [m/s^2] into particles.ax, particles.ay, for
-    /// particles in the grid's order with densities, pressures and volumes (m / rho) known. The
+    /// particles in the grid's order with densities, pressures, volumes (m / rho) and the pairs of
+    /// the density pass known. The
     /// viscous term uses the velocities (viscous_vx, viscous_vy), one per particle: particles.vx
     /// and particles.vy in the coursework scheme, velocities predicted to the whole step otherwise.
-    void compute(Particles& particles, const CellGrid& grid, const std::vector<double>& volume,
-                 const double* viscous_vx, const double* viscous_vy) const;
-    void compute(Particles& particles, const CellGrid& grid, const std::vector<double>& volume) const {
-        compute(particles, grid, volume, particles.vx.data(), particles.vy.data());
+    void compute(Particles& particles, const PairList& pairs, const std::vector<double>& volume,
+                 const double* viscous_vx, const double* viscous_vy);
+    void compute(Particles& particles, const PairList& pairs, const std::vector<double>& volume) {
+        compute(particles, pairs, volume, particles.vx.data(), particles.vy.data());
     }
 
     class Pass;  // the loop for one subset of the terms

@@ -1,16 +1,19 @@
 #pragma once
-// The force terms of model.md (steps 3 to 5), one evaluator each. A pair term adds one candidate
-// pair's contribution to a sum of its own and turns the sum into a force at the end; a body term
-// acts on one particle. The generic loop in pair_loop.cpp runs a scene's terms over the cell grid.
+// The force terms of model.md (steps 3 to 5), one evaluator each. A pair term adds one pair's
+// contributions to a sum of its own for each particle of the pair and turns a particle's sum into
+// a force at the end; a body term acts on one particle. The generic loop in pair_loop.cpp runs a
+// scene's terms over the step's interacting pairs (pair_list.hpp).
 //
 // An evaluator has:
 //   static constexpr Term kind;        which word of the `terms` key it is (names.hpp)
-//   static constexpr bool pairwise;    whether it needs the neighbour loop
+//   static constexpr bool pairwise;    whether it needs the pairs
 //   explicit Evaluator(const TermContext&);
 //   struct Sum;                        what it accumulates over j (pair terms; empty for body terms)
-//   Own own(i, fields) const;          what it reads of particle i once, before the loop over j
-//   void add(Sum&, const Own&, const PairGeometry&, j, fields) const;    pair terms only
+//   Own own(i, fields) const;          what it reads of a particle once, for the pairs it is in
+//   void add(Sum& on_i, Sum& on_j, const Own& i, const Own& j, const PairGeometry&) const;  pair terms
 //   void apply(const Sum&, const Own&, rho_i, i, Force&) const;          the force on i
+// `add` must give particle j exactly what a sum over j's own neighbours would add for i: the
+// pair's geometry seen from j is (-dx, -dy), whose products are the negated products, bit for bit.
 // Forces are added in the order of AllTerms (pair_loop.cpp), whatever order the scene lists them in.
 
 #include <cstdint>
@@ -37,11 +40,9 @@ struct PairFields {
     const double* __restrict volume;  ///< m / rho
 };
 
-/// One candidate pair (i, j): r_ij = x_i - x_j = (dx, dy), r^2, q = r / h, and whether j lies in
-/// i's support (r < h, j != i). Candidates outside the support must add exact zeros.
+/// One interacting pair (i, j), i < j, r < h: r_ij = x_i - x_j = (dx, dy), r^2 and q = r / h.
 struct PairGeometry {
     double dx, dy, r2, q;
-    bool in_support;
 };
 
 /// A force density on one particle [N/m^3]: a_i = force / rho_i.
@@ -60,14 +61,16 @@ public:
         double x = 0.0, y = 0.0;
     };
     struct Own {
-        double p;
+        double p, volume;
     };
-    Own own(std::uint32_t i, const PairFields& f) const { return {f.p[i]}; }
-    void add(Sum& sum, const Own& own, const PairGeometry& g, std::uint32_t j, const PairFields& f) const {
+    Own own(std::uint32_t i, const PairFields& f) const { return {f.p[i], f.volume[i]}; }
+    void add(Sum& on_i, Sum& on_j, const Own& i, const Own& j, const PairGeometry& g) const {
         // Coincident particles (r = 0) have no direction: they add nothing (model.md step 3).
-        const double s = pressure_pair(g.in_support & (g.r2 > 0.0), g.q, f.volume[j], own.p, f.p[j]);
-        sum.x += s * g.dx;
-        sum.y += s * g.dy;
+        const PairFactors s = pressure_pairs(g.r2 > 0.0, g.q, i.volume, j.volume, i.p, j.p);
+        on_i.x += s.on_i * g.dx;
+        on_i.y += s.on_i * g.dy;
+        on_j.x -= s.on_j * g.dx;
+        on_j.y -= s.on_j * g.dy;
     }
     void apply(const Sum& sum, const Own&, double, std::uint32_t, Force& force) const {
         force.x += scale_ * sum.x;
@@ -89,14 +92,17 @@ public:
         double x = 0.0, y = 0.0;
     };
     struct Own {
-        double vx, vy;
+        double vx, vy, volume;
     };
-    Own own(std::uint32_t i, const PairFields& f) const { return {f.vx[i], f.vy[i]}; }
-    void add(Sum& sum, const Own& own, const PairGeometry& g, std::uint32_t j, const PairFields& f) const {
+    Own own(std::uint32_t i, const PairFields& f) const { return {f.vx[i], f.vy[i], f.volume[i]}; }
+    void add(Sum& on_i, Sum& on_j, const Own& i, const Own& j, const PairGeometry& g) const {
         // Well defined at r = 0: coincident particles interact.
-        const double s = viscous_pair(g.in_support, g.q, f.volume[j]);
-        sum.x += s * (own.vx - f.vx[j]);
-        sum.y += s * (own.vy - f.vy[j]);
+        const PairFactors s = viscous_pairs(g.q, i.volume, j.volume);
+        const double dvx = i.vx - j.vx, dvy = i.vy - j.vy;
+        on_i.x += s.on_i * dvx;
+        on_i.y += s.on_i * dvy;
+        on_j.x -= s.on_j * dvx;
+        on_j.y -= s.on_j * dvy;
     }
     void apply(const Sum& sum, const Own&, double, std::uint32_t, Force& force) const {
         force.x += scale_ * sum.x;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sph/data/cell_grid.hpp"
+#include "sph/data/pair_list.hpp"
 #include "sph/data/particles.hpp"
 #include "sph/data/scene.hpp"
 #include "sph/model/initial_conditions.hpp"
@@ -157,6 +158,7 @@ private:
     Comm& comm_;
     Kernels kernels_;
     CellGrid grid_;
+    PairList pairs_;  // found by the density pass, visited by the forces
     LoadBalancer balancer_;
     HaloExchange halo_;
     Accelerations accelerations_;
