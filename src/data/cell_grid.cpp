@@ -31,10 +31,9 @@ int CellGrid::coordinate(double offset, int last) const {
     return scaled < last ? static_cast<int>(scaled) : last;
 }
 
-void CellGrid::bin(Particles& particles, const std::vector<std::uint8_t>* keep) {
+void CellGrid::bin(Particles& particles, const std::vector<std::uint8_t>* keep, Carried carried) {
     sort_by_cell(particles, keep);
-    particles.permute(order_, scratch_, id_scratch_);
-    link_neighbourhoods();
+    particles.permute(order_, scratch_, id_scratch_, carried);
 }
 
 void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::uint8_t>* keep) {
@@ -99,14 +98,28 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
     sorted_.resize(order_.size());
     for (const std::uint32_t slot : order_) sorted_[count_[cell_in_box(slot)]++] = slot;
     order_.swap(sorted_);
-    // After the scatter, count_[c] is where cell c + 1 starts.
-    std::uint32_t begin = 0;
-    for (std::size_t c = 0; c < columns * rows; ++c) {
-        const std::uint32_t end = count_[c];
-        if (end == begin) continue;
-        const int column = column_min + static_cast<int>(c % columns), row = row_min + static_cast<int>(c / columns);
-        cells_.push_back({column, row, {begin, end}, {}});
-        begin = end;
+    // After the scatter, count_[c] is where cell c + 1 starts, and the box gives every cell's
+    // neighbourhood directly: the ranges of three cells in the rows below, level and above.
+    const std::uint32_t* const ends = count_.data();
+    const auto start_of = [ends](std::size_t c) { return c == 0 ? 0u : ends[c - 1]; };
+    for (std::size_t box_row = 0; box_row < rows; ++box_row) {
+        const std::size_t row_start = box_row * columns;
+        for (std::size_t box_column = 0; box_column < columns; ++box_column) {
+            const std::uint32_t begin = start_of(row_start + box_column), end = ends[row_start + box_column];
+            if (end == begin) continue;
+            const std::size_t left = box_column > 0 ? box_column - 1 : 0;
+            const std::size_t right = box_column + 1 < columns ? box_column + 2 : columns;
+            Neighbourhood around;
+            const auto add_row = [&](std::size_t first_cell) {
+                const IndexRange range{start_of(first_cell + left), start_of(first_cell + right)};
+                if (range.begin < range.end) around.rows[around.count++] = range;
+            };
+            if (box_row > 0) add_row(row_start - columns);
+            add_row(row_start);
+            if (box_row + 1 < rows) add_row(row_start + columns);
+            cells_.push_back({column_min + static_cast<int>(box_column), row_min + static_cast<int>(box_row),
+                              {begin, end}, around});
+        }
     }
 }
 
@@ -124,10 +137,11 @@ void CellGrid::sort_sparse() {
         cells_.push_back({static_cast<int>(column_of_[first]), static_cast<int>(row_of_[first]), {begin, end}, {}});
         begin = end;
     }
+    link_neighbourhoods();
 }
 
 void CellGrid::link_neighbourhoods() {
-    // The cells are in key order, and so is the first cell the rows below and above can
+    // For the sparse path, with no box to look cells up in. The cells are in key order, and so is the first cell the rows below and above can
     // contribute, (row -+ 1, column - 1): one cursor for each walks the keys once. A last key
     // larger than any cell's stops every walk without a bound check.
     const std::size_t count = cells_.size();

@@ -20,16 +20,23 @@ void Particles::remove(const std::vector<std::uint8_t>& gone) {
 }
 
 void Particles::permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
-                        std::vector<std::int64_t>& id_scratch) {
+                        std::vector<std::int64_t>& id_scratch, Carried carried) {
     const std::size_t n = order.size();
-    for (auto* field : {&x, &y, &vx, &vy, &rho, &p, &ax, &ay}) {
-        scratch.resize(n);  // after a swap, scratch holds the previous field's buffer and size
-        for (std::size_t k = 0; k < n; ++k) scratch[k] = (*field)[order[k]];
-        field->swap(scratch);
+    const auto reorder = [&](auto& field, auto& into) {
+        into.resize(n);  // after a swap, `into` holds the previous field's buffer and size
+        for (std::size_t k = 0; k < n; ++k) into[k] = field[order[k]];
+        field.swap(into);
+    };
+    for (auto* field : {&x, &y, &vx, &vy}) reorder(*field, scratch);
+    reorder(id, id_scratch);
+    for (auto [field, carry] : {std::pair{&rho, carried.density_and_pressure}, {&p, carried.density_and_pressure},
+                                {&ax, carried.accelerations}, {&ay, carried.accelerations}}) {
+        if (carry) {
+            reorder(*field, scratch);
+        } else {
+            field->resize(n);
+        }
     }
-    id_scratch.resize(n);
-    for (std::size_t k = 0; k < n; ++k) id_scratch[k] = id[order[k]];
-    id.swap(id_scratch);
 }
 
 }  // namespace sph

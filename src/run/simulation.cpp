@@ -147,7 +147,9 @@ void Simulation::prepare_neighbours(double mass, bool balance) {
     }
     {
         auto timer = timers_.time(stage_.bin);
-        grid_.bin(particles_, halo_.kept_slots());
+        // Densities and pressures are computed next; accelerations by the forces, but the
+        // second-order scheme's prediction reads the step before's.
+        grid_.bin(particles_, halo_.kept_slots(), {.density_and_pressure = false, .accelerations = predict_velocities_});
         halo_.plan(particles_.size(), grid_, balancer_.strips());
     }
     {

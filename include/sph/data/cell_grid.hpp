@@ -43,8 +43,9 @@ public:
     explicit CellGrid(double h, const Domain& box = {});
 
     /// Sorts `particles` into cell order and lists the occupied cells with their neighbourhoods.
-    /// With `keep`, particles whose entry is 0 are dropped in the same pass.
-    void bin(Particles& particles, const std::vector<std::uint8_t>* keep = nullptr);
+    /// With `keep`, particles whose entry is 0 are dropped in the same pass; `carried` says which
+    /// derived fields follow their particles.
+    void bin(Particles& particles, const std::vector<std::uint8_t>* keep = nullptr, Carried carried = {});
 
     /// The occupied cells, in (row, column) order.
     const std::vector<Cell>& cells() const { return cells_; }

@@ -8,6 +8,13 @@
 
 namespace sph {
 
+/// What a reordering carries besides the state (position, velocity, id): the derived fields where
+/// they are read before a pass computes them again. Left out, they keep the new size, not values.
+struct Carried {
+    bool density_and_pressure = true;
+    bool accelerations = true;
+};
+
 struct Particles {
     std::vector<double> x, y;    ///< position [m]
     std::vector<double> vx, vy;  ///< velocity [m/s] (at half steps once the run has started)
@@ -24,7 +31,7 @@ struct Particles {
     /// Reorders every field so that new position k holds what was at position order[k].
     /// The scratch vectors are reused between calls, so that binning allocates nothing each step.
     void permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
-                 std::vector<std::int64_t>& id_scratch);
+                 std::vector<std::int64_t>& id_scratch, Carried carried = {});
 };
 
 }  // namespace sph
