@@ -28,6 +28,15 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt need not set errno: lets the compiler drop a branch from the pair loop. Results are unchanged.
 add_compile_options(-fno-math-errno)
+# No fused multiply-adds made from a * b + c: they round once instead of twice, so a build for a
+# machine with FMA would give other bits than the portable one. Every build gives the same results.
+add_compile_options(-ffp-contract=off)
+# The portable build runs on any x86-64 (SSE2); SPH_NATIVE builds for this machine's instruction
+# set (docs/benchmarks.md has what it gains), with the same results.
+option(SPH_NATIVE "Build for the instruction set of the building machine (-march=native)" OFF)
+if(SPH_NATIVE)
+  add_compile_options(-march=native)
+endif()
 
 add_subdirectory(src)
 if(SPH_WITH_VTK)

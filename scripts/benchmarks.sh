@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Writes docs/benchmarks.md: Google Benchmark medians of the core loops and hyperfine timings of
 # whole runs, with the machine and build noted. Needs a release build (cmake --preset release) and
-# hyperfine (Debian package).
+# hyperfine (Debian package). Other builds of sph-vis can be compared with this one, runs
+# alternated: BASELINE=path/to/sph-vis (another commit; BASELINE_NAME names it in the table),
+# NATIVE=path/to/sph-vis (this commit configured with -DSPH_NATIVE=ON).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=build/release
@@ -51,6 +53,22 @@ for trial in 1 2 3; do
     esac
     { time "$build/sph-vis" --case block-drop "${extra[@]}" --quiet --output "$work/pace-$kind-$trial" ; } \
       2>"$work/pace-$kind-$trial.seconds"
+  done
+done
+
+# Builds compared: this one, and BASELINE and NATIVE when given, alternated; the block drop as a
+# whole process, and the refined dam break's rate from run.json.
+builds=("this commit=$build/sph-vis")
+[ -z "${BASELINE:-}" ] || builds+=("${BASELINE_NAME:-the baseline build}=$BASELINE")
+[ -z "${NATIVE:-}" ] || builds+=("this commit, -DSPH_NATIVE=ON=$NATIVE")
+printf '%s\n' "${builds[@]}" >"$work/builds.txt"
+for trial in 1 2 3; do
+  for k in "${!builds[@]}"; do
+    binary=${builds[$k]##*=}
+    { time "$binary" --case block-drop --outputs energy positions --quiet --output "$work/build-$k-drop-$trial" ; } \
+      2>"$work/build-$k-drop-$trial.seconds"
+    "$binary" --case dam-break --h 0.000625 --dt 6.25e-6 --T 0.0025 --quiet --outputs energy positions \
+      --output "$work/build-$k-dam-$trial"
   done
 done
 
@@ -143,6 +161,18 @@ lines += ["", "Per frame in the best run with frames (`run.json`; the render thr
           f"| PNG write | {1000 * figure('seconds_per_frame_png_write'):.1f} ms |",
           f"| `.vtp` write | {1000 * figure('seconds_per_vtp'):.1f} ms |",
           f"| solver's wait for the outputs | {figure('seconds_waiting_for_output'):.2f} s |"]
+builds = [line.rstrip("\n").rsplit("=", 1)[0] for line in open(f"{work}/builds.txt")]
+lines += ["", "## Builds compared (1 rank)", "",
+          "Three runs of each build, alternated: the block drop (T = 2, `--outputs energy positions`) as a whole",
+          "process, best of three, and the dam break refined to 102,400 particles (400 steps), median particle-steps",
+          "per second from `run.json`. Every build gives the same files.", "",
+          "| build | block drop, best (all three) | 102,400 particles: particle-steps per second (range) |",
+          "| --- | --- | --- |"]
+for k, name in enumerate(builds):
+    drop = [float(open(f"{work}/build-{k}-drop-{t}.seconds").read().split()[-1]) for t in (1, 2, 3)]
+    rate = [json.load(open(f"{work}/build-{k}-dam-{t}/run.json"))["particle_steps_per_second"] for t in (1, 2, 3)]
+    lines.append(f"| {name} | {min(drop):.2f} s ({', '.join(f'{t:.2f}' for t in drop)}) | "
+                 f"{statistics.median(rate):.3g} ({min(rate):.3g} to {max(rate):.3g}) |")
 open(out, "w").write("\n".join(lines) + "\n")
 PY
 echo "wrote $out" >&2

@@ -14,13 +14,17 @@ MotionSurvey survey_motion(const Particles& particles, const std::vector<std::ui
     double fastest2 = 0.0;
     bool non_finite = false;
     const std::size_t n = particles.size();
+    // Plain pointers: read through the vectors, every field's address was loaded again after each
+    // store into the bins.
+    const double *x = particles.x.data(), *y = particles.y.data(), *vx = particles.vx.data(), *vy = particles.vy.data();
+    const std::uint8_t* is_owned = owned.data();
     for (std::size_t i = 0; i < n; ++i) {
-        if (!owned[i]) continue;
-        const double speed2 = particles.vx[i] * particles.vx[i] + particles.vy[i] * particles.vy[i];
+        if (!is_owned[i]) continue;
+        const double speed2 = vx[i] * vx[i] + vy[i] * vy[i];
         speed_squared_bins.add(speed2);
-        height_bins.add(particles.y[i]);
+        height_bins.add(y[i]);
         fastest2 = std::max(fastest2, speed2);
-        non_finite |= !std::isfinite(particles.x[i] + particles.y[i] + speed2);
+        non_finite |= !std::isfinite(x[i] + y[i] + speed2);
     }
     ExactSum speed_squared = speed_squared_bins.sum(), height = height_bins.sum();
     sum_all(comm, {&speed_squared, &height});

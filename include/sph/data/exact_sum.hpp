@@ -105,7 +105,7 @@ public:
 private:
     // Bins lowest_ to highest_ are in use (none when lowest_ > highest_); a new exponent clears
     // the bins between it and them.
-    void widen(unsigned exponent) {
+    [[gnu::noinline]] void widen(unsigned exponent) {
         if (lowest_ > highest_) {
             lowest_ = highest_ = exponent;
             bins_[exponent] = 0;
@@ -116,7 +116,7 @@ private:
         lowest_ = std::min(lowest_, exponent);
         highest_ = std::max(highest_, exponent);
     }
-    void empty_bins() {
+    [[gnu::noinline]] void empty_bins() {
         for (unsigned e = lowest_; e <= highest_; ++e) {
             if (bins_[e] != 0) sum_.add_multiple(bins_[e], e == 0 ? 0 : static_cast<int>(e) - 1);
         }
