@@ -98,17 +98,22 @@ TEST(CellGrid, FindsExactlyTheNeighboursOfBruteForce) {
         CellGrid grid(set.h);
         grid.bin(particles);
         const auto truth = oracle::neighbours(particles, set.h);
+        // A cell's neighbourhood holds the candidates after its particles: every neighbour j > i of
+        // every i is found there, which is every pair once.
         std::size_t pairs = 0;
         for (const Cell& cell : grid.cells()) {
             for (std::uint32_t i = cell.particles.begin; i < cell.particles.end; ++i) {
-                std::vector<std::size_t> found;
+                std::vector<std::size_t> found, after;
                 for (int k = 0; k < cell.around.count; ++k) {
                     for (std::uint32_t j = cell.around.rows[k].begin; j < cell.around.rows[k].end; ++j) {
                         const double dx = particles.x[i] - particles.x[j], dy = particles.y[i] - particles.y[j];
-                        if (j != i && dx * dx + dy * dy < set.h * set.h) found.push_back(j);
+                        if (j > i && dx * dx + dy * dy < set.h * set.h) found.push_back(j);
                     }
                 }
-                EXPECT_EQ(ids_of(particles, found), ids_of(particles, truth[i])) << set.name << ", slot " << i;
+                for (const std::size_t j : truth[i]) {
+                    if (j > i) after.push_back(j);
+                }
+                EXPECT_EQ(ids_of(particles, found), ids_of(particles, after)) << set.name << ", slot " << i;
                 pairs += found.size();
             }
         }

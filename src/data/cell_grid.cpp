@@ -99,7 +99,7 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
     for (const std::uint32_t slot : order_) sorted_[count_[cell_in_box(slot)]++] = slot;
     order_.swap(sorted_);
     // After the scatter, count_[c] is where cell c + 1 starts, and the box gives every cell's
-    // neighbourhood directly: the ranges of three cells in the rows below, level and above.
+    // neighbourhood directly: the cell and the one to its right, and three cells in the row above.
     const std::uint32_t* const ends = count_.data();
     const auto start_of = [ends](std::size_t c) { return c == 0 ? 0u : ends[c - 1]; };
     for (std::size_t box_row = 0; box_row < rows; ++box_row) {
@@ -110,13 +110,12 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
             const std::size_t left = box_column > 0 ? box_column - 1 : 0;
             const std::size_t right = box_column + 1 < columns ? box_column + 2 : columns;
             Neighbourhood around;
-            const auto add_row = [&](std::size_t first_cell) {
-                const IndexRange range{start_of(first_cell + left), start_of(first_cell + right)};
+            around.rows[around.count++] = {begin, start_of(row_start + right)};
+            if (box_row + 1 < rows) {
+                const std::size_t above = row_start + columns;
+                const IndexRange range{start_of(above + left), start_of(above + right)};
                 if (range.begin < range.end) around.rows[around.count++] = range;
-            };
-            if (box_row > 0) add_row(row_start - columns);
-            add_row(row_start);
-            if (box_row + 1 < rows) add_row(row_start + columns);
+            }
             cells_.push_back({column_min + static_cast<int>(box_column), row_min + static_cast<int>(box_row),
                               {begin, end}, around});
         }
@@ -141,9 +140,9 @@ void CellGrid::sort_sparse() {
 }
 
 void CellGrid::link_neighbourhoods() {
-    // For the sparse path, with no box to look cells up in. The cells are in key order, and so is the first cell the rows below and above can
-    // contribute, (row -+ 1, column - 1): one cursor for each walks the keys once. A last key
-    // larger than any cell's stops every walk without a bound check.
+    // For the sparse path, with no box to look cells up in. The cells are in key order, and so is
+    // the first cell the row above can contribute, (row + 1, column - 1): one cursor walks the keys
+    // once. A last key larger than any cell's stops every walk without a bound check.
     const std::size_t count = cells_.size();
     keys_.resize(count + 1);
     starts_.resize(count + 1);
@@ -153,23 +152,17 @@ void CellGrid::link_neighbourhoods() {
     }
     keys_[count] = std::numeric_limits<std::int64_t>::max();
     starts_[count] = count == 0 ? 0 : cells_[count - 1].particles.end;
-    std::size_t below = 0, above = 0;
-    const auto row_range = [this](std::size_t& from, std::int64_t middle) -> IndexRange {
-        while (keys_[from] < middle - 1) ++from;
-        std::size_t last = from;
-        while (keys_[last] <= middle + 1) ++last;
-        return {starts_[from], starts_[last]};
-    };
+    std::size_t above = 0;
     for (std::size_t c = 0; c < count; ++c) {
         Neighbourhood around;
-        const IndexRange lower = row_range(below, keys_[c] - row_step);
-        if (lower.begin < lower.end) around.rows[around.count++] = lower;
-        // In its own row, the cell's neighbours are next to it in the list, if anywhere.
-        const std::size_t first = c > 0 && keys_[c - 1] == keys_[c] - 1 ? c - 1 : c;
+        // In its own row, the cell on its right is next to it in the list, if anywhere.
         const std::size_t last = keys_[c + 1] == keys_[c] + 1 ? c + 2 : c + 1;
-        around.rows[around.count++] = {starts_[first], starts_[last]};
-        const IndexRange upper = row_range(above, keys_[c] + row_step);
-        if (upper.begin < upper.end) around.rows[around.count++] = upper;
+        around.rows[around.count++] = {starts_[c], starts_[last]};
+        const std::int64_t middle = keys_[c] + row_step;
+        while (keys_[above] < middle - 1) ++above;
+        std::size_t end = above;
+        while (keys_[end] <= middle + 1) ++end;
+        if (starts_[above] < starts_[end]) around.rows[around.count++] = {starts_[above], starts_[end]};
         cells_[c].around = around;
     }
 }

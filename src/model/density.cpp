@@ -30,7 +30,7 @@ void compute_density(Particles& particles, const CellGrid& grid, const Kernels& 
             double sum = rho[i] + self;
             for (int k = 0; k < around.count; ++k) {
                 const std::uint32_t end = around.rows[k].end;
-                // The candidates above i: the rows below it hold none, its own row those after it.
+                // The candidates after i: in its own row from i + 1, the whole row above.
                 for (std::uint32_t j = std::max(around.rows[k].begin, i + 1); j < end; ++j) {
                     const double dx = xi - x[j];
                     const double dy = yi - y[j];

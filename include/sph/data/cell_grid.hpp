@@ -1,7 +1,7 @@
 #pragma once
 // Linked cells of size h anchored at the domain's corner (x0, y0), rebuilt every step.
 // After `bin`, the particle arrays are ordered by (cell row, cell column, id), so the particles of
-// one row of three neighbouring cells form one contiguous range. Every neighbour sum then runs in
+// one row of neighbouring cells form one contiguous range. Every neighbour sum then runs in
 // the same order (cells in order, particles of a cell by id) on any number of ranks.
 //
 // Only occupied cells are stored, each with the ranges of its candidates, so memory follows the
@@ -21,10 +21,12 @@ struct IndexRange {
     std::uint32_t begin, end;
 };
 
-/// The candidates of every particle of one cell: the occupied parts of the rows of three cells
-/// below, level with and above it, in cell order, clipped to the domain.
+/// The candidates ahead of the particles of one cell in slot order, in cell order, clipped to the
+/// domain: its own row from the cell itself to the cell on its right, and the row above, three cells
+/// wide. A pair loop that visits each pair once, from its particle earlier in slot order, needs no
+/// more: the cells below and to the left hold only particles before it.
 struct Neighbourhood {
-    std::array<IndexRange, 3> rows;
+    std::array<IndexRange, 2> rows{};
     int count = 0;
 };
 
