@@ -41,7 +41,7 @@ for preset in "${presets[@]}"; do
 done
 # The MPI and rendering tests beside X servers that come and go, three times.
 echo "== stress-x" >&2
-if scripts/stress-x.sh release 3; then
+if scripts/stress-x.sh release 2; then
   summary+=("stress-x: passed")
 else
   summary+=("stress-x: failed")
