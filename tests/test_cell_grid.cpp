@@ -104,8 +104,8 @@ TEST(CellGrid, FindsExactlyTheNeighboursOfBruteForce) {
         for (const Cell& cell : grid.cells()) {
             for (std::uint32_t i = cell.particles.begin; i < cell.particles.end; ++i) {
                 std::vector<std::size_t> found, after;
-                for (int k = 0; k < cell.around.count; ++k) {
-                    for (std::uint32_t j = cell.around.rows[k].begin; j < cell.around.rows[k].end; ++j) {
+                for (const IndexRange row : {cell.around.own_row, cell.around.row_above}) {
+                    for (std::uint32_t j = row.begin; j < row.end; ++j) {
                         const double dx = particles.x[i] - particles.x[j], dy = particles.y[i] - particles.y[j];
                         if (j > i && dx * dx + dy * dy < set.h * set.h) found.push_back(j);
                     }

@@ -109,12 +109,10 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
             if (end == begin) continue;
             const std::size_t left = box_column > 0 ? box_column - 1 : 0;
             const std::size_t right = box_column + 1 < columns ? box_column + 2 : columns;
-            Neighbourhood around;
-            around.rows[around.count++] = {begin, start_of(row_start + right)};
+            Neighbourhood around{{begin, start_of(row_start + right)}, {end, end}};
             if (box_row + 1 < rows) {
                 const std::size_t above = row_start + columns;
-                const IndexRange range{start_of(above + left), start_of(above + right)};
-                if (range.begin < range.end) around.rows[around.count++] = range;
+                around.row_above = {start_of(above + left), start_of(above + right)};
             }
             cells_.push_back({column_min + static_cast<int>(box_column), row_min + static_cast<int>(box_row),
                               {begin, end}, around});
@@ -154,16 +152,13 @@ void CellGrid::link_neighbourhoods() {
     starts_[count] = count == 0 ? 0 : cells_[count - 1].particles.end;
     std::size_t above = 0;
     for (std::size_t c = 0; c < count; ++c) {
-        Neighbourhood around;
         // In its own row, the cell on its right is next to it in the list, if anywhere.
         const std::size_t last = keys_[c + 1] == keys_[c] + 1 ? c + 2 : c + 1;
-        around.rows[around.count++] = {starts_[c], starts_[last]};
         const std::int64_t middle = keys_[c] + row_step;
         while (keys_[above] < middle - 1) ++above;
         std::size_t end = above;
         while (keys_[end] <= middle + 1) ++end;
-        if (starts_[above] < starts_[end]) around.rows[around.count++] = {starts_[above], starts_[end]};
-        cells_[c].around = around;
+        cells_[c].around = {{starts_[c], starts_[last]}, {starts_[above], starts_[end]}};
     }
 }
 

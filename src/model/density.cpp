@@ -17,10 +17,10 @@ void compute_density(Particles& particles, const CellGrid& grid, const Kernels& 
     pairs.first.resize(n + 1);
     std::size_t count = 0;
     for (const Cell& cell : grid.cells()) {
-        const Neighbourhood around = cell.around;
+        // The candidates after a particle i of the cell: in its own row from i + 1, the whole row above.
+        const IndexRange own_row = cell.around.own_row, row_above = cell.around.row_above;
         // Room for every candidate of every particle of the cell, at most.
-        std::size_t candidates = 0;
-        for (int k = 0; k < around.count; ++k) candidates += around.rows[k].end - around.rows[k].begin;
+        const std::size_t candidates = (own_row.end - own_row.begin) + (row_above.end - row_above.begin);
         const std::size_t room = count + candidates * (cell.particles.end - cell.particles.begin);
         if (pairs.partner.size() < room) pairs.partner.resize(2 * room);
         std::uint32_t* __restrict partner = pairs.partner.data();
@@ -28,21 +28,19 @@ void compute_density(Particles& particles, const CellGrid& grid, const Kernels& 
             pairs.first[i] = count;
             const double xi = x[i], yi = y[i];
             double sum = rho[i] + self;
-            for (int k = 0; k < around.count; ++k) {
-                const std::uint32_t end = around.rows[k].end;
-                // The candidates after i: in its own row from i + 1, the whole row above.
-                for (std::uint32_t j = std::max(around.rows[k].begin, i + 1); j < end; ++j) {
-                    const double dx = xi - x[j];
-                    const double dy = yi - y[j];
-                    const double r2 = dx * dx + dy * dy;
-                    const double shape = kernels.density_shape(r2);
-                    sum += shape;
-                    rho[j] += shape;
-                    // Every candidate is written; only those in the support advance the count.
-                    partner[count] = j;
-                    count += r2 < h2;
-                }
-            }
+            const auto visit = [&](std::uint32_t j) {
+                const double dx = xi - x[j];
+                const double dy = yi - y[j];
+                const double r2 = dx * dx + dy * dy;
+                const double shape = kernels.density_shape(r2);
+                sum += shape;
+                rho[j] += shape;
+                // Every candidate is written; only those in the support advance the count.
+                partner[count] = j;
+                count += r2 < h2;
+            };
+            for (std::uint32_t j = i + 1; j < own_row.end; ++j) visit(j);
+            for (std::uint32_t j = row_above.begin; j < row_above.end; ++j) visit(j);
             rho[i] = scale * sum;
         }
     }

@@ -7,7 +7,6 @@
 // Only occupied cells are stored, each with the ranges of its candidates, so memory follows the
 // particles: two particles at opposite corners of a box of 1e10 cells cost two cells, not 40 GB.
 
-#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -26,8 +25,8 @@ struct IndexRange {
 /// wide. A pair loop that visits each pair once, from its particle earlier in slot order, needs no
 /// more: the cells below and to the left hold only particles before it.
 struct Neighbourhood {
-    std::array<IndexRange, 2> rows{};
-    int count = 0;
+    IndexRange own_row;    ///< the cell itself and the cell on its right
+    IndexRange row_above;  ///< the three cells above; empty when none of them is occupied
 };
 
 /// One occupied cell, at global cell coordinates (column, row).
