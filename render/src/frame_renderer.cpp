@@ -186,6 +186,9 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
 
     p.window->SetOffScreenRendering(1);
     p.window->SetMultiSamples(0);  // exact colours: the render tests read them back
+    // Frames are read back, never shown: presenting each one to the X server cost more than
+    // drawing it (59M instructions of a frame's 110M, 1024 x 1024, callgrind).
+    p.window->SwapBuffersOff();
     p.window->SetSize(style.width, style.height);
     p.window->AddRenderer(p.renderer);
 }
@@ -218,6 +221,7 @@ void FrameRenderer::render(const Particles& particles, double time) {
         survive_display_loss(p.window->GetGenericDisplayId());
         watching_display_ = true;
     }
+    check_display(p.window->GetGenericDisplayId());
     throw_if_display_lost();
 }
 

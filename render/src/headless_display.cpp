@@ -212,6 +212,15 @@ void survive_display_loss(void* display) {
 #endif
 }
 
+void check_display(void* display) {
+#ifndef VTK_OPENGL_HAS_OSMESA
+    // A round trip: a server that went away answers with the I/O error the handler above records.
+    if (display != nullptr && !display_lost) XSync(static_cast<Display*>(display), False);
+#else
+    (void)display;
+#endif
+}
+
 void throw_if_display_lost() {
 #ifndef VTK_OPENGL_HAS_OSMESA
     if (display_lost) {

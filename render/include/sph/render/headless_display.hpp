@@ -17,6 +17,9 @@ namespace sph::render {
 /// generic display id; ignored without X), a lost server is then only remembered, and the
 /// render calls that follow fail through throw_if_display_lost. Call on the thread that renders.
 void survive_display_loss(void* display);
+/// Asks the server of a watched display for a reply, so that its loss is known even when rendering
+/// itself sends nothing to it (frames are drawn in the process and read back, never shown).
+void check_display(void* display);
 /// Throws std::runtime_error naming the display when an X connection watched by
 /// survive_display_loss was lost.
 void throw_if_display_lost();
