@@ -74,7 +74,7 @@ private:
         for (std::uint32_t i = 0; i < n; ++i) {
             const double xi = f.x[i], yi = f.y[i];
             const std::tuple<typename Ts::Own...> own{std::get<I>(terms).own(i, f)...};
-            std::tuple<typename Ts::Sum...> sum{load(std::get<I>(sums), i)...};
+            std::tuple<typename Ts::Sum...> sum{load<Ts>(std::get<I>(sums), i)...};
             const std::size_t end = first[i + 1];
             for (std::size_t k = first[i]; k < end; ++k) {
                 const std::uint32_t j = partner[k];
@@ -115,12 +115,12 @@ private:
             return nullptr;
         }
     }
-    template <typename Sum>
-    static Sum load(const Sum* sums, std::uint32_t i) {
-        if constexpr (std::is_empty_v<Sum>) {
-            return {};
-        } else {
+    template <typename T>
+    static typename T::Sum load(const typename T::Sum* sums, std::uint32_t i) {
+        if constexpr (T::pairwise) {
             return sums[i];
+        } else {
+            return {};
         }
     }
 

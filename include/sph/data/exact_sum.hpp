@@ -18,6 +18,17 @@ public:
     using Limbs = std::array<std::int64_t, limb_count>;
 
     void add(double value);
+    /// A finite double as an integer multiple of 2^(shift - 1074): its signed mantissa (with the
+    /// implicit bit of a normal number) and the shift of its biased exponent.
+    static std::int64_t signed_mantissa(std::uint64_t bits, unsigned biased_exponent) {
+        const auto magnitude = static_cast<std::int64_t>((bits & ((std::uint64_t{1} << 52) - 1)) |
+                                                         (static_cast<std::uint64_t>(biased_exponent != 0) << 52));
+        const std::int64_t negative = -static_cast<std::int64_t>(bits >> 63);  // 0 or all ones
+        return (magnitude ^ negative) - negative;
+    }
+    static int shift_of(unsigned biased_exponent) {
+        return biased_exponent == 0 ? 0 : static_cast<int>(biased_exponent) - 1;
+    }
     /// Adds multiple * 2^(shift - 1074) exactly, |multiple| < 2^63, 0 <= shift < 2046: a double is
     /// its signed integer mantissa at the shift of its exponent.
     void add_multiple(std::int64_t multiple, int shift);
@@ -56,21 +67,13 @@ inline void ExactSum::add_multiple(std::int64_t multiple, int shift) {
 
 inline void ExactSum::add(double value) {
     const auto bits = std::bit_cast<std::uint64_t>(value);
-    const auto biased_exponent = static_cast<int>((bits >> 52) & 0x7ff);
-    std::uint64_t mantissa = bits & ((std::uint64_t{1} << 52) - 1);
+    const auto biased_exponent = static_cast<unsigned>((bits >> 52) & 0x7ff);
     if (biased_exponent == 0x7ff) {
         non_finite_ = true;
         return;
     }
-    if (mantissa == 0 && biased_exponent == 0) return;  // +0 and -0
-    // value = +-mantissa * 2^(shift - 1074), shift = bit offset of the mantissa's lowest bit.
-    int shift = 0;
-    if (biased_exponent != 0) {
-        mantissa |= std::uint64_t{1} << 52;
-        shift = biased_exponent - 1;
-    }
-    const auto multiple = static_cast<std::int64_t>(mantissa);
-    add_multiple((bits >> 63) ? -multiple : multiple, shift);
+    if ((bits << 1) == 0) return;  // +0 and -0
+    add_multiple(signed_mantissa(bits, biased_exponent), shift_of(biased_exponent));
 }
 
 /// Many terms into an ExactSum, at a few operations each, for the loops that add one or two terms
@@ -90,10 +93,7 @@ public:
             return;
         }
         if (exponent < lowest_ || exponent > highest_) widen(exponent);
-        const auto mantissa = static_cast<std::int64_t>((bits & ((std::uint64_t{1} << 52) - 1)) |
-                                                        (static_cast<std::uint64_t>(exponent != 0) << 52));
-        const std::int64_t negative = -static_cast<std::int64_t>(bits >> 63);  // 0 or all ones
-        bins_[exponent] += (mantissa ^ negative) - negative;
+        bins_[exponent] += ExactSum::signed_mantissa(bits, exponent);
         if (++pending_ == 1024) empty_bins();
     }
     /// The exact sum of every term added so far.
@@ -118,7 +118,7 @@ private:
     }
     [[gnu::noinline]] void empty_bins() {
         for (unsigned e = lowest_; e <= highest_; ++e) {
-            if (bins_[e] != 0) sum_.add_multiple(bins_[e], e == 0 ? 0 : static_cast<int>(e) - 1);
+            if (bins_[e] != 0) sum_.add_multiple(bins_[e], ExactSum::shift_of(e));
         }
         lowest_ = 1;
         highest_ = 0;
