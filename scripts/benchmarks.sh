@@ -21,14 +21,23 @@ hyperfine --warmup 1 --runs 5 --export-json "$work/runs.json" \
   "$build/sph-vis --case dam-break --h 0.000625 --dt 6.25e-6 --T 0.00125 --quiet --output $work/dam-break" \
   >/dev/null
 
-# Scaling: 1 and 2 ranks alternated, particle-steps per second from run.json (start-up excluded).
+# Scaling: 1 rank on 1 core, 1 rank with 2 threads, 2 ranks, alternated, at three sizes of the
+# refined dam break; particle-steps per second from run.json (start-up excluded).
 # HWLOC_COMPONENTS=-gl: mpirun's hwloc would open X displays :0 to :9, where a server that goes
 # away ends the job (see tests/command.hpp).
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 HWLOC_COMPONENTS=-gl
-for trial in 1 2 3 4 5; do
-  for ranks in 1 2; do
-    mpirun --oversubscribe --bind-to core -np $ranks "$build/sph-vis" --case dam-break --h 0.000625 --dt 6.25e-6 \
-      --T 0.0025 --quiet --output "$work/scaling-$ranks-$trial"
+layouts=("1x1=--bind-to core -np 1" "1x2=--bind-to none -np 1" "2x1=--bind-to core -np 2")
+# particles=h dt T trials
+sizes=("102400=0.000625 6.25e-6 0.0025 5" "409600=0.0003125 3.125e-6 0.0003125 3" "1000000=0.0002 2e-6 0.0001 3")
+for size in "${sizes[@]}"; do
+  read -r h dt T trials <<<"${size#*=}"
+  for trial in $(seq "$trials"); do
+    for layout in "${layouts[@]}"; do
+      name=${layout%%=*}
+      # shellcheck disable=SC2086  # the layout is mpirun's words
+      mpirun --oversubscribe ${layout#*=} "$build/sph-vis" --case dam-break --h "$h" --dt "$dt" --T "$T" \
+        --threads "${name#*x}" --quiet --outputs energy positions --output "$work/scaling-${size%%=*}-$name-$trial"
+    done
   done
 done
 
@@ -57,7 +66,8 @@ for trial in 1 2 3; do
 done
 
 # Builds compared: this one, and BASELINE and NATIVE when given, alternated; the block drop as a
-# whole process, and the refined dam break's rate from run.json.
+# whole process, and the refined dam break's rate from run.json. On one core (taskset), so that a
+# build with threads and one without compare the same work.
 builds=("this commit=$build/sph-vis")
 [ -z "${BASELINE:-}" ] || builds+=("${BASELINE_NAME:-the baseline build}=$BASELINE")
 [ -z "${NATIVE:-}" ] || builds+=("this commit, -DSPH_NATIVE=ON=$NATIVE")
@@ -65,9 +75,9 @@ printf '%s\n' "${builds[@]}" >"$work/builds.txt"
 for trial in 1 2 3; do
   for k in "${!builds[@]}"; do
     binary=${builds[$k]##*=}
-    { time "$binary" --case block-drop --outputs energy positions --quiet --output "$work/build-$k-drop-$trial" ; } \
-      2>"$work/build-$k-drop-$trial.seconds"
-    "$binary" --case dam-break --h 0.000625 --dt 6.25e-6 --T 0.0025 --quiet --outputs energy positions \
+    { time taskset -c 0 "$binary" --case block-drop --outputs energy positions --quiet \
+      --output "$work/build-$k-drop-$trial" ; } 2>"$work/build-$k-drop-$trial.seconds"
+    taskset -c 0 "$binary" --case dam-break --h 0.000625 --dt 6.25e-6 --T 0.0025 --quiet --outputs energy positions \
       --output "$work/build-$k-dam-$trial"
   done
 done
@@ -101,24 +111,30 @@ for b in bench["benchmarks"]:
         continue
     lines.append(f"| {b['run_name']} | {b['real_time']:.4g} {b['time_unit']} | {b.get('items_per_second', 0):.3g} |")
 lines += ["", "items are particles for one pass (grid build, density, forces), particle-steps for a step or a run.", "",
-          "## Whole runs (hyperfine, `sph-vis` with its output files)", "",
+          "## Whole runs (hyperfine, `sph-vis` with its output files and its default threads)", "",
           "| run | median wall time (range) | particle-steps per second |", "| --- | --- | --- |"]
 for r, particle_steps in zip(runs["results"], [651 * 20000, 102400 * 200]):
     lines.append(f"| {r['command']} | {r['median']:.3f} s ({min(r['times']):.3f} to {max(r['times']):.3f}) | "
                  f"{particle_steps / r['median']:.3g} |")
-lines += ["", "## Scaling on ranks (`mpirun -np P sph-vis`, dam break refined to 102,400 particles, 400 steps)", "",
-          "Five runs of each, alternated; particle-steps per second as `run.json` reports it (MPI start-up excluded).", "",
-          "| ranks | median particle-steps per second (range) | speed-up | mean load imbalance (max / mean owned) |",
-          "| --- | --- | --- | --- |"]
-median, rates = {}, {}
-for ranks in (1, 2):
-    reports = [json.load(open(f"{work}/scaling-{ranks}-{t}/run.json")) for t in range(1, 6)]
-    rates[ranks] = [r["particle_steps_per_second"] for r in reports]
-    median[ranks] = statistics.median(rates[ranks])
-    imbalance = statistics.median(r["load_imbalance"]["mean"] for r in reports)
-    lines.append(f"| {ranks} | {median[ranks]:.3g} ({min(rates[ranks]):.3g} to {max(rates[ranks]):.3g}) | "
-                 f"{median[ranks] / median[1]:.2f} | {imbalance:.4f} |")
-lines += ["", "2 ranks against 1, particle-steps per second: " + compared(rates[2], rates[1], "per second") + "."]
+lines += ["", "## Scaling on ranks and threads (dam break refined)", "",
+          "`mpirun --bind-to core -np 1 sph-vis --threads 1` (1 x 1), `mpirun --bind-to none -np 1 sph-vis --threads 2`",
+          "(1 x 2) and `mpirun --bind-to core -np 2 sph-vis --threads 1` (2 x 1), alternated; particle-steps per second",
+          "as `run.json` reports it (MPI start-up and the initial state excluded). Every layout writes the same files.", ""]
+layouts = ("1x1", "1x2", "2x1")
+for particles, steps, trials in ((102400, 400, 5), (409600, 100, 3), (1000000, 50, 3)):
+    lines += [f"{particles:,} particles, {steps} steps, {trials} runs of each:", "",
+              "| ranks x threads | median particle-steps per second (range) | speed-up over 1 x 1 |",
+              "| --- | --- | --- |"]
+    rates = {}
+    for layout in layouts:
+        reports = [json.load(open(f"{work}/scaling-{particles}-{layout}-{t}/run.json")) for t in range(1, trials + 1)]
+        rates[layout] = [r["particle_steps_per_second"] for r in reports]
+    for layout in layouts:
+        median = statistics.median(rates[layout])
+        lines.append(f"| {layout.replace('x', ' x ')} | {median:.3g} ({min(rates[layout]):.3g} to "
+                     f"{max(rates[layout]):.3g}) | {median / statistics.median(rates['1x1']):.2f} |")
+    lines += ["", "2 threads against 1: " + compared(rates["1x2"], rates["1x1"], "per second") + "; 2 ranks against 1: "
+              + compared(rates["2x1"], rates["1x1"], "per second") + ".", ""]
 off = [json.load(open(f"{work}/insitu-off-{t}/run.json")) for t in range(1, 6)]
 on = [json.load(open(f"{work}/insitu-on-{t}/run.json")) for t in range(1, 6)]
 walls_off = [r["wall_time_s"] for r in off]
@@ -162,7 +178,7 @@ lines += ["", "Per frame in the best run with frames (`run.json`; the render thr
           f"| `.vtp` write | {1000 * figure('seconds_per_vtp'):.1f} ms |",
           f"| solver's wait for the outputs | {figure('seconds_waiting_for_output'):.2f} s |"]
 builds = [line.rstrip("\n").rsplit("=", 1)[0] for line in open(f"{work}/builds.txt")]
-lines += ["", "## Builds compared (1 rank)", "",
+lines += ["", "## Builds compared (1 rank on one core, `taskset -c 0`)", "",
           "Three runs of each build, alternated: the block drop (T = 2, `--outputs energy positions`) as a whole",
           "process, best of three, and the dam break refined to 102,400 particles (400 steps), median particle-steps",
           "per second from `run.json`. Every build gives the same files.", "",

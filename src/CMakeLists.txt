@@ -4,7 +4,9 @@ add_library(sph_core
   data/cell_grid.cpp
   data/exact_sum.cpp
   data/particles.cpp
+  data/row_bands.cpp
   data/scene.cpp
+  data/thread_shares.cpp
   # model: the SPH model's kernels, pair terms, integrator, walls, stability limits, initial state
   model/density.cpp
   model/initial_conditions.cpp
@@ -46,7 +48,7 @@ add_library(sph_core
   io/text.cpp
 )
 target_include_directories(sph_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
-target_link_libraries(sph_core PRIVATE Boost::program_options nlohmann_json::nlohmann_json)
+target_link_libraries(sph_core PRIVATE Boost::program_options nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(sph_core PRIVATE
   SPH_SOURCE_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
   SPH_INSTALLED_CASES_DIR="${CMAKE_INSTALL_FULLDATADIR}/sph-vis/cases"

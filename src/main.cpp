@@ -111,8 +111,9 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
         return 0;
     }
     // Before anything is allocated: a run that cannot fit here is bad input, said with the estimate.
-    const char* local_size = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");  // ranks on this machine
-    const auto estimate = sph::estimate_run(config.scene, comm.size(), local_size ? std::atoi(local_size) : comm.size());
+    const char* local_size = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+    const int ranks_here = local_size ? std::atoi(local_size) : comm.size();
+    const auto estimate = sph::estimate_run(config.scene, comm.size(), ranks_here);
     if (!read_on_every_rank(comm, [&] { sph::check_resources(estimate, config.output_dir, comm.rank() == 0); })) {
         return exit_bad_input;
     }
@@ -122,7 +123,11 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
     try {
         // Built before rendering is prepared or anything is written: an initial state that cannot
         // be run is bad input, said in one line.
-        sph::Simulation simulation(config.scene, comm);
+        const bool snapshots =
+            config.scene.visuals.snapshots() && (config.scene.outputs.has(sph::Output::frames) ||
+                                                 config.scene.outputs.has(sph::Output::vtp) || config.movie);
+        const unsigned threads = config.threads > 0 ? config.threads : sph::default_threads(ranks_here, snapshots);
+        sph::Simulation simulation(config.scene, comm, {.threads = threads});
         std::filesystem::path restart_file;
         std::optional<sph::Checkpoint> restart;
         if (!config.restart.empty() &&

@@ -156,19 +156,20 @@ TEST(CellGrid, OrdersParticlesByCellThenId) {
 }
 
 // Binned, with densities, pressures and the accelerations of `terms` as a step computes them.
+// `threads` bands of any size share the pair passes.
 struct Evaluated {
     Particles particles;
-    PairList pairs;
+    RowBands bands;
     std::vector<double> volume;
 };
 Evaluated evaluate_on_the_grid(const PointSet& set, std::uint64_t seed, const ModelParams& params, const Terms& terms,
-                               double mass) {
-    Evaluated e{make_particles(set.points, seed), {}, {}};
+                               double mass, std::size_t threads = 1) {
+    Evaluated e{make_particles(set.points, seed), RowBands({.threads = threads, .minimum_share = 1}), {}};
     CellGrid grid(params.h);
     grid.bin(e.particles);
-    compute_density(e.particles, grid, Kernels(params.h), mass, e.pairs);
+    compute_density(e.particles, grid, Kernels(params.h), mass, e.bands);
     compute_pressure(e.particles, params.k, params.rho0, mass, e.volume);
-    Accelerations(params, terms).compute(e.particles, e.pairs, e.volume);
+    Accelerations(params, terms).compute(e.particles, e.bands, e.volume);
     return e;
 }
 
@@ -199,17 +200,27 @@ TEST(CellGrid, DensityAndAccelerationsMatchTheAllPairsOracleForEverySubsetOfTheT
 }
 
 // The pair list visits each pair once and gives both particles their terms; the sums must keep
-// the bits of summing each particle's neighbours on its own, in slot order (pair_list.hpp). The
-// truth here is that sum over every other particle in slot order, with the pair functions of
-// kernels.hpp; particles outside the support add exact zeros, which leave the bits alone.
-TEST(CellGrid, ThePairPassesGiveTheBitsOfEachParticlesOwnSumInSlotOrder) {
+// the bits of summing each particle's neighbours on its own, in slot order (pair_list.hpp), on any
+// number of threads (row_bands.hpp). The truth here is that sum over every other particle in slot
+// order, with the pair functions of kernels.hpp; particles outside the support add exact zeros,
+// which leave the bits alone.
+class PairPasses : public testing::TestWithParam<std::size_t> {};
+
+TEST_P(PairPasses, GiveTheBitsOfEachParticlesOwnSumInSlotOrder) {
+    const std::size_t threads = GetParam();
     ModelParams params;
     const Terms terms = all_of<Term>();
     for (const auto& set : point_sets()) {
         params.h = set.h;
         const Kernels kernels(params.h);
         const double mass = 0.07;
-        const auto [particles, pairs, volume] = evaluate_on_the_grid(set, 17, params, terms, mass);
+        const auto [particles, bands, volume] = evaluate_on_the_grid(set, 17, params, terms, mass, threads);
+        // A band is whole rows, cut at shares of the particles: the random set's 100 rows give every
+        // thread a band, the clustered set's 4 rows at least two.
+        ASSERT_GE(bands.size(), std::min<std::size_t>(threads, 2)) << set.name;
+        if (set.name == std::string("random")) {
+            ASSERT_EQ(bands.size(), threads);
+        }
 
         const std::size_t n = particles.size();
         const auto& x = particles.x;
@@ -248,9 +259,16 @@ TEST(CellGrid, ThePairPassesGiveTheBitsOfEachParticlesOwnSumInSlotOrder) {
         // The list holds each interacting pair once: half of the oracle's neighbour count.
         std::size_t neighbours = 0;
         for (const auto& list : oracle::neighbours(particles, params.h)) neighbours += list.size();
-        EXPECT_EQ(2 * pairs.first.back(), neighbours) << set.name;
+        std::size_t listed = 0;
+        for (std::size_t b = 0; b < bands.size(); ++b) listed += bands[b].pairs.first.back();
+        EXPECT_EQ(2 * listed, neighbours) << set.name;
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(OneToSevenThreads, PairPasses, testing::Values(1, 2, 3, 7),
+                         [](const testing::TestParamInfo<std::size_t>& info) {
+                             return std::to_string(info.param) + "_threads";
+                         });
 
 }  // namespace
 }  // namespace sph

@@ -177,30 +177,50 @@ TEST(Mpi, MigrationMovesParticlesBetweenRanksAndKeepsEachOnceOwned) {
     }
 }
 
+// Steps `tested` and `reference` side by side to the end: the energies after every step and the
+// final states must be the same bits.
+void expect_the_bits_of(Simulation& tested, Simulation& reference, const std::string& name) {
+    while (!reference.finished()) {
+        tested.step();
+        reference.step();
+        const Energies& a = tested.energies();
+        const Energies& b = reference.energies();
+        if (bits(a.kinetic) != bits(b.kinetic) || bits(a.potential) != bits(b.potential)) {
+            ADD_FAILURE() << name << ": energies differ at step " << reference.steps_done();
+            break;
+        }
+    }
+    const Particles all = tested.gather();
+    if (world->rank() == 0) {
+        const Particles one = reference.gather();
+        for (std::size_t id = 0; id < one.size(); ++id) {
+            EXPECT_EQ(bits(all.x[id]), bits(one.x[id])) << name;
+            EXPECT_EQ(bits(all.vy[id]), bits(one.vy[id])) << name;
+        }
+    }
+}
+
 TEST(Mpi, EnergiesAndStatesAreBitwiseThoseOfOneRank) {
     SerialComm serial;
     // Includes scenes with fewer particles than ranks: empty ranks take part in every collective.
     for (const std::string name : {"one-particle", "two-particles", "three-particles", "four-particles", "droplet"}) {
         Simulation parallel(scene(name, {"--T", "0.35"}), *world);
         Simulation reference(scene(name, {"--T", "0.35"}), serial);
-        while (!reference.finished()) {
-            parallel.step();
-            reference.step();
-            const Energies& a = parallel.energies();
-            const Energies& b = reference.energies();
-            if (bits(a.kinetic) != bits(b.kinetic) || bits(a.potential) != bits(b.potential)) {
-                ADD_FAILURE() << name << ": energies differ at step " << reference.steps_done();
-                break;
-            }
-        }
-        const Particles all = parallel.gather();
-        if (world->rank() == 0) {
-            const Particles one = reference.gather();
-            for (std::size_t id = 0; id < one.size(); ++id) {
-                EXPECT_EQ(bits(all.x[id]), bits(one.x[id])) << name;
-                EXPECT_EQ(bits(all.vy[id]), bits(one.vy[id])) << name;
-            }
-        }
+        expect_the_bits_of(parallel, reference, name);
+    }
+}
+
+TEST(Mpi, ThreadsOnEveryRankKeepTheBitsOfOneThreadOnOneRank) {
+    // Shares of a single particle, so that these small scenes make bands of one or two rows and
+    // every stage's shares meet at many boundaries; both schemes.
+    SerialComm serial;
+    const Threading threads{.threads = 3, .minimum_share = 1};
+    for (const auto& [name, scheme] : {std::pair{"dam-break", "coursework"}, {"droplet", "coursework"},
+                                       {"block-drop", "second-order"}}) {
+        const Scene chosen = scene(name, {"--T", "0.1", "--scheme", scheme});
+        Simulation threaded(chosen, *world, threads);
+        Simulation reference(chosen, serial);
+        expect_the_bits_of(threaded, reference, name);
     }
 }
 

@@ -123,6 +123,30 @@ TEST_F(MpiCli, TheSecondOrderSchemeIsTheSameOnAnyNumberOfRanks) {
     }
 }
 
+TEST_F(MpiCli, ThreadsInsideRanksWriteTheFilesOfOneThreadOnOneRank) {
+    // 25,600 particles: 3 threads share one rank in 3 bands of rows, and 2 ranks of 12,800 in 2
+    // each (at least 4096 particles a band); the second-order scheme carries accelerations too.
+    for (const char* scheme : {"coursework", "second-order"}) {
+        const auto run_with = [&](int ranks, const char* threads) {
+            const fs::path out = dir_ / (std::string(scheme) + "-" + std::to_string(ranks) + "x" + threads);
+            const Result result = run_on(ranks, {"--case", "dam-break", "--h", "0.00125", "--dt", "1.25e-5", "--T",
+                                                 "0.0005", "--scheme", scheme, "--threads", threads, "--quiet",
+                                                 "--outputs", "energy", "positions", "--output", out.string()});
+            EXPECT_EQ(result.exit_code, 0) << result.err;
+            EXPECT_EQ(nlohmann::json::parse(read_file(out / "run.json"))["threads_per_rank"], std::atoi(threads));
+            return out;
+        };
+        const fs::path one = run_with(1, "1");
+        for (const fs::path& other : {run_with(1, "3"), run_with(2, "2")}) {
+            for (const char* file : {"energy.txt", "output.txt"}) {
+                const std::string expected = read_file(one / file);
+                EXPECT_GT(expected.size(), 0u);
+                EXPECT_TRUE(expected == read_file(other / file)) << other.filename() << ": " << file << " differs";
+            }
+        }
+    }
+}
+
 TEST_F(MpiCli, AnUnstableRunStopsEveryRankWithOneDiagnosis) {
     const Result result = run_on(3, {"--case", "stiff/syrup", "--quiet", "--outputs", "energy", "positions",
                                      "--output", (dir_ / "out").string()});

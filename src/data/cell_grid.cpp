@@ -23,39 +23,77 @@ CellGrid::CellGrid(double h, const Domain& box)
       last_column_(static_cast<int>(box.width() * inverse_cell_size_)),
       last_row_(static_cast<int>(box.height() * inverse_cell_size_)) {}
 
-int CellGrid::coordinate(double offset, int last) const {
-    const double scaled = offset * inverse_cell_size_;
+int CellGrid::coordinate(double offset, double inverse_cell_size, int last) {
+    const double scaled = offset * inverse_cell_size;
     // Clamping keeps cells of particles closer than h adjacent, so particles that left the box
     // still find each other; written so that NaN lands in cell 0 instead of an undefined conversion.
     if (!(scaled >= 0.0)) return 0;
     return scaled < last ? static_cast<int>(scaled) : last;
 }
 
-void CellGrid::bin(Particles& particles, const std::vector<std::uint8_t>* keep, Carried carried) {
-    sort_by_cell(particles, keep);
-    particles.permute(order_, scratch_, id_scratch_, carried);
+void CellGrid::bin(Particles& particles, const std::vector<std::uint8_t>* keep, Carried carried,
+                   const Threading& threading) {
+    sort_by_cell(particles, keep, threading);
+    particles.permute(order_, scratch_, id_scratch_, carried, threading);
 }
 
-void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::uint8_t>* keep) {
+void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::uint8_t>* keep,
+                            const Threading& threading) {
     const std::size_t n = particles.size();
     column_of_.resize(n);
     row_of_.resize(n);
-    int column_min = std::numeric_limits<int>::max(), column_max = -1;
-    int row_min = column_min, row_max = -1;
     order_.resize(n);
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (keep != nullptr && (*keep)[i] == 0) continue;
-        const int column = column_of(particles.x[i]);
-        const int row = row_of(particles.y[i]);
-        column_of_[i] = static_cast<std::uint32_t>(column);
-        row_of_[i] = static_cast<std::uint32_t>(row);
-        column_min = std::min(column_min, column);
-        column_max = std::max(column_max, column);
-        row_min = std::min(row_min, row);
-        row_max = std::max(row_max, row);
-        order_[kept++] = static_cast<std::uint32_t>(i);
+    // Each share of the slots finds its cells and the extent they span, then lists its kept slots
+    // after those of the shares before it: the order of one pass over all slots.
+    struct Extent {
+        int column_min = std::numeric_limits<int>::max(), column_max = -1;
+        int row_min = std::numeric_limits<int>::max(), row_max = -1;
+        std::size_t kept = 0;
+    };
+    const EvenShares shares(n, threading);
+    std::vector<Extent> extents(shares.count);
+    const std::uint8_t* kept_slot = keep != nullptr ? keep->data() : nullptr;
+    const double* x = particles.x.data();
+    const double* y = particles.y.data();
+    std::uint32_t* columns_out = column_of_.data();
+    std::uint32_t* rows_out = row_of_.data();
+    run_shares(shares.count, [&](std::size_t s) {
+        // In locals, the extent and the grid's constants: in memory they would be loaded and
+        // stored again after every store to the arrays, which may alias them.
+        Extent e;
+        const double inverse_size = inverse_cell_size_, x0 = origin_x_, y0 = origin_y_;
+        const int last_column = last_column_, last_row = last_row_;
+        for (std::size_t i = shares.begin(s); i < shares.end(s); ++i) {
+            if (kept_slot != nullptr && kept_slot[i] == 0) continue;
+            const int column = coordinate(x[i] - x0, inverse_size, last_column);
+            const int row = coordinate(y[i] - y0, inverse_size, last_row);
+            columns_out[i] = static_cast<std::uint32_t>(column);
+            rows_out[i] = static_cast<std::uint32_t>(row);
+            e.column_min = std::min(e.column_min, column);
+            e.column_max = std::max(e.column_max, column);
+            e.row_min = std::min(e.row_min, row);
+            e.row_max = std::max(e.row_max, row);
+            ++e.kept;
+        }
+        extents[s] = e;
+    });
+    Extent all;
+    for (const Extent& e : extents) {
+        all.column_min = std::min(all.column_min, e.column_min);
+        all.column_max = std::max(all.column_max, e.column_max);
+        all.row_min = std::min(all.row_min, e.row_min);
+        all.row_max = std::max(all.row_max, e.row_max);
+        all.kept += e.kept;
     }
+    run_shares(shares.count, [&](std::size_t s) {
+        std::size_t at = 0;
+        for (std::size_t before = 0; before < s; ++before) at += extents[before].kept;
+        std::uint32_t* order = order_.data();
+        for (std::size_t i = shares.begin(s); i < shares.end(s); ++i) {
+            if (kept_slot == nullptr || kept_slot[i] != 0) order[at++] = static_cast<std::uint32_t>(i);
+        }
+    });
+    const std::size_t kept = all.kept;
     order_.resize(kept);
     cells_.clear();
     if (kept == 0) return;
@@ -63,9 +101,9 @@ void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::u
     // Where the bounding box of the occupied cells holds few cells per particle (a fluid, however
     // it is spread), one counting sort over that box; where the particles are sparse in a wide
     // box (two far apart), a comparison sort, so that time and memory follow the particles.
-    const std::size_t columns = column_max - column_min + 1, rows = row_max - row_min + 1;
+    const std::size_t columns = all.column_max - all.column_min + 1, rows = all.row_max - all.row_min + 1;
     if (columns * rows <= 4 * kept + 4096) {
-        sort_in_box(column_min, row_min, columns, rows);
+        sort_in_box(all.column_min, all.row_min, columns, rows, threading);
     } else {
         sort_sparse();
     }
@@ -73,51 +111,113 @@ void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::u
     // Within a cell, order by id. Cells hold a handful of particles, mostly already in order from
     // the previous step, so insertion sort is the cheap choice.
     const auto& id = particles.id;
-    for (const Cell& cell : cells_) {
-        const std::uint32_t begin = cell.particles.begin, end = cell.particles.end;
-        for (std::uint32_t k = begin + 1; k < end; ++k) {
-            const std::uint32_t moving = order_[k];
-            std::uint32_t slot = k;
-            while (slot > begin && id[order_[slot - 1]] > id[moving]) {
-                order_[slot] = order_[slot - 1];
-                --slot;
+    for_shares_of(cells_.size(), threading, [&](std::size_t first_cell, std::size_t end_cell) {
+        for (std::size_t c = first_cell; c < end_cell; ++c) {
+            const std::uint32_t begin = cells_[c].particles.begin, end = cells_[c].particles.end;
+            for (std::uint32_t k = begin + 1; k < end; ++k) {
+                const std::uint32_t moving = order_[k];
+                std::uint32_t slot = k;
+                while (slot > begin && id[order_[slot - 1]] > id[moving]) {
+                    order_[slot] = order_[slot - 1];
+                    --slot;
+                }
+                order_[slot] = moving;
             }
-            order_[slot] = moving;
         }
-    }
+    });
 }
 
-void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std::size_t rows) {
-    // Histogram, exclusive prefix sum, stable scatter: slots in (row, column, slot) order.
+void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std::size_t rows,
+                           const Threading& threading) {
+    // Histogram, exclusive prefix sum, stable scatter: slots in (row, column, slot) order. Each
+    // share of the slots counts into a histogram of its own; cell by cell, the shares' counts
+    // follow each other in share order, so the scatter is the stable one of a single pass.
     const auto cell_in_box = [&](std::uint32_t slot) {
         return (row_of_[slot] - row_min) * columns + (column_of_[slot] - column_min);
     };
-    count_.assign(columns * rows + 1, 0);
-    for (const std::uint32_t slot : order_) ++count_[cell_in_box(slot) + 1];
-    for (std::size_t c = 0; c < columns * rows; ++c) count_[c + 1] += count_[c];
-    sorted_.resize(order_.size());
-    for (const std::uint32_t slot : order_) sorted_[count_[cell_in_box(slot)]++] = slot;
-    order_.swap(sorted_);
-    // After the scatter, count_[c] is where cell c + 1 starts, and the box gives every cell's
-    // neighbourhood directly: the cell and the one to its right, and three cells in the row above.
-    const std::uint32_t* const ends = count_.data();
-    const auto start_of = [ends](std::size_t c) { return c == 0 ? 0u : ends[c - 1]; };
-    for (std::size_t box_row = 0; box_row < rows; ++box_row) {
-        const std::size_t row_start = box_row * columns;
-        for (std::size_t box_column = 0; box_column < columns; ++box_column) {
-            const std::uint32_t begin = start_of(row_start + box_column), end = ends[row_start + box_column];
-            if (end == begin) continue;
-            const std::size_t left = box_column > 0 ? box_column - 1 : 0;
-            const std::size_t right = box_column + 1 < columns ? box_column + 2 : columns;
-            Neighbourhood around{{begin, start_of(row_start + right)}, {end, end}};
-            if (box_row + 1 < rows) {
-                const std::size_t above = row_start + columns;
-                around.row_above = {start_of(above + left), start_of(above + right)};
+    const std::size_t cells = columns * rows;
+    const EvenShares shares(order_.size(), threading);
+    count_.resize(shares.count * cells);
+    const auto histogram = [&](std::size_t s) { return count_.data() + s * cells; };
+    run_shares(shares.count, [&](std::size_t s) {
+        std::uint32_t* counts = histogram(s);
+        std::fill(counts, counts + cells, 0u);
+        for (std::size_t k = shares.begin(s); k < shares.end(s); ++k) ++counts[cell_in_box(order_[k])];
+    });
+    // Each share's start in every cell, over shares of the box's rows on the same threads, from
+    // the particles of the row shares before (a first pass, when there are several). The pass
+    // counts each row share's occupied cells, which are listed the same way, below.
+    const EvenShares row_shares(rows, {threading.threads, std::max<std::size_t>(threading.minimum_share / columns, 1)});
+    const auto first_cell = [&](std::size_t r) { return row_shares.begin(r) * columns; };
+    std::vector<std::uint32_t> row_share_start(row_shares.count, 0);
+    if (row_shares.count > 1) {
+        run_shares(row_shares.count - 1, [&](std::size_t r) {
+            std::uint32_t total = 0;
+            for (std::size_t s = 0; s < shares.count; ++s) {
+                const std::uint32_t* counts = histogram(s);
+                for (std::size_t c = first_cell(r); c < first_cell(r + 1); ++c) total += counts[c];
             }
-            cells_.push_back({column_min + static_cast<int>(box_column), row_min + static_cast<int>(box_row),
-                              {begin, end}, around});
-        }
+            row_share_start[r + 1] = total;
+        });
+        for (std::size_t r = 1; r < row_shares.count; ++r) row_share_start[r] += row_share_start[r - 1];
     }
+    std::vector<std::size_t> occupied(row_shares.count + 1, 0);
+    run_shares(row_shares.count, [&](std::size_t r) {
+        std::uint32_t start = row_share_start[r];
+        std::size_t occupied_cells = 0;
+        for (std::size_t c = first_cell(r); c < first_cell(r + 1); ++c) {
+            const std::uint32_t cell_start = start;
+            for (std::size_t s = 0; s < shares.count; ++s) {
+                const std::uint32_t count = histogram(s)[c];
+                histogram(s)[c] = start;
+                start += count;
+            }
+            occupied_cells += start != cell_start;
+        }
+        occupied[r + 1] = occupied_cells;
+    });
+    for (std::size_t r = 0; r < row_shares.count; ++r) occupied[r + 1] += occupied[r];
+    sorted_.resize(order_.size());
+    run_shares(shares.count, [&](std::size_t s) {
+        std::uint32_t* next = histogram(s);
+        for (std::size_t k = shares.begin(s); k < shares.end(s); ++k) {
+            const std::uint32_t slot = order_[k];
+            sorted_[next[cell_in_box(slot)]++] = slot;
+        }
+    });
+    order_.swap(sorted_);
+    // After the scatter, the last share's count of cell c is where cell c + 1 starts, and the box
+    // gives every cell's neighbourhood directly: the cell and the one to its right, and three
+    // cells in the row above.
+    const std::uint32_t* const ends = histogram(shares.count - 1);
+    const auto start_of = [ends](std::size_t c) { return c == 0 ? 0u : ends[c - 1]; };
+    // Each row share lists its occupied cells after those of the row shares before.
+    // With room to grow: a vector resized from empty gets exactly the size asked for, and a count
+    // that creeps up as the fluid spreads would then cost a fresh allocation (and its page faults)
+    // nearly every step.
+    if (cells_.capacity() < occupied.back()) cells_.reserve(occupied.back() + occupied.back() / 2);
+    cells_.resize(occupied.back());
+    run_shares(row_shares.count, [&](std::size_t r) {
+        Cell* cell = cells_.data() + occupied[r];
+        for (std::size_t box_row = row_shares.begin(r); box_row < row_shares.end(r); ++box_row) {
+            const std::size_t row_start = box_row * columns;
+            for (std::size_t box_column = 0; box_column < columns; ++box_column) {
+                const std::uint32_t begin = start_of(row_start + box_column), end = ends[row_start + box_column];
+                if (end == begin) continue;
+                const std::size_t left = box_column > 0 ? box_column - 1 : 0;
+                const std::size_t right = box_column + 1 < columns ? box_column + 2 : columns;
+                Neighbourhood around{{begin, start_of(row_start + right)}, {end, end}};
+                if (box_row + 1 < rows) {
+                    const std::size_t above = row_start + columns;
+                    around.row_above = {start_of(above + left), start_of(above + right)};
+                }
+                *cell++ = {column_min + static_cast<int>(box_column),
+                           row_min + static_cast<int>(box_row),
+                           {begin, end},
+                           around};
+            }
+        }
+    });
 }
 
 void CellGrid::sort_sparse() {

@@ -23,6 +23,10 @@ OptionTable run_options() {
                        {"encoders", OptionSpec::value, "N",
                         "threads that encode and write frames beside the render thread (default: the cores this "
                         "process may use, less one; at least 1)"},
+                       {"threads", OptionSpec::value, "N",
+                        "threads of each rank's step; the results are the same bits with any number (default: "
+                        "the cores the rank may run on, shared with the other ranks on this machine that are not "
+                        "bound to cores of their own, less one for a run that writes frames or .vtp files)"},
                        {"restart", OptionSpec::value, "DIR",
                         "continue the run whose checkpoint is in DIR (its output folder), in that folder; the "
                         "scene must be the same but T may be longer"}}};
@@ -41,6 +45,19 @@ std::filesystem::path chosen_case(const Settings& command_line) {
     if (chosen.empty()) throw ConfigError("no scene given: pass --case NAME|PATH or an --ic-* flag (see --help)");
     if (chosen.size() > 1) throw ConfigError("more than one scene given: pass only one of --case and the --ic-* flags");
     return find_case(chosen.front());
+}
+
+// A count of threads from 1 to 64, or 0 when the option is not given.
+unsigned thread_count(const Settings& command_line, const std::string& option) {
+    const auto given = command_line.find(option);
+    if (given == command_line.end()) return 0;
+    const std::string& text = given->second.front().text;
+    unsigned count = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), count);
+    if (error != std::errc() || end != text.data() + text.size() || count < 1 || count > 64) {
+        throw ConfigError("--" + option + ": expected a whole number from 1 to 64, got '" + text + "'");
+    }
+    return count;
 }
 
 }  // namespace
@@ -82,15 +99,8 @@ RunConfig load_run_config(const std::vector<std::string>& args) {
     }
     config.quiet = command_line.count("quiet") > 0;
     config.movie = command_line.count("movie") > 0;
-    if (const auto encoders = command_line.find("encoders"); encoders != command_line.end()) {
-        const std::string& text = encoders->second.front().text;
-        unsigned count = 0;
-        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), count);
-        if (error != std::errc() || end != text.data() + text.size() || count < 1 || count > 64) {
-            throw ConfigError("--encoders: expected a whole number from 1 to 64, got '" + text + "'");
-        }
-        config.encoders = count;
-    }
+    config.encoders = thread_count(command_line, "encoders");
+    config.threads = thread_count(command_line, "threads");
     return config;
 }
 

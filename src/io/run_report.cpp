@@ -62,6 +62,7 @@ void RunReport::write(const RunView& run, const char* outcome) {
     if (scene.exclude) report["excluded_particles"] = run.excluded_total();
     report["mass"] = run.mass();
     report["ranks"] = run.ranks();
+    report["threads_per_rank"] = run.threads_per_rank();
     const LoadBalance& balance = run.load_balance();
     report["load_imbalance"] = {{"mean", balance.mean_imbalance},
                                 {"last", balance.last_imbalance},

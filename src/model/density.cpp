@@ -1,59 +1,105 @@
 #include "sph/model/density.hpp"
 
 #include <algorithm>
+#include <type_traits>
 
 namespace sph {
+namespace {
 
-void compute_density(Particles& particles, const CellGrid& grid, const Kernels& kernels, double mass, PairList& pairs) {
-    const std::size_t n = particles.size();
+// The particles of one band (row_bands.hpp), each visiting its candidates after it.
+void band_density(Particles& particles, const std::vector<Cell>& cells, const Kernels& kernels, double mass,
+                  const RowBand* below, RowBand& band) {
     const double* __restrict x = particles.x.data();
     const double* __restrict y = particles.y.data();
     double* __restrict rho = particles.rho.data();
     const double scale = mass * kernels.density_coefficient;
     const double h2 = kernels.h2;
     const double self = kernels.density_shape(0.0);
+    const auto shape_of = [&](std::uint32_t i, std::uint32_t j) {
+        const double dx = x[i] - x[j];
+        const double dy = y[i] - y[j];
+        return kernels.density_shape(dx * dx + dy * dy);
+    };
     // rho[j] holds the partial sum of j's neighbours below it until j's own turn (pair_list.hpp).
-    std::fill(rho, rho + n, 0.0);
-    pairs.first.resize(n + 1);
-    std::size_t count = 0;
-    for (const Cell& cell : grid.cells()) {
-        // The candidates after a particle i of the cell: in its own row from i + 1, the whole row above.
-        const IndexRange own_row = cell.around.own_row, row_above = cell.around.row_above;
-        // Room for every candidate of every particle of the cell, at most.
-        const std::size_t candidates = (own_row.end - own_row.begin) + (row_above.end - row_above.begin);
-        const std::size_t room = count + candidates * (cell.particles.end - cell.particles.begin);
-        if (pairs.partner.size() < room) pairs.partner.resize(2 * room);
-        std::uint32_t* __restrict partner = pairs.partner.data();
-        for (std::uint32_t i = cell.particles.begin; i < cell.particles.end; ++i) {
-            pairs.first[i] = count;
-            const double xi = x[i], yi = y[i];
-            double sum = rho[i] + self;
-            const auto visit = [&](std::uint32_t j) {
-                const double dx = xi - x[j];
-                const double dy = yi - y[j];
-                const double r2 = dx * dx + dy * dy;
-                const double shape = kernels.density_shape(r2);
-                sum += shape;
-                rho[j] += shape;
-                // Every candidate is written; only those in the support advance the count.
-                partner[count] = j;
-                count += r2 < h2;
-            };
-            for (std::uint32_t j = i + 1; j < own_row.end; ++j) visit(j);
-            for (std::uint32_t j = row_above.begin; j < row_above.end; ++j) visit(j);
-            rho[i] = scale * sum;
+    std::fill(rho + band.slots.begin, rho + band.slots.end, 0.0);
+    // Those below it in the band before: the candidates above that band's last row.
+    if (below) {
+        for (std::uint32_t c = below->last_row_cell; c < below->end_cell; ++c) {
+            const Cell& cell = cells[c];
+            const IndexRange row_above = cell.around.row_above;
+            for (std::uint32_t i = cell.particles.begin; i < cell.particles.end; ++i) {
+                for (std::uint32_t j = row_above.begin; j < row_above.end; ++j) rho[j] += shape_of(i, j);
+            }
         }
     }
-    pairs.first[n] = count;
+    PairList& pairs = band.pairs;
+    pairs.first.resize(band.slots.end - band.slots.begin + 1);
+    std::size_t* first = pairs.first.data();
+    const std::uint32_t base = band.slots.begin;
+    // The row above the band's last row is the next band's, which adds those pairs to its own
+    // particles itself: the last row's cells run a loop that lists them without adding. The count
+    // goes in and out by value, so that it stays in a register.
+    const auto cells_pairs = [&]<bool LastRow>(std::uint32_t from, std::uint32_t to, std::size_t count,
+                                               std::bool_constant<LastRow>) {
+        for (std::uint32_t c = from; c < to; ++c) {
+            const Cell& cell = cells[c];
+            // The candidates after a particle i of the cell: in its own row from i + 1, the whole row above.
+            const IndexRange own_row = cell.around.own_row, row_above = cell.around.row_above;
+            // Room for every candidate of every particle of the cell, at most.
+            const std::size_t candidates = (own_row.end - own_row.begin) + (row_above.end - row_above.begin);
+            const std::size_t room = count + candidates * (cell.particles.end - cell.particles.begin);
+            if (pairs.partner.size() < room) pairs.partner.resize(2 * room);
+            std::uint32_t* __restrict partner = pairs.partner.data();
+            for (std::uint32_t i = cell.particles.begin; i < cell.particles.end; ++i) {
+                first[i - base] = count;
+                const double xi = x[i], yi = y[i];
+                double sum = rho[i] + self;
+                const auto visit = [&](std::uint32_t j, bool add_to_j) {
+                    const double dx = xi - x[j];
+                    const double dy = yi - y[j];
+                    const double r2 = dx * dx + dy * dy;
+                    const double shape = kernels.density_shape(r2);
+                    sum += shape;
+                    if (add_to_j) rho[j] += shape;
+                    // Every candidate is written; only those in the support advance the count.
+                    partner[count] = j;
+                    count += r2 < h2;
+                };
+                for (std::uint32_t j = i + 1; j < own_row.end; ++j) visit(j, true);
+                for (std::uint32_t j = row_above.begin; j < row_above.end; ++j) visit(j, !LastRow);
+                rho[i] = scale * sum;
+            }
+        }
+        return count;
+    };
+    std::size_t count = cells_pairs(band.first_cell, band.last_row_cell, 0, std::false_type{});
+    count = cells_pairs(band.last_row_cell, band.end_cell, count, std::true_type{});
+    first[band.slots.end - base] = count;
 }
 
-void compute_pressure(Particles& particles, double k, double rho0, double mass, std::vector<double>& volume) {
-    const std::size_t n = particles.size();
-    volume.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        particles.p[i] = pressure_of(particles.rho[i], k, rho0);
-        volume[i] = mass / particles.rho[i];
-    }
+}  // namespace
+
+void compute_density(Particles& particles, const CellGrid& grid, const Kernels& kernels, double mass, RowBands& bands) {
+    bands.split(grid);
+    bands.for_each([&](std::size_t b) {
+        band_density(particles, grid.cells(), kernels, mass, b > 0 ? &bands[b - 1] : nullptr, bands[b]);
+    });
+}
+
+void compute_pressure(Particles& particles, double k, double rho0, double mass, std::vector<double>& volume,
+                      const Threading& threading) {
+    volume.resize(particles.size());
+    // Constants by value and restricted pointers: captured by reference, the constants would be
+    // loaded again after every store.
+    const double* __restrict rho = particles.rho.data();
+    double* __restrict p = particles.p.data();
+    double* __restrict v = volume.data();
+    for_shares_of(particles.size(), threading, [=](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            p[i] = pressure_of(rho[i], k, rho0);
+            v[i] = mass / rho[i];
+        }
+    });
 }
 
 }  // namespace sph

@@ -3,22 +3,32 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sph/data/thread_shares.hpp"
+
 namespace sph {
 
-void kick(Particles& particles, double dt) {
-    const std::size_t n = particles.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        particles.vx[i] += particles.ax[i] * dt;
-        particles.vy[i] += particles.ay[i] * dt;
-    }
+namespace {
+
+// x <- x + v dt over one share, through restricted pointers: the loop then holds dt in a register
+// and is vectorised, where stores through the vectors could alias the captured dt.
+void advance(double* __restrict x, const double* __restrict v, double dt, std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) x[i] += v[i] * dt;
 }
 
-void drift(Particles& particles, double dt) {
-    const std::size_t n = particles.size();
-    for (std::size_t i = 0; i < n; ++i) {
-        particles.x[i] += particles.vx[i] * dt;
-        particles.y[i] += particles.vy[i] * dt;
-    }
+}  // namespace
+
+void kick(Particles& particles, double dt, const Threading& threading) {
+    for_shares_of(particles.size(), threading, [&particles, dt](std::size_t begin, std::size_t end) {
+        advance(particles.vx.data(), particles.ax.data(), dt, begin, end);
+        advance(particles.vy.data(), particles.ay.data(), dt, begin, end);
+    });
+}
+
+void drift(Particles& particles, double dt, const Threading& threading) {
+    for_shares_of(particles.size(), threading, [&particles, dt](std::size_t begin, std::size_t end) {
+        advance(particles.x.data(), particles.vx.data(), dt, begin, end);
+        advance(particles.y.data(), particles.vy.data(), dt, begin, end);
+    });
 }
 
 namespace {

@@ -1,5 +1,6 @@
 #include "sph/model/pair_loop.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <tuple>
@@ -32,7 +33,7 @@ static_assert(kinds_of(AllTerms{}) == all_of<Term>().bits(), "every Term needs e
 class Accelerations::Pass {
 public:
     virtual ~Pass() = default;
-    virtual void run(Particles& particles, const PairList& pairs, const PairFields& fields) = 0;
+    virtual void run(Particles& particles, const RowBands& bands, const PairFields& fields) = 0;
 };
 
 namespace {
@@ -45,10 +46,10 @@ class PassOf final : public Accelerations::Pass {
 public:
     PassOf(const ModelParams& params, const Kernels& kernels) : kernels_(kernels), terms_(Ts({params, kernels_})...) {}
 
-    void run(Particles& particles, const PairList& pairs, const PairFields& fields) override {
+    void run(Particles& particles, const RowBands& bands, const PairFields& fields) override {
         constexpr bool any_pairwise = (false || ... || Ts::pairwise);
         if constexpr (any_pairwise) {
-            pair_pass(particles, pairs, fields, std::index_sequence_for<Ts...>{});
+            pair_pass(particles, bands, fields, std::index_sequence_for<Ts...>{});
         } else {
             body_pass(particles, fields, std::index_sequence_for<Ts...>{});
         }
@@ -60,37 +61,94 @@ private:
     using SumsOf = std::conditional_t<T::pairwise, std::vector<typename T::Sum>, std::monostate>;
 
     template <std::size_t... I>
-    void pair_pass(Particles& particles, const PairList& pairs, const PairFields& fields, std::index_sequence<I...>) {
-        const std::uint32_t n = static_cast<std::uint32_t>(particles.size());
+    void pair_pass(Particles& particles, const RowBands& bands, const PairFields& fields, std::index_sequence<I...>) {
+        const auto n = static_cast<std::uint32_t>(particles.size());
         const std::tuple<typename Ts::Sum*...> sums{prepare<Ts>(std::get<I>(sums_), n)...};
-        double* __restrict ax = particles.ax.data();
-        double* __restrict ay = particles.ay.data();
-        const std::size_t* first = pairs.first.data();
-        const std::uint32_t* partner = pairs.partner.data();
-        const double inverse_h = kernels_.inverse_h;
+        bands.for_each([&](std::size_t b) {
+            band_pass(particles, b > 0 ? &bands[b - 1] : nullptr, bands[b], sums, fields, std::index_sequence<I...>{});
+        });
+    }
+
+    // The pairs of one band (row_bands.hpp): first, on its particles, the terms of their partners
+    // in the band below; then its own particles, giving nothing to partners in the band above.
+    template <std::size_t... I>
+    void band_pass(Particles& particles, const RowBand* below, const RowBand& band,
+                   const std::tuple<typename Ts::Sum*...>& sums, const PairFields& fields,
+                   std::index_sequence<I...> terms_index) const {
+        (clear<Ts>(std::get<I>(sums), band.slots), ...);
         // Local copies of the terms and the arrays: GCC 12 then keeps more of them in registers.
         const std::tuple<Ts...> terms = terms_;
         const PairFields f = fields;
-        for (std::uint32_t i = 0; i < n; ++i) {
+        const double inverse_h = kernels_.inverse_h;
+        if (below) {
+            const std::size_t* first = below->pairs.first.data();
+            const std::uint32_t* partner = below->pairs.partner.data();
+            for (std::uint32_t i = below->last_row_slot; i < below->slots.end; ++i) {
+                const std::tuple<typename Ts::Own...> own{std::get<I>(terms).own(i, f)...};
+                std::tuple<typename Ts::Sum...> kept_below{};  // i's own sums are that band's
+                const std::size_t begin = first[i - below->slots.begin], end = first[i - below->slots.begin + 1];
+                for (std::size_t k = partners_from(partner, begin, end, band.slots.begin); k < end; ++k) {
+                    visit<true>(terms, kept_below, sums, own, f, f.x[i], f.y[i], partner[k], inverse_h, terms_index);
+                }
+            }
+        }
+        double* __restrict ax = particles.ax.data();
+        double* __restrict ay = particles.ay.data();
+        const std::size_t* first = band.pairs.first.data();
+        const std::uint32_t* partner = band.pairs.partner.data();
+        const std::uint32_t base = band.slots.begin, above_band = band.slots.end;
+        // Only the particles of the last row have partners in the band above: the other rows run
+        // a loop that need not look.
+        const auto particle = [&]<bool LastRow>(std::uint32_t i, std::bool_constant<LastRow>) {
             const double xi = f.x[i], yi = f.y[i];
             const std::tuple<typename Ts::Own...> own{std::get<I>(terms).own(i, f)...};
             std::tuple<typename Ts::Sum...> sum{load<Ts>(std::get<I>(sums), i)...};
-            const std::size_t end = first[i + 1];
-            for (std::size_t k = first[i]; k < end; ++k) {
-                const std::uint32_t j = partner[k];
-                const double dx = xi - f.x[j];
-                const double dy = yi - f.y[j];
-                const double r2 = dx * dx + dy * dy;
-                const PairGeometry pair{dx, dy, r2, std::sqrt(r2) * inverse_h};
-                const std::tuple<typename Ts::Own...> other{std::get<I>(terms).own(j, f)...};
-                (add(std::get<I>(terms), std::get<I>(sum), std::get<I>(sums), std::get<I>(own), std::get<I>(other),
-                     pair, j),
-                 ...);
+            const std::size_t begin = first[i - base], end = first[i - base + 1];
+            const std::size_t mine = LastRow ? partners_from(partner, begin, end, above_band) : end;
+            for (std::size_t k = begin; k < mine; ++k) {
+                visit<true>(terms, sum, sums, own, f, xi, yi, partner[k], inverse_h, terms_index);
+            }
+            if constexpr (LastRow) {
+                for (std::size_t k = mine; k < end; ++k) {
+                    visit<false>(terms, sum, sums, own, f, xi, yi, partner[k], inverse_h, terms_index);
+                }
             }
             Force force;
             (std::get<I>(terms).apply(std::get<I>(sum), std::get<I>(own), f.rho[i], i, force), ...);
             ax[i] = force.x / f.rho[i];
             ay[i] = force.y / f.rho[i];
+        };
+        const std::uint32_t last_row = band.last_row_slot;
+        for (std::uint32_t i = base; i < last_row; ++i) particle(i, std::false_type{});
+        for (std::uint32_t i = last_row; i < above_band; ++i) particle(i, std::true_type{});
+    }
+
+    // The first of the increasing partners [begin, end) that is at least `slot`.
+    static std::size_t partners_from(const std::uint32_t* partner, std::size_t begin, std::size_t end,
+                                     std::uint32_t slot) {
+        return static_cast<std::size_t>(std::lower_bound(partner + begin, partner + end, slot) - partner);
+    }
+
+    // The terms of the pair (i, j) into i's sums `on_i` and, with ToJ, into j's slot of `sums`.
+    template <bool ToJ, std::size_t... I>
+    static void visit(const std::tuple<Ts...>& terms, std::tuple<typename Ts::Sum...>& on_i,
+                      const std::tuple<typename Ts::Sum*...>& sums, const std::tuple<typename Ts::Own...>& own,
+                      const PairFields& f, double xi, double yi, std::uint32_t j, double inverse_h,
+                      std::index_sequence<I...>) {
+        const double dx = xi - f.x[j];
+        const double dy = yi - f.y[j];
+        const double r2 = dx * dx + dy * dy;
+        const PairGeometry pair{dx, dy, r2, std::sqrt(r2) * inverse_h};
+        const std::tuple<typename Ts::Own...> other{std::get<I>(terms).own(j, f)...};
+        std::tuple<typename Ts::Sum...> elsewhere{};
+        if constexpr (ToJ) {
+            (add<Ts>(std::get<I>(terms), std::get<I>(on_i), slot<Ts>(std::get<I>(sums), j, std::get<I>(elsewhere)),
+                     std::get<I>(own), std::get<I>(other), pair),
+             ...);
+        } else {
+            (add<Ts>(std::get<I>(terms), std::get<I>(on_i), std::get<I>(elsewhere), std::get<I>(own),
+                     std::get<I>(other), pair),
+             ...);
         }
     }
 
@@ -106,14 +164,19 @@ private:
         }
     }
 
+    // Room for every particle's sums; each band clears its own.
     template <typename T>
     static typename T::Sum* prepare(SumsOf<T>& sums, std::uint32_t n) {
         if constexpr (T::pairwise) {
-            sums.assign(n, typename T::Sum{});
+            sums.resize(n);
             return sums.data();
         } else {
             return nullptr;
         }
+    }
+    template <typename T>
+    static void clear(typename T::Sum* sums, IndexRange slots) {
+        if constexpr (T::pairwise) std::fill(sums + slots.begin, sums + slots.end, typename T::Sum{});
     }
     template <typename T>
     static typename T::Sum load(const typename T::Sum* sums, std::uint32_t i) {
@@ -124,10 +187,18 @@ private:
         }
     }
 
-    template <typename T, typename Sum, typename Own>
-    static void add(const T& term, Sum& on_i, Sum* sums, const Own& i, const Own& j, const PairGeometry& pair,
-                    std::uint32_t slot_j) {
-        if constexpr (T::pairwise) term.add(on_i, sums[slot_j], i, j, pair);
+    template <typename T>
+    static typename T::Sum& slot(typename T::Sum* sums, std::uint32_t j, typename T::Sum& elsewhere) {
+        if constexpr (T::pairwise) {
+            return sums[j];
+        } else {
+            return elsewhere;
+        }
+    }
+    template <typename T>
+    static void add(const T& term, typename T::Sum& on_i, typename T::Sum& on_j, const typename T::Own& i,
+                    const typename T::Own& j, const PairGeometry& pair) {
+        if constexpr (T::pairwise) term.add(on_i, on_j, i, j, pair);
     }
 
     Kernels kernels_;
@@ -173,11 +244,11 @@ Accelerations::~Accelerations() = default;
 Accelerations::Accelerations(Accelerations&&) noexcept = default;
 Accelerations& Accelerations::operator=(Accelerations&&) noexcept = default;
 
-void Accelerations::compute(Particles& particles, const PairList& pairs, const std::vector<double>& volume,
+void Accelerations::compute(Particles& particles, const RowBands& bands, const std::vector<double>& volume,
                             const double* viscous_vx, const double* viscous_vy) {
-    const PairFields fields{particles.x.data(),   particles.y.data(), viscous_vx,   viscous_vy,
-                            particles.p.data(),   particles.rho.data(), volume.data()};
-    pass_->run(particles, pairs, fields);
+    const PairFields fields{particles.x.data(), particles.y.data(),   viscous_vx,   viscous_vy,
+                            particles.p.data(), particles.rho.data(), volume.data()};
+    pass_->run(particles, bands, fields);
 }
 
 }  // namespace sph

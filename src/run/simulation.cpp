@@ -11,11 +11,12 @@
 
 namespace sph {
 
-Simulation::Simulation(const Scene& scene, Comm& comm)
+Simulation::Simulation(const Scene& scene, Comm& comm, const Threading& threading)
     : scene_(scene),
       comm_(comm),
       kernels_(scene.params.h),
       grid_(scene.params.h, scene.box),
+      bands_(threading),
       balancer_(comm, grid_.domain_columns()),
       halo_(comm, scene.stepping.scheme == Scheme::second_order),
       accelerations_(scene.params, scene.terms),
@@ -64,7 +65,7 @@ Simulation::Simulation(const Scene& scene, Comm& comm)
     sum_all(comm_, {&density_sum});
     mass_ = static_cast<double>(global_count_) * scene_.params.rho0 / density_sum.value();
     // The positions (and the halo) are those of the first pass: only the densities change.
-    compute_density(particles_, grid_, kernels_, mass_, pairs_);
+    compute_density(particles_, grid_, kernels_, mass_, bands_);
     halo_.exchange_field(particles_.rho);
     compute_pressure(particles_, scene_.params.k, scene_.params.rho0, mass_, volume_);
     const double g = scene_.terms.has(Term::gravity) ? scene_.params.g : 0.0;
@@ -149,12 +150,13 @@ void Simulation::prepare_neighbours(double mass, bool balance) {
         auto timer = timers_.time(stage_.bin);
         // Densities and pressures are computed next; accelerations by the forces, but the
         // second-order scheme's prediction reads the step before's.
-        grid_.bin(particles_, halo_.kept_slots(), {.density_and_pressure = false, .accelerations = predict_velocities_});
+        grid_.bin(particles_, halo_.kept_slots(), {.density_and_pressure = false, .accelerations = predict_velocities_},
+                  bands_.threading());
         halo_.plan(particles_.size(), grid_, balancer_.strips());
     }
     {
         auto timer = timers_.time(stage_.density);
-        compute_density(particles_, grid_, kernels_, mass, pairs_);
+        compute_density(particles_, grid_, kernels_, mass, bands_);
     }
     {
         auto timer = timers_.time(stage_.exchange_densities);
@@ -164,14 +166,14 @@ void Simulation::prepare_neighbours(double mass, bool balance) {
         // Pressure follows from density by the equation of state, so halo copies compute it
         // themselves from the density their owner sent: the same bits as the owner's.
         auto timer = timers_.time(stage_.pressure);
-        compute_pressure(particles_, scene_.params.k, scene_.params.rho0, mass, volume_);
+        compute_pressure(particles_, scene_.params.k, scene_.params.rho0, mass, volume_, bands_.threading());
     }
 }
 
 void Simulation::compute_forces() {
     auto timer = timers_.time(stage_.forces);
     if (!predict_velocities_) {
-        accelerations_.compute(particles_, pairs_, volume_);
+        accelerations_.compute(particles_, bands_, volume_);
         return;
     }
     // Velocities at the whole step, predicted with the step before's acceleration: the viscous
@@ -189,14 +191,14 @@ void Simulation::compute_forces() {
         predicted_vx_[i] = particles_.vx[i] + half * previous_ax_[i];
         predicted_vy_[i] = particles_.vy[i] + half * previous_ay_[i];
     }
-    accelerations_.compute(particles_, pairs_, volume_, predicted_vx_.data(), predicted_vy_.data());
+    accelerations_.compute(particles_, bands_, volume_, predicted_vx_.data(), predicted_vy_.data());
 }
 
 void Simulation::survey_and_keep() {
     // The state at the start of the step, once its densities and accelerations are known: what
     // the limits need and what tells a blow-up, in one reduction.
     auto timer = timers_.time(stage_.survey);
-    const ForceSurvey survey = survey_forces(particles_, halo_.owned_slots(), scene_.params.rho0, comm_);
+    const ForceSurvey survey = survey_forces(particles_, halo_.owned_slots(), scene_.params.rho0, comm_, bands_.threading());
     tally_.add(survey, scene_.params.rho0);
     limits_ = step_limits(scene_.params, scene_.terms, motion_.max_speed, survey.max_acceleration);
     const auto problem = guard_.check_forces(survey, steps_done(), motion_.energies, [this] {
@@ -211,7 +213,7 @@ void Simulation::integrate(double dt) {
     const auto* counted = halo_.counted_slots();
     {
         auto timer = timers_.time(stage_.integrate);
-        kick(particles_, kick_dt);
+        kick(particles_, kick_dt, bands_.threading());
     }
     {
         auto timer = timers_.time(stage_.walls);
@@ -219,7 +221,7 @@ void Simulation::integrate(double dt) {
     }
     {
         auto timer = timers_.time(stage_.integrate);
-        drift(particles_, dt);
+        drift(particles_, dt, bands_.threading());
     }
     {
         auto timer = timers_.time(stage_.walls);
@@ -271,7 +273,7 @@ void Simulation::measure_and_check() {
     // Before any observer sees the state: nothing non-finite or blown up reaches a file.
     auto timer = timers_.time(stage_.energies);
     const double g = scene_.terms.has(Term::gravity) ? scene_.params.g : 0.0;
-    motion_ = survey_motion(particles_, halo_.owned_slots(), mass_, g, comm_, stop_wanted_);
+    motion_ = survey_motion(particles_, halo_.owned_slots(), mass_, g, comm_, stop_wanted_, bands_.threading());
     tally_.add(motion_);
     if (const auto problem = guard_.check_motion(motion_)) fail(*problem);
 }

@@ -4,56 +4,108 @@
 #include <cmath>
 
 #include "sph/data/exact_sum.hpp"
+#include "sph/data/thread_shares.hpp"
 #include "sph/model/time_step.hpp"
 
 namespace sph {
 
-MotionSurvey survey_motion(const Particles& particles, const std::vector<std::uint8_t>& owned, double mass, double g,
-                           Comm& comm, bool stop_requested) {
-    ExactSumBins speed_squared_bins, height_bins;
+namespace {
+
+// One share's part of survey_motion.
+struct MotionPart {
+    ExactSum speed_squared, height;
     double fastest2 = 0.0;
     bool non_finite = false;
-    const std::size_t n = particles.size();
+};
+
+MotionPart survey_motion_of(const Particles& particles, const std::uint8_t* is_owned, std::size_t begin,
+                            std::size_t end) {
+    ExactSumBins speed_squared_bins, height_bins;
+    MotionPart part;
     // Plain pointers: read through the vectors, every field's address was loaded again after each
     // store into the bins.
     const double *x = particles.x.data(), *y = particles.y.data(), *vx = particles.vx.data(), *vy = particles.vy.data();
-    const std::uint8_t* is_owned = owned.data();
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = begin; i < end; ++i) {
         if (!is_owned[i]) continue;
         const double speed2 = vx[i] * vx[i] + vy[i] * vy[i];
         speed_squared_bins.add(speed2);
         height_bins.add(y[i]);
-        fastest2 = std::max(fastest2, speed2);
-        non_finite |= !std::isfinite(x[i] + y[i] + speed2);
+        part.fastest2 = std::max(part.fastest2, speed2);
+        part.non_finite |= !std::isfinite(x[i] + y[i] + speed2);
     }
-    ExactSum speed_squared = speed_squared_bins.sum(), height = height_bins.sum();
-    sum_all(comm, {&speed_squared, &height});
-    double reduced[] = {fastest2, non_finite ? 1.0 : 0.0, stop_requested ? 1.0 : 0.0};
+    part.speed_squared = speed_squared_bins.sum();
+    part.height = height_bins.sum();
+    return part;
+}
+
+}  // namespace
+
+MotionSurvey survey_motion(const Particles& particles, const std::vector<std::uint8_t>& owned, double mass, double g,
+                           Comm& comm, bool stop_requested, const Threading& threading) {
+    // Exact sums and maxima: the shares' parts merge to the same bits in any grouping.
+    const EvenShares shares(particles.size(), threading);
+    std::vector<MotionPart> parts(shares.count);
+    run_shares(shares.count, [&](std::size_t s) {
+        parts[s] = survey_motion_of(particles, owned.data(), shares.begin(s), shares.end(s));
+    });
+    MotionPart all = parts[0];
+    for (std::size_t s = 1; s < parts.size(); ++s) {
+        all.speed_squared.merge(parts[s].speed_squared);
+        all.height.merge(parts[s].height);
+        all.fastest2 = std::max(all.fastest2, parts[s].fastest2);
+        all.non_finite |= parts[s].non_finite;
+    }
+    sum_all(comm, {&all.speed_squared, &all.height});
+    double reduced[] = {all.fastest2, all.non_finite ? 1.0 : 0.0, stop_requested ? 1.0 : 0.0};
     comm.max_all(reduced);
     MotionSurvey survey;
     survey.stop_requested = reduced[2] != 0.0;
     survey.max_speed = std::sqrt(reduced[0]);
     survey.non_finite = reduced[1] != 0.0 || !std::isfinite(reduced[0]);
-    survey.energies.kinetic = 0.5 * mass * speed_squared.value();
-    survey.energies.potential = mass * g * height.value();
+    survey.energies.kinetic = 0.5 * mass * all.speed_squared.value();
+    survey.energies.potential = mass * g * all.height.value();
     survey.energies.total = survey.energies.kinetic + survey.energies.potential;
     return survey;
 }
 
-ForceSurvey survey_forces(const Particles& p, const std::vector<std::uint8_t>& owned, double rho0, Comm& comm) {
+namespace {
+
+ForceSurvey survey_forces_of(const Particles& p, const std::uint8_t* owned, double rho0, std::size_t begin,
+                             std::size_t end) {
     ForceSurvey survey;
     double max_acceleration2 = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i) {
+    for (std::size_t i = begin; i < end; ++i) {
         if (!owned[i]) continue;
         const double acceleration2 = p.ax[i] * p.ax[i] + p.ay[i] * p.ay[i];
         survey.non_finite |= !std::isfinite(acceleration2 + p.rho[i]);
         max_acceleration2 = std::max(max_acceleration2, acceleration2);
         survey.max_density = std::max(survey.max_density, p.rho[i]);
         survey.min_density = std::min(survey.min_density, p.rho[i]);
-        survey.deviation_units +=
-            static_cast<std::int64_t>(std::min(std::abs(p.rho[i] - rho0) / rho0, 64.0) * 0x1p30);
+        survey.deviation_units += static_cast<std::int64_t>(std::min(std::abs(p.rho[i] - rho0) / rho0, 64.0) * 0x1p30);
     }
-    double reduced[] = {max_acceleration2, survey.max_density, -survey.min_density, survey.non_finite ? 1.0 : 0.0};
+    survey.max_acceleration = max_acceleration2;  // squared until the reduction
+    return survey;
+}
+
+}  // namespace
+
+ForceSurvey survey_forces(const Particles& p, const std::vector<std::uint8_t>& owned, double rho0, Comm& comm,
+                          const Threading& threading) {
+    const EvenShares shares(p.size(), threading);
+    std::vector<ForceSurvey> parts(shares.count);
+    run_shares(shares.count, [&](std::size_t s) {
+        parts[s] = survey_forces_of(p, owned.data(), rho0, shares.begin(s), shares.end(s));
+    });
+    ForceSurvey survey = parts[0];
+    for (std::size_t s = 1; s < parts.size(); ++s) {
+        survey.max_acceleration = std::max(survey.max_acceleration, parts[s].max_acceleration);
+        survey.max_density = std::max(survey.max_density, parts[s].max_density);
+        survey.min_density = std::min(survey.min_density, parts[s].min_density);
+        survey.non_finite |= parts[s].non_finite;
+        survey.deviation_units += parts[s].deviation_units;
+    }
+    double reduced[] = {survey.max_acceleration, survey.max_density, -survey.min_density,
+                        survey.non_finite ? 1.0 : 0.0};
     comm.max_all(reduced);
     survey.max_acceleration = std::sqrt(reduced[0]);
     survey.max_density = reduced[1];

@@ -72,19 +72,19 @@ void BM_GridBinShuffled(benchmark::State& state) {
 struct Binned {
     Binned() : particles(developed().simulation.particles()), grid(developed().simulation.params().h) {
         grid.bin(particles);
-        sph::compute_density(particles, grid, kernels, simulation.mass(), pairs);
+        sph::compute_density(particles, grid, kernels, simulation.mass(), bands);
     }
     const sph::Simulation& simulation = developed().simulation;
     const sph::Kernels kernels{simulation.params().h};
     sph::Particles particles;
     sph::CellGrid grid;
-    sph::PairList pairs;
+    sph::RowBands bands;
 };
 
 void BM_Density(benchmark::State& state) {
     Binned binned;
     for (auto _ : state) {
-        sph::compute_density(binned.particles, binned.grid, binned.kernels, binned.simulation.mass(), binned.pairs);
+        sph::compute_density(binned.particles, binned.grid, binned.kernels, binned.simulation.mass(), binned.bands);
         benchmark::DoNotOptimize(binned.particles.rho.data());
     }
     state.SetItemsProcessed(state.iterations() * static_cast<long>(binned.particles.size()));
@@ -97,7 +97,7 @@ void BM_Forces(benchmark::State& state) {
     sph::compute_pressure(binned.particles, params.k, params.rho0, binned.simulation.mass(), volume);
     sph::Accelerations accelerations(params, binned.simulation.scene().terms);
     for (auto _ : state) {
-        accelerations.compute(binned.particles, binned.pairs, volume);
+        accelerations.compute(binned.particles, binned.bands, volume);
         benchmark::DoNotOptimize(binned.particles.ax.data());
     }
     state.SetItemsProcessed(state.iterations() * static_cast<long>(binned.particles.size()));

@@ -45,8 +45,9 @@ public:
 
     /// Sorts `particles` into cell order and lists the occupied cells with their neighbourhoods.
     /// With `keep`, particles whose entry is 0 are dropped in the same pass; `carried` says which
-    /// derived fields follow their particles.
-    void bin(Particles& particles, const std::vector<std::uint8_t>* keep = nullptr, Carried carried = {});
+    /// derived fields follow their particles; `threading` may share the reordering of the fields.
+    void bin(Particles& particles, const std::vector<std::uint8_t>* keep = nullptr, Carried carried = {},
+             const Threading& threading = {});
 
     /// The occupied cells, in (row, column) order.
     const std::vector<Cell>& cells() const { return cells_; }
@@ -56,13 +57,13 @@ public:
     int domain_rows() const { return last_row_ + 1; }
 
     /// Global cell column of x [m] (row of y), clamped to the domain's cells.
-    int column_of(double x) const { return coordinate(x - origin_x_, last_column_); }
-    int row_of(double y) const { return coordinate(y - origin_y_, last_row_); }
+    int column_of(double x) const { return coordinate(x - origin_x_, inverse_cell_size_, last_column_); }
+    int row_of(double y) const { return coordinate(y - origin_y_, inverse_cell_size_, last_row_); }
 
 private:
-    int coordinate(double offset, int last) const;
-    void sort_by_cell(const Particles& particles, const std::vector<std::uint8_t>* keep);
-    void sort_in_box(int column_min, int row_min, std::size_t columns, std::size_t rows);
+    static int coordinate(double offset, double inverse_cell_size, int last);
+    void sort_by_cell(const Particles& particles, const std::vector<std::uint8_t>* keep, const Threading& threading);
+    void sort_in_box(int column_min, int row_min, std::size_t columns, std::size_t rows, const Threading& threading);
     void sort_sparse();
     void link_neighbourhoods();
 
@@ -72,7 +73,7 @@ private:
     std::vector<Cell> cells_;
     std::vector<std::uint32_t> column_of_, row_of_;  // per particle, before sorting
     std::vector<std::uint32_t> order_, sorted_;      // the kept slots, in cell order after sorting
-    std::vector<std::uint32_t> count_;               // histogram of the counting sort
+    std::vector<std::uint32_t> count_;               // histograms of the counting sort, one per share
     std::vector<std::int64_t> keys_;                 // per cell, and one past the last
     std::vector<std::uint32_t> starts_;              // per cell, and the end of the last
     std::vector<double> scratch_;

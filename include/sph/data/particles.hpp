@@ -3,8 +3,11 @@
 // through memory. The order of the arrays is the cell order of the last binning; the global id is
 // the identity that outputs and tests match on.
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#include "sph/data/thread_shares.hpp"
 
 namespace sph {
 
@@ -30,8 +33,9 @@ struct Particles {
 
     /// Reorders every field so that new position k holds what was at position order[k].
     /// The scratch vectors are reused between calls, so that binning allocates nothing each step.
+    /// `threading` may share each field among threads (thread_shares.hpp).
     void permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
-                 std::vector<std::int64_t>& id_scratch, Carried carried = {});
+                 std::vector<std::int64_t>& id_scratch, Carried carried = {}, const Threading& threading = {});
 };
 
 }  // namespace sph

@@ -18,6 +18,8 @@ struct RunConfig {
     bool movie = false;  ///< --movie: run ffmpeg on the frames at the end
     /// --encoders: threads that encode and write frames; 0: the cores this process may use, less one.
     unsigned encoders = 0;
+    /// --threads: threads of each rank's step; 0: default_threads (thread_shares.hpp).
+    unsigned threads = 0;
     /// --restart: the checkpoint (file, checkpoint/ folder or output folder) to continue from.
     std::filesystem::path restart;
     bool help = false;   ///< --help was given; help_text holds what to print

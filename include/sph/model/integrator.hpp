@@ -1,20 +1,23 @@
 #pragma once
 // Leap-frog time integration and the walls (model.md steps 7 and 8).
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "sph/data/exact_sum.hpp"
 #include "sph/data/particles.hpp"
 #include "sph/data/scene.hpp"
+#include "sph/data/thread_shares.hpp"
 
 namespace sph {
 
 /// v <- v + a dt [dt in s]. The first step passes dt / 2 so that velocities live at half steps.
-void kick(Particles& particles, double dt);
+/// `threading` may share the particles among threads (thread_shares.hpp).
+void kick(Particles& particles, double dt, const Threading& threading = {});
 
 /// x <- x + v dt [dt in s].
-void drift(Particles& particles, double dt);
+void drift(Particles& particles, double dt, const Threading& threading = {});
 
 /// The walls: the lines at distance h [m] inside the box's sides, for each axis on its own,
 /// tangential velocity untouched. Strict inequalities: a particle exactly at h is not reflected.
@@ -38,7 +41,8 @@ struct Walls {
 
     /// Before the position update: the `approach` variant reverses and damps the normal velocity of
     /// a particle within h of a wall and moving towards it.
-    void before_drift(Particles& particles, ExactSum& removed, const std::vector<std::uint8_t>* counted = nullptr) const;
+    void before_drift(Particles& particles, ExactSum& removed,
+                      const std::vector<std::uint8_t>* counted = nullptr) const;
     /// After the position update of a step of length dt: `clamp` puts a particle beyond h back on
     /// the wall line and multiplies its normal velocity by -e. With reflect_at_crossing, the step
     /// is replayed as the motion under the step's constant acceleration that leap-frog follows:

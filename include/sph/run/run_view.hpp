@@ -41,6 +41,7 @@ public:
     /// Whether this rank writes the files (rank 0).
     bool writes_files() const { return simulation_.comm().rank() == 0; }
     int ranks() const { return simulation_.comm().size(); }
+    std::size_t threads_per_rank() const { return simulation_.threading().threads; }
 
     /// Every particle, in id order, on the rank that writes files; empty elsewhere. Collective.
     Particles gather() const { return simulation_.gather(); }

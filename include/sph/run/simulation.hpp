@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "sph/data/cell_grid.hpp"
-#include "sph/data/pair_list.hpp"
 #include "sph/data/particles.hpp"
+#include "sph/data/row_bands.hpp"
 #include "sph/data/scene.hpp"
 #include "sph/model/initial_conditions.hpp"
 #include "sph/model/integrator.hpp"
@@ -56,7 +56,9 @@ public:
     /// the first step") and evaluates densities, pressures and energies of the initial state.
     /// Collective: every rank constructs its Simulation with the same scene. Throws
     /// BadInitialState when the initial state fails the checks every later state must pass.
-    Simulation(const Scene& scene, Comm& comm);
+    /// `threading`: how this rank's stages share its work among threads (thread_shares.hpp,
+    /// row_bands.hpp); the results are the same bits with any.
+    Simulation(const Scene& scene, Comm& comm, const Threading& threading = {});
 
     /// Advances by one time step. Collective. Throws Unstable (on every rank) when the new state is
     /// not physical; the simulation is then at its last good state and takes no further step.
@@ -138,6 +140,7 @@ public:
     const StripDecomposition& decomposition() const { return balancer_.strips(); }
     const LoadBalance& load_balance() const { return balancer_.statistics(); }
     const StageTimers& timers() const { return timers_; }
+    const Threading& threading() const { return bands_.threading(); }
 
 private:
     void refuse_crowded_cells(const std::vector<Point>& positions) const;
@@ -158,7 +161,7 @@ private:
     Comm& comm_;
     Kernels kernels_;
     CellGrid grid_;
-    PairList pairs_;  // found by the density pass, visited by the forces
+    RowBands bands_;  // the pair passes' shares of the cells, with the pairs the density pass found
     LoadBalancer balancer_;
     HaloExchange halo_;
     Accelerations accelerations_;

@@ -12,6 +12,7 @@
 
 #include "sph/data/particles.hpp"
 #include "sph/data/scene.hpp"
+#include "sph/data/thread_shares.hpp"
 #include "sph/parallel/comm.hpp"
 
 namespace sph {
@@ -34,7 +35,7 @@ struct MotionSurvey {
 
 /// The survey after the forces.
 struct ForceSurvey {
-    double max_acceleration = 0.0;  ///< [m/s^2]
+    double max_acceleration = 0.0;                                                    ///< [m/s^2]
     double max_density = 0.0, min_density = std::numeric_limits<double>::infinity();  ///< [kg/m^3]
     bool non_finite = false;  ///< a density or acceleration is not finite
     /// This rank's sum of |rho - rho0| / rho0 in whole units of 2^-30 (each at most 64), for the
@@ -43,10 +44,12 @@ struct ForceSurvey {
 };
 
 /// Collective. `owned` marks the slots that count; `g` is 0 when the scene has no gravity;
-/// `stop_requested`: this rank's wish to stop, or-ed over the ranks into the survey's.
+/// `stop_requested`: this rank's wish to stop, or-ed over the ranks into the survey's; `threading`:
+/// how many threads may share the work (thread_shares.hpp), with the same result.
 MotionSurvey survey_motion(const Particles& particles, const std::vector<std::uint8_t>& owned, double mass, double g,
-                           Comm& comm, bool stop_requested = false);
-ForceSurvey survey_forces(const Particles& particles, const std::vector<std::uint8_t>& owned, double rho0, Comm& comm);
+                           Comm& comm, bool stop_requested = false, const Threading& threading = {});
+ForceSurvey survey_forces(const Particles& particles, const std::vector<std::uint8_t>& owned, double rho0, Comm& comm,
+                          const Threading& threading = {});
 
 /// The energy p = k (rho - rho0) stores by compression, m k sum (ln(rho / rho0) + rho0 / rho - 1)
 /// [J per m of depth], which E_k + E_p do not count; 0 without pressure. Collective.

@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 
 #include <vtkCommand.h>
 #include <vtkExecutive.h>
@@ -32,28 +31,22 @@ public:
 /// What a VTK error code means for a user ("the disk is full"), for the one-line message.
 std::string describe_vtk_write_error(unsigned long code);
 
-/// Runs `writer` (its input already set) into `file` through its partial path. Throws
-/// std::runtime_error naming the file.
+/// Runs `writer` (an XML writer, its input already set) into memory, then writes `file` in one
+/// write through its partial path: to a file of its own, VTK's writer makes some 180 small writes
+/// and 190 seeks (it goes back to fill in the offsets of the appended data), a system call each,
+/// 1.0 of the 2.0 ms of CPU a frame's .vtp took at 651 particles. Throws std::runtime_error naming
+/// the file.
 template <typename Writer>
 void write_whole(Writer& writer, const std::filesystem::path& file) {
-    const auto partial = partial_path(file);
-    writer.SetFileName(partial.c_str());
-    bool written = true;
+    writer.WriteToOutputStringOn();
     vtkNew<VtkMessageCatcher> quiet;
     quiet->watch(writer);
     quiet->watch(*writer.GetExecutive());  // which reports the writer's failure again
-    if constexpr (std::is_same_v<decltype(writer.Write()), void>) {
-        writer.Write();
-    } else {
-        written = writer.Write() == 1;
-    }
+    const bool written = writer.Write() == 1;
     const unsigned long code = writer.GetErrorCode();
-    if (!written || code != 0) {
-        std::error_code ignored;
-        std::filesystem::remove(partial, ignored);
+    if (!written || code != 0)
         throw std::runtime_error(file.string() + ": write failed" + describe_vtk_write_error(code));
-    }
-    publish(file);
+    write_atomically(file, writer.GetOutputString());
 }
 
 }  // namespace sph::render
