@@ -19,6 +19,7 @@ add_executable(sph_unit_tests
   test_stability_guard.cpp
   test_step_controller.cpp
   test_text.cpp
+  test_thread_shares.cpp
 )
 target_link_libraries(sph_unit_tests PRIVATE sph_core sph_study GTest::gtest_main)
 target_compile_definitions(sph_unit_tests PRIVATE SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -1,5 +1,5 @@
 // The kept state is whole: a run put back to it continues exactly as it did the first time, in
-// both schemes and both step modes.
+// both schemes and both step modes, on one thread or several.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -21,26 +21,33 @@ TEST_P(SnapshotRestore, ContinuesToTheSameBits) {
                                          GetParam().scheme, "--dt-mode", GetParam().mode})
                             .scene;
     SerialComm comm;
-    Simulation run(scene, comm);
-    for (int s = 0; s < 60; ++s) run.step();
-    const Snapshot kept = run.last_good_state();  // the state after 59 steps
-    ASSERT_EQ(kept.stepping.clock.steps, 59);
-    while (!run.finished()) run.step();
-    const Particles first = run.gather();
-    const Energies energies = run.energies();
-    const long steps = run.steps_done();
+    const auto bits = [](double value) { return std::bit_cast<std::uint64_t>(value); };
+    // On one thread, and on three with shares of one particle: the state is kept by shares too.
+    Particles one_thread;
+    for (const Threading& threading : {Threading{}, Threading{.threads = 3, .minimum_share = 1}}) {
+        Simulation run(scene, comm, threading);
+        for (int s = 0; s < 60; ++s) run.step();
+        const Snapshot kept = run.last_good_state();  // the state after 59 steps
+        ASSERT_EQ(kept.stepping.clock.steps, 59);
+        while (!run.finished()) run.step();
+        const Particles first = run.gather();
+        const Energies energies = run.energies();
+        const long steps = run.steps_done();
 
-    run.restore(kept);
-    EXPECT_EQ(run.steps_done(), 59);
-    while (!run.finished()) run.step();
-    EXPECT_EQ(run.steps_done(), steps);
-    const Particles second = run.gather();
-    for (std::size_t id = 0; id < first.size(); ++id) {
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(first.x[id]), std::bit_cast<std::uint64_t>(second.x[id])) << id;
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(first.vy[id]), std::bit_cast<std::uint64_t>(second.vy[id])) << id;
+        run.restore(kept);
+        EXPECT_EQ(run.steps_done(), 59);
+        while (!run.finished()) run.step();
+        EXPECT_EQ(run.steps_done(), steps);
+        const Particles second = run.gather();
+        if (one_thread.size() == 0) one_thread = first;
+        for (std::size_t id = 0; id < first.size(); ++id) {
+            ASSERT_EQ(bits(first.x[id]), bits(second.x[id])) << id;
+            ASSERT_EQ(bits(first.vy[id]), bits(second.vy[id])) << id;
+            ASSERT_EQ(bits(first.x[id]), bits(one_thread.x[id])) << id << " on " << threading.threads << " threads";
+        }
+        EXPECT_EQ(bits(energies.total), bits(run.energies().total));
+        EXPECT_EQ(run.step_record().steps(), steps);
     }
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(energies.total), std::bit_cast<std::uint64_t>(run.energies().total));
-    EXPECT_EQ(run.step_record().steps(), steps);
 }
 
 INSTANTIATE_TEST_SUITE_P(Schemes, SnapshotRestore, testing::every_scheme_and_mode(), testing::scheme_case_name);

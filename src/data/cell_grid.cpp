@@ -165,14 +165,25 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
     run_shares(row_shares.count, [&](std::size_t r) {
         std::uint32_t start = row_share_start[r];
         std::size_t occupied_cells = 0;
-        for (std::size_t c = first_cell(r); c < first_cell(r + 1); ++c) {
-            const std::uint32_t cell_start = start;
-            for (std::size_t s = 0; s < shares.count; ++s) {
-                const std::uint32_t count = histogram(s)[c];
-                histogram(s)[c] = start;
+        const std::size_t from = first_cell(r), to = first_cell(r + 1);
+        if (shares.count == 1) {  // the loop of one share alone: a step of a small scene runs it for every cell
+            std::uint32_t* counts = histogram(0);
+            for (std::size_t c = from; c < to; ++c) {
+                const std::uint32_t count = counts[c];
+                counts[c] = start;
                 start += count;
+                occupied_cells += count != 0;
             }
-            occupied_cells += start != cell_start;
+        } else {
+            for (std::size_t c = from; c < to; ++c) {
+                const std::uint32_t cell_start = start;
+                for (std::size_t s = 0; s < shares.count; ++s) {
+                    const std::uint32_t count = histogram(s)[c];
+                    histogram(s)[c] = start;
+                    start += count;
+                }
+                occupied_cells += start != cell_start;
+            }
         }
         occupied[r + 1] = occupied_cells;
     });

@@ -14,11 +14,11 @@ namespace sph {
 namespace {
 
 // The threads that run shares 1, 2, ... of every run_shares call (the calling thread runs share 0),
-// made when first needed and kept to the end of the process. Between calls they spin for a short
-// while, because a step's calls follow each other closely (at 102,400 particles, waking from a
-// futex at every call cost a quarter of the gain: 1.8e7 particle-steps per second against 2.1e7),
-// then sleep on a futex (std::atomic::wait), so that the cores are free for other work when the
-// solver is in a long serial stage.
+// made when first needed and kept to the end of the process. Between calls they wait actively for
+// a while, because a step's calls follow each other closely (at 102,400 particles on 2 threads:
+// 1.8e7 particle-steps per second with 40 us of spinning before sleeping, 2.5e7 with the wait
+// below), then sleep on a futex (std::atomic::wait), so that the cores are free for other work
+// when the solver is in a long serial stage.
 class Team {
 public:
     ~Team() {
@@ -31,15 +31,19 @@ public:
 
     void run(std::size_t shares, const std::function<void(std::size_t)>& body) {
         const std::lock_guard lock(calls_);  // one call at a time, from any thread
+        // A new worker starts from the current generation: the next one is its first call.
+        const std::uint32_t current = generation_.load(std::memory_order_relaxed);
         while (workers_.size() + 1 < shares) {
             const std::size_t share = workers_.size() + 1;
-            workers_.emplace_back([this, share] { work(share); });
+            workers_.emplace_back([this, share, current] { work(share, current); });
         }
         body_ = &body;
         shares_.store(shares, std::memory_order_relaxed);
         failures_.assign(shares, nullptr);
-        remaining_.store(static_cast<std::uint32_t>(shares - 1), std::memory_order_relaxed);
-        generation_.fetch_add(1, std::memory_order_release);
+        // Every worker answers every call, those without a share in it too: so none can still be
+        // looking at this call when the next one is set up, whatever their speed.
+        remaining_.store(static_cast<std::uint32_t>(workers_.size()), std::memory_order_relaxed);
+        generation_.store(current + 1, std::memory_order_release);
         generation_.notify_all();
         run_share(0);
         for (std::uint32_t left; (left = remaining_.load(std::memory_order_acquire)) != 0;)
@@ -50,14 +54,12 @@ public:
     }
 
 private:
-    void work(std::size_t share) {
-        std::uint32_t seen = 0;
+    void work(std::size_t share, std::uint32_t seen) {
         for (;;) {
             wait_while(generation_, seen);
-            seen = generation_.load(std::memory_order_acquire);
+            ++seen;  // the next generation: a call waits for every worker before the one after it
             if (stopping_.load(std::memory_order_relaxed)) return;
-            if (share >= shares_.load(std::memory_order_relaxed)) continue;  // a call with fewer shares
-            run_share(share);
+            if (share < shares_.load(std::memory_order_relaxed)) run_share(share);
             if (remaining_.fetch_sub(1, std::memory_order_acq_rel) == 1) remaining_.notify_one();
         }
     }
@@ -92,7 +94,7 @@ private:
     std::mutex calls_;
     std::vector<std::thread> workers_;
     std::atomic<std::uint32_t> generation_{0};  // one more per call; the workers wake on a change
-    std::atomic<std::uint32_t> remaining_{0};   // shares of the current call not yet done by workers
+    std::atomic<std::uint32_t> remaining_{0};   // workers that have not yet answered the current call
     // Read by the workers after the generation's release: body_ and failures_ only by those with a
     // share in the call, which the call waits for; shares_ and stopping_ by every worker.
     const std::function<void(std::size_t)>* body_ = nullptr;

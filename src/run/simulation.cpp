@@ -283,7 +283,7 @@ void Simulation::keep_good_state() {
     const bool one_rank = comm_.size() == 1;
     copy_owned(particles_, one_rank ? nullptr : &halo_.owned_slots(), halo_.owned_count(),
                predict_velocities_ ? &previous_ax_ : nullptr, predict_velocities_ ? &previous_ay_ : nullptr,
-               good_.particles);
+               good_.particles, bands_.threading());
     good_.particle_count = global_count_;
     good_.mass = mass_;
     good_.stepping = controller_.state();

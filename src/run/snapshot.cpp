@@ -1,24 +1,29 @@
 #include "sph/run/snapshot.hpp"
 
+#include <algorithm>
+
 namespace sph {
 
 void copy_owned(const Particles& from, const std::vector<std::uint8_t>* owned, std::size_t owned_count,
-                const std::vector<double>* ax, const std::vector<double>* ay, Particles& into) {
+                const std::vector<double>* ax, const std::vector<double>* ay, Particles& into,
+                const Threading& threading) {
     if (owned == nullptr) {
-        into.x = from.x;
-        into.y = from.y;
-        into.vx = from.vx;
-        into.vy = from.vy;
-        into.id = from.id;
-        into.rho.resize(from.size());
-        into.p.resize(from.size());
-        if (ax != nullptr) {
-            into.ax = *ax;
-            into.ay = *ay;
-        } else {
-            into.ax.resize(from.size());
-            into.ay.resize(from.size());
-        }
+        // Every step keeps the state: at 10^6 particles, 40 to 56 MB, copied on every thread.
+        into.resize(from.size());
+        for_shares_of(from.size(), threading, [&](std::size_t begin, std::size_t end) {
+            const auto copy = [begin, end](const auto& source, auto& target) {
+                std::copy(source.begin() + begin, source.begin() + end, target.begin() + begin);
+            };
+            copy(from.x, into.x);
+            copy(from.y, into.y);
+            copy(from.vx, into.vx);
+            copy(from.vy, into.vy);
+            copy(from.id, into.id);
+            if (ax != nullptr) {
+                copy(*ax, into.ax);
+                copy(*ay, into.ay);
+            }
+        });
         return;
     }
     into.resize(owned_count);

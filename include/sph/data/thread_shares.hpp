@@ -9,14 +9,16 @@
 
 namespace sph {
 
-/// Runs body(s) for every share s < shares, share s on thread s, and returns when all are done.
+/// Runs body(s) for every share s < shares, share 0 on the calling thread and each other on a
+/// thread of its own, and returns when all are done.
 /// Rethrows the exception of the first share that threw, if any.
 void run_shares(std::size_t shares, const std::function<void(std::size_t)>& body);
 
 /// How a rank shares its work: up to `threads` threads, none given fewer than `minimum_share`
-/// items. Below 4096 particles a share costs more in waking its thread than it saves (a step of
-/// the block drop's 651 particles takes tens of microseconds); tests lower the minimum to make
-/// many shares of small scenes.
+/// items. A call costs about 2 us more on two threads than half its work (measured with kicks of
+/// 102,400 particles: 16.5 us against 29 us on one); a kick of 4096 particles is a few
+/// microseconds, so smaller shares would gain little or lose. Tests lower the minimum to make many
+/// shares of small scenes.
 struct Threading {
     std::size_t threads = 1;
     std::size_t minimum_share = 4096;
