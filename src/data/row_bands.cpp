@@ -12,20 +12,19 @@ void RowBands::split(const CellGrid& grid) {
     if (bands_.size() < wanted) bands_.resize(wanted);
 
     // Cuts at the first row that starts at or past each share of the particles.
-    std::vector<std::uint32_t>& cuts = cuts_;
-    cuts.assign(1, 0);
-    for (std::uint32_t c = 1; c < cell_count && cuts.size() < wanted; ++c) {
+    cuts_.assign(1, 0);
+    for (std::uint32_t c = 1; c < cell_count && cuts_.size() < wanted; ++c) {
         if (cells[c].row == cells[c - 1].row) continue;
-        const std::uint64_t share = static_cast<std::uint64_t>(particles) * cuts.size() / wanted;
-        if (cells[c].particles.begin >= share) cuts.push_back(c);
+        const std::uint64_t share = static_cast<std::uint64_t>(particles) * cuts_.size() / wanted;
+        if (cells[c].particles.begin >= share) cuts_.push_back(c);
     }
-    cuts.push_back(cell_count);
+    cuts_.push_back(cell_count);
 
-    count_ = cuts.size() - 1;
+    count_ = cuts_.size() - 1;
     for (std::size_t b = 0; b < count_; ++b) {
         RowBand& band = bands_[b];
-        band.first_cell = cuts[b];
-        band.end_cell = cuts[b + 1];
+        band.first_cell = cuts_[b];
+        band.end_cell = cuts_[b + 1];
         if (band.first_cell == band.end_cell) {  // no cells at all
             band.last_row_cell = band.first_cell;
             band.slots = {0, 0};

@@ -95,8 +95,8 @@ private:
     std::vector<std::thread> workers_;
     std::atomic<std::uint32_t> generation_{0};  // one more per call; the workers wake on a change
     std::atomic<std::uint32_t> remaining_{0};   // workers that have not yet answered the current call
-    // Read by the workers after the generation's release: body_ and failures_ only by those with a
-    // share in the call, which the call waits for; shares_ and stopping_ by every worker.
+    // Written by the caller before the generation's release, read by the workers after it; the
+    // next call writes them only once every worker has answered.
     const std::function<void(std::size_t)>* body_ = nullptr;
     std::atomic<std::size_t> shares_{0};
     std::vector<std::exception_ptr> failures_;

@@ -6,6 +6,14 @@
 namespace sph {
 namespace {
 
+// r^2 from (xi, yi) to particle j: the one expression of the pass, since the band before's pairs
+// must get the bits their own visit would give.
+inline double distance2(double xi, double yi, const double* x, const double* y, std::uint32_t j) {
+    const double dx = xi - x[j];
+    const double dy = yi - y[j];
+    return dx * dx + dy * dy;
+}
+
 // The particles of one band (row_bands.hpp), each visiting its candidates after it.
 void band_density(Particles& particles, const std::vector<Cell>& cells, const Kernels& kernels, double mass,
                   const RowBand* below, RowBand& band) {
@@ -15,11 +23,6 @@ void band_density(Particles& particles, const std::vector<Cell>& cells, const Ke
     const double scale = mass * kernels.density_coefficient;
     const double h2 = kernels.h2;
     const double self = kernels.density_shape(0.0);
-    const auto shape_of = [&](std::uint32_t i, std::uint32_t j) {
-        const double dx = x[i] - x[j];
-        const double dy = y[i] - y[j];
-        return kernels.density_shape(dx * dx + dy * dy);
-    };
     // rho[j] holds the partial sum of j's neighbours below it until j's own turn (pair_list.hpp).
     std::fill(rho + band.slots.begin, rho + band.slots.end, 0.0);
     // Those below it in the band before: the candidates above that band's last row.
@@ -28,7 +31,8 @@ void band_density(Particles& particles, const std::vector<Cell>& cells, const Ke
             const Cell& cell = cells[c];
             const IndexRange row_above = cell.around.row_above;
             for (std::uint32_t i = cell.particles.begin; i < cell.particles.end; ++i) {
-                for (std::uint32_t j = row_above.begin; j < row_above.end; ++j) rho[j] += shape_of(i, j);
+                for (std::uint32_t j = row_above.begin; j < row_above.end; ++j)
+                    rho[j] += kernels.density_shape(distance2(x[i], y[i], x, y, j));
             }
         }
     }
@@ -55,9 +59,7 @@ void band_density(Particles& particles, const std::vector<Cell>& cells, const Ke
                 const double xi = x[i], yi = y[i];
                 double sum = rho[i] + self;
                 const auto visit = [&](std::uint32_t j, bool add_to_j) {
-                    const double dx = xi - x[j];
-                    const double dy = yi - y[j];
-                    const double r2 = dx * dx + dy * dy;
+                    const double r2 = distance2(xi, yi, x, y, j);
                     const double shape = kernels.density_shape(r2);
                     sum += shape;
                     if (add_to_j) rho[j] += shape;

@@ -85,10 +85,10 @@ private:
             const std::uint32_t* partner = below->pairs.partner.data();
             for (std::uint32_t i = below->last_row_slot; i < below->slots.end; ++i) {
                 const std::tuple<typename Ts::Own...> own{std::get<I>(terms).own(i, f)...};
-                std::tuple<typename Ts::Sum...> kept_below{};  // i's own sums are that band's
+                std::tuple<typename Ts::Sum...> discarded{};  // i's own sums are that band's to make
                 const std::size_t begin = first[i - below->slots.begin], end = first[i - below->slots.begin + 1];
                 for (std::size_t k = partners_from(partner, begin, end, band.slots.begin); k < end; ++k) {
-                    visit<true>(terms, kept_below, sums, own, f, f.x[i], f.y[i], partner[k], inverse_h, terms_index);
+                    visit<true>(terms, discarded, sums, own, f, f.x[i], f.y[i], partner[k], inverse_h, terms_index);
                 }
             }
         }

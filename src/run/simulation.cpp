@@ -67,7 +67,7 @@ Simulation::Simulation(const Scene& scene, Comm& comm, const Threading& threadin
     // The positions (and the halo) are those of the first pass: only the densities change.
     compute_density(particles_, grid_, kernels_, mass_, bands_);
     halo_.exchange_field(particles_.rho);
-    compute_pressure(particles_, scene_.params.k, scene_.params.rho0, mass_, volume_);
+    compute_pressure(particles_, scene_.params.k, scene_.params.rho0, mass_, volume_, bands_.threading());
     const double g = scene_.terms.has(Term::gravity) ? scene_.params.g : 0.0;
     motion_ = survey_motion(particles_, halo_.owned_slots(), mass_, g, comm_);
     tally_.add(motion_);

@@ -8,7 +8,7 @@ void copy_owned(const Particles& from, const std::vector<std::uint8_t>* owned, s
                 const std::vector<double>* ax, const std::vector<double>* ay, Particles& into,
                 const Threading& threading) {
     if (owned == nullptr) {
-        // Every step keeps the state: at 10^6 particles, 40 to 56 MB, copied on every thread.
+        // Every step keeps the state: at 10^6 particles, 40 to 56 MB, shared among the threads.
         into.resize(from.size());
         for_shares_of(from.size(), threading, [&](std::size_t begin, std::size_t end) {
             const auto copy = [begin, end](const auto& source, auto& target) {

@@ -1,6 +1,7 @@
 #pragma once
-// The interacting pairs of one step, each listed once: for every particle i, in the grid's order,
-// the particles j > i closer than h, in increasing order. The density pass finds them among the
+// The interacting pairs of one band of cell rows (row_bands.hpp), each listed once: for every
+// particle i of the band, in the grid's order, the particles j > i closer than h, in increasing
+// order. The density pass finds them among the
 // cell grid's candidates; the force pass visits only them, and adds each pair's terms to both of
 // its particles.
 //

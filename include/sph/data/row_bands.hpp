@@ -33,7 +33,7 @@ public:
     /// As many bands as `threading` allows (shares_for).
     explicit RowBands(const Threading& threading = {}) : threading_(threading) {}
 
-    /// Bands of whole rows of the grid's cells, as many as the rules above allow and there are
+    /// Bands of whole rows of the grid's cells, as many as `threading` allows and there are
     /// rows, with about equal particle counts. The pair lists keep their storage between calls.
     void split(const CellGrid& grid);
 

@@ -1,7 +1,6 @@
 #pragma once
 // Leap-frog time integration and the walls (model.md steps 7 and 8).
 
-#include <cstddef>
 #include <cstdint>
 #include <vector>
 
