@@ -8,7 +8,7 @@ packages=(
   libboost-program-options-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev
-  libvtk9-dev libspng-dev xvfb ffmpeg
+  libvtk9-dev libisal-dev xvfb ffmpeg
   procps  # pgrep and pkill, for the tests that signal runs and their children
   hyperfine
 )

@@ -111,8 +111,7 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
         return 0;
     }
     // Before anything is allocated: a run that cannot fit here is bad input, said with the estimate.
-    const char* local_size = std::getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
-    const int ranks_here = local_size ? std::atoi(local_size) : comm.size();
+    const int ranks_here = comm.ranks_on_this_machine();
     const auto estimate = sph::estimate_run(config.scene, comm.size(), ranks_here);
     if (!read_on_every_rank(comm, [&] { sph::check_resources(estimate, config.output_dir, comm.rank() == 0); })) {
         return exit_bad_input;

@@ -155,6 +155,40 @@ TEST(CellGrid, OrdersParticlesByCellThenId) {
     }
 }
 
+bool same_cells(const std::vector<Cell>& a, const std::vector<Cell>& b) {
+    const auto same = [](IndexRange r, IndexRange s) { return r.begin == s.begin && r.end == s.end; };
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(), [&](const Cell& c, const Cell& d) {
+        return c.column == d.column && c.row == d.row && same(c.particles, d.particles) &&
+               same(c.around.own_row, d.around.own_row) && same(c.around.row_above, d.around.row_above);
+    });
+}
+
+TEST(CellGrid, SortsTheSameOnAnyNumberOfThreads) {
+    // Shares of one particle: the per-share histograms, prefix sums and scatters against one
+    // thread's counting sort, with every third particle dropped on the way in half of the runs.
+    for (const auto& set : point_sets()) {
+        for (const bool dropping : {false, true}) {
+            const Particles initial = make_particles(set.points, 9);
+            std::vector<std::uint8_t> keep(initial.size(), 1);
+            for (std::size_t i = 0; i < keep.size(); i += 3) keep[i] = dropping ? 0 : 1;
+            Particles one = initial;
+            CellGrid one_grid(set.h);
+            one_grid.bin(one, &keep);
+            for (const std::size_t threads : {2u, 3u, 7u}) {
+                Particles many = initial;
+                CellGrid grid(set.h);
+                grid.bin(many, &keep, {}, {.threads = threads, .minimum_share = 1});
+                const std::string what = std::string(set.name) + (dropping ? ", dropping" : "") + ", " +
+                                         std::to_string(threads) + " threads";
+                EXPECT_TRUE(many.id == one.id && many.x == one.x && many.y == one.y && many.vx == one.vx &&
+                            many.vy == one.vy)
+                    << what;
+                EXPECT_TRUE(same_cells(grid.cells(), one_grid.cells())) << what;
+            }
+        }
+    }
+}
+
 // Binned, with densities, pressures and the accelerations of `terms` as a step computes them.
 // `threads` bands of any size share the pair passes.
 struct Evaluated {

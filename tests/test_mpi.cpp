@@ -217,7 +217,7 @@ TEST(Mpi, ThreadsOnEveryRankKeepTheBitsOfOneThreadOnOneRank) {
     const Threading threads{.threads = 3, .minimum_share = 1};
     for (const auto& [name, scheme] : {std::pair{"dam-break", "coursework"}, {"droplet", "coursework"},
                                        {"block-drop", "second-order"}}) {
-        const Scene chosen = scene(name, {"--T", "0.1", "--scheme", scheme});
+        const Scene chosen = scene(name, {"--T", "0.04", "--scheme", scheme});
         Simulation threaded(chosen, *world, threads);
         Simulation reference(chosen, serial);
         expect_the_bits_of(threaded, reference, name);

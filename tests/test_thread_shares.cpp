@@ -41,6 +41,15 @@ TEST(ThreadShares, AShareThatThrowsIsRethrownAfterTheOthersFinish) {
     EXPECT_EQ(done[0] + done[2], 2);
 }
 
+TEST(ThreadShares, ACallFromInsideAShareRunsItsSharesOnThatThread) {
+    // On the team, the inner call would wait for the outer one, which waits for it.
+    std::vector<std::vector<int>> inner(3, std::vector<int>(4, 0));
+    run_shares(3, [&](std::size_t outer) {
+        run_shares(4, [&](std::size_t s) { inner[outer][s] += 1; });
+    });
+    for (const auto& shares : inner) EXPECT_EQ(shares, std::vector<int>(4, 1));
+}
+
 TEST(ThreadShares, EvenSharesCoverTheirRangeOnceAndRespectTheMinimum) {
     for (const std::size_t n : {0u, 1u, 4095u, 8192u, 102400u, 102401u}) {
         const EvenShares shares(n, {.threads = 3, .minimum_share = 4096});

@@ -27,21 +27,21 @@ constexpr Colour ink{25, 25, 25}, grid{225, 225, 225};
 class Canvas {
 public:
     Canvas(int width, int height)
-        : image_{width, height, std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3, 255)} {}
-    int width() const { return image_.width; }
-    int height() const { return image_.height; }
+        : image_(width, height, 255) {}
+    int width() const { return image_.width(); }
+    int height() const { return image_.height(); }
     const RgbImage& image() const { return image_; }
 
     void blend(int x, int y, const Colour& colour, double alpha) {
-        if (x < 0 || y < 0 || x >= image_.width || y >= image_.height || !(alpha > 0)) return;
-        std::uint8_t* pixel = &image_.pixels[3 * (static_cast<std::size_t>(y) * image_.width + x)];
+        if (x < 0 || y < 0 || x >= image_.width() || y >= image_.height() || !(alpha > 0)) return;
+        std::uint8_t* pixel = image_.pixel(x, y);
         for (int c = 0; c < 3; ++c) {
             pixel[c] = static_cast<std::uint8_t>(std::lround(pixel[c] + std::min(alpha, 1.0) * (colour[c] - pixel[c])));
         }
     }
     void fill(int x0, int y0, int x1, int y1, const Colour& colour) {
-        for (int y = std::max(y0, 0); y < std::min(y1, image_.height); ++y) {
-            for (int x = std::max(x0, 0); x < std::min(x1, image_.width); ++x) blend(x, y, colour, 1.0);
+        for (int y = std::max(y0, 0); y < std::min(y1, image_.height()); ++y) {
+            for (int x = std::max(x0, 0); x < std::min(x1, image_.width()); ++x) blend(x, y, colour, 1.0);
         }
     }
 

@@ -4,6 +4,7 @@
 #include "sph/io/files.hpp"
 #include "sph/render/headless_display.hpp"
 #include "sph/render/vtk_files.hpp"
+#include "pixel_rows.hpp"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -24,10 +25,6 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
-
-#ifdef __x86_64__
-#include <tmmintrin.h>
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -98,9 +95,9 @@ struct FrameRenderer::Pipeline {
     vtkNew<vtkActor> walls;
     vtkNew<vtkScalarBarActor> colour_bar;
     vtkNew<vtkTextActor> caption;
+    vtkNew<vtkUnsignedCharArray> read_back;
     vtkNew<vtkRenderer> renderer;
     vtkNew<vtkRenderWindow> window;
-    vtkNew<vtkUnsignedCharArray> read_back;
     vtkLookupTable* table = nullptr;
     ~Pipeline() {
         if (table != nullptr) table->Delete();
@@ -229,70 +226,21 @@ void FrameRenderer::render(const Particles& particles, double time) {
     throw_if_display_lost();
 }
 
-namespace {
-
-// One row of RGBA pixels to RGB. The frame is read as RGBA, the colour buffer's own layout, which
-// Mesa copies as it is; read as RGB, Mesa converted every pixel through its general path (read
-// back, converted and flipped: 29.4M instructions a frame of 1024 x 1024 as RGB, 19.6M as RGBA
-// with the SSSE3 row below).
-void rgba_to_rgb(const std::uint8_t* rgba, std::uint8_t* rgb, int width) {
-    for (int x = 0; x < width; ++x, rgba += 4, rgb += 3) {
-        rgb[0] = rgba[0];
-        rgb[1] = rgba[1];
-        rgb[2] = rgba[2];
-    }
-}
-
-#ifdef __x86_64__
-// The same, 16 pixels at a time: each 16-byte load of 4 pixels packs into 12 bytes, and four of
-// them make three 16-byte stores.
-__attribute__((target("ssse3"))) void rgba_to_rgb_ssse3(const std::uint8_t* rgba, std::uint8_t* rgb, int width) {
-    const __m128i pack = _mm_setr_epi8(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1);
-    int x = 0;
-    for (; x + 16 <= width; x += 16, rgba += 64, rgb += 48) {
-        // (no lambda here: it would not inherit this function's target)
-        const __m128i a = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(rgba)), pack);
-        const __m128i b = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(rgba + 16)), pack);
-        const __m128i c = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(rgba + 32)), pack);
-        const __m128i d = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(rgba + 48)), pack);
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(rgb), _mm_or_si128(a, _mm_slli_si128(b, 12)));
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(rgb + 16),
-                         _mm_or_si128(_mm_srli_si128(b, 4), _mm_slli_si128(c, 8)));
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(rgb + 32),
-                         _mm_or_si128(_mm_srli_si128(c, 8), _mm_slli_si128(d, 4)));
-    }
-    rgba_to_rgb(rgba, rgb, width - x);
-}
-#endif
-
-// SSSE3: every x86-64 processor since 2006, asked at run time because the portable build may not
-// assume it.
-using RowConversion = void (*)(const std::uint8_t*, std::uint8_t*, int);
-RowConversion fastest_rgba_to_rgb() {
-#ifdef __x86_64__
-    if (__builtin_cpu_supports("ssse3")) return rgba_to_rgb_ssse3;
-#endif
-    return rgba_to_rgb;
-}
-
-}  // namespace
-
 void FrameRenderer::read_pixels(RgbImage& image) {
     throw_if_display_lost();
     Pipeline& p = *pipeline_;
-    // The back buffer the last render drew into: read as it is, without rendering again.
+    // The back buffer the last render drew into, read as it is, without rendering again. Its
+    // rows are turned round and their alpha dropped here, while they are in this core's cache:
+    // on an encoder's core the same loop took three times as long.
     const int width = style_.width, height = style_.height;
     p.window->GetRGBACharPixelData(0, 0, width - 1, height - 1, 0, p.read_back, 0);
     throw_if_display_lost();
-    image.width = width;
-    image.height = height;
-    image.pixels.resize(static_cast<std::size_t>(width) * height * 3);
-    // GL counts rows from the bottom; images from the top.
+    image.resize(width, height);
     static const RowConversion convert = fastest_rgba_to_rgb();
     const std::uint8_t* bottom_up = p.read_back->GetPointer(0);
     for (int row = 0; row < height; ++row) {
-        convert(bottom_up + static_cast<std::size_t>(height - 1 - row) * width * 4,
-                image.pixels.data() + static_cast<std::size_t>(row) * width * 3, width);
+        // GL counts rows from the bottom; images from the top.
+        convert(bottom_up + static_cast<std::size_t>(height - 1 - row) * width * 4, image.row(row), width);
     }
 }
 

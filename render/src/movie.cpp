@@ -1,5 +1,6 @@
 #include "sph/render/movie.hpp"
 
+#include <algorithm>
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -160,8 +161,11 @@ MovieStream::~MovieStream() {
 }
 
 void MovieStream::add(const RgbImage& frame) {
-    const auto* bytes = frame.pixels.data();
-    std::size_t left = frame.pixels.size();
+    const auto row_bytes = 3 * static_cast<std::size_t>(frame.width());
+    rgb_.resize(row_bytes * frame.height());
+    for (int y = 0; y < frame.height(); ++y) std::copy_n(frame.row(y), row_bytes, rgb_.data() + y * row_bytes);
+    const auto* bytes = rgb_.data();
+    std::size_t left = rgb_.size();
     while (left > 0) {
         const ssize_t written = write(input_, bytes, left);
         if (written < 0 && errno == EINTR) continue;

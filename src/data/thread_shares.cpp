@@ -7,11 +7,15 @@
 #include <cstdint>
 #include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
 namespace sph {
 namespace {
+
+// True on a thread while it runs a share: a call of run_shares from there runs its shares itself.
+thread_local bool inside_a_share = false;
 
 // The threads that run shares 1, 2, ... of every run_shares call (the calling thread runs share 0),
 // made when first needed and kept to the end of the process. Between calls they wait actively for
@@ -33,9 +37,15 @@ public:
         const std::lock_guard lock(calls_);  // one call at a time, from any thread
         // A new worker starts from the current generation: the next one is its first call.
         const std::uint32_t current = generation_.load(std::memory_order_relaxed);
-        while (workers_.size() + 1 < shares) {
-            const std::size_t share = workers_.size() + 1;
-            workers_.emplace_back([this, share, current] { work(share, current); });
+        try {
+            while (workers_.size() + 1 < shares && !cannot_grow_) {
+                const std::size_t share = workers_.size() + 1;
+                workers_.emplace_back([this, share, current] { work(share, current); });
+            }
+        } catch (const std::system_error&) {
+            // The system gives no more threads (a process limit): the shares past the workers
+            // there are run by the caller, the same work and the same results, only later.
+            cannot_grow_ = true;
         }
         body_ = &body;
         shares_.store(shares, std::memory_order_relaxed);
@@ -46,6 +56,7 @@ public:
         generation_.store(current + 1, std::memory_order_release);
         generation_.notify_all();
         run_share(0);
+        for (std::size_t share = workers_.size() + 1; share < shares; ++share) run_share(share);
         for (std::uint32_t left; (left = remaining_.load(std::memory_order_acquire)) != 0;)
             wait_while(remaining_, left);
         for (const std::exception_ptr& failure : failures_) {
@@ -65,11 +76,13 @@ private:
     }
 
     void run_share(std::size_t share) {
+        inside_a_share = true;
         try {
             (*body_)(share);
         } catch (...) {
             failures_[share] = std::current_exception();
         }
+        inside_a_share = false;
     }
 
     // Returns once `value` is no longer `old`: spins for 1,000 pauses (20 us here), then yields
@@ -101,13 +114,17 @@ private:
     std::atomic<std::size_t> shares_{0};
     std::vector<std::exception_ptr> failures_;
     std::atomic<bool> stopping_{false};
+    bool cannot_grow_ = false;  // a thread failed to start: no more are asked for
 };
 
 }  // namespace
 
 void run_shares(std::size_t shares, const std::function<void(std::size_t)>& body) {
-    if (shares <= 1) {
-        if (shares == 1) body(0);
+    // One share, or a call from inside a share (the team is busy with the outer call, which
+    // waits for this one): the shares in order, here. The same results, as they depend only on
+    // the shares' indices.
+    if (shares <= 1 || inside_a_share) {
+        for (std::size_t share = 0; share < shares; ++share) body(share);
         return;
     }
     static Team team;

@@ -32,6 +32,14 @@ public:
             MPI_Finalize();
             throw std::runtime_error("this MPI does not allow threads beside the one calling it (MPI_THREAD_FUNNELED)");
         }
+        // The ranks that share this machine's memory, asked of MPI itself rather than of one
+        // MPI's environment variables.
+        MPI_Comm machine = MPI_COMM_NULL;
+        MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &machine);
+        if (machine != MPI_COMM_NULL) {
+            MPI_Comm_size(machine, &ranks_on_this_machine_);
+            MPI_Comm_free(&machine);
+        }
     }
     ~MpiComm() override { MPI_Finalize(); }
     MpiComm(const MpiComm&) = delete;
@@ -39,6 +47,7 @@ public:
 
     int rank() const override { return rank_; }
     int size() const override { return size_; }
+    int ranks_on_this_machine() const override { return ranks_on_this_machine_; }
 
     void sum_all(std::span<std::int64_t> values) override {
         MPI_Allreduce(MPI_IN_PLACE, values.data(), as_count(values.size()), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
@@ -105,7 +114,7 @@ public:
     }
 
 private:
-    int rank_ = 0, size_ = 1;
+    int rank_ = 0, size_ = 1, ranks_on_this_machine_ = 1;
 };
 
 }  // namespace

@@ -116,18 +116,24 @@ fs::path render_four(FrameRenderer& renderer) {
 }
 
 TEST(Render, PngFilesDecodeToTheirPixelsThroughAnotherDecoder) {
-    // Noise and flat runs, at a size with odd rows: libspng writes, VTK's libpng reader reads.
+    // Noise and flat runs, at a size with odd rows, the noise too much for the encoder's first
+    // guess of the output's size: our encoder writes, VTK's libpng reader reads.
     std::mt19937 random(5);
-    RgbImage image{123, 77, std::vector<std::uint8_t>(123 * 77 * 3)};
-    for (std::size_t k = 0; k < image.pixels.size(); ++k) {
-        image.pixels[k] = k < image.pixels.size() / 2 ? static_cast<std::uint8_t>(random()) : static_cast<std::uint8_t>(k / 999);
+    RgbImage image(123, 77);
+    std::vector<unsigned char> pixels;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < 3 * image.width(); ++x) {
+            const std::size_t k = pixels.size();
+            pixels.push_back(y < image.height() / 2 ? static_cast<std::uint8_t>(random()) : static_cast<std::uint8_t>(k / 999));
+            image.row(y)[x] = pixels.back();
+        }
     }
     const fs::path file = scratch("noise.png");
     write_png(encode_png(image), file);
     const Image read = read_png(file);
-    ASSERT_EQ(read.width, image.width);
-    ASSERT_EQ(read.height, image.height);
-    EXPECT_TRUE(read.rgb == image.pixels);
+    ASSERT_EQ(read.width, image.width());
+    ASSERT_EQ(read.height, image.height());
+    EXPECT_TRUE(read.rgb == pixels);
 }
 
 TEST(Render, FrameMatchesItsBaseline) {
@@ -260,17 +266,17 @@ TEST(Render, ChartsDrawUnbrokenLinesLogAxesAndMarkersWithoutADisplay) {
     chart.series = {flat, rising, crosses};
     chart.log_x = chart.log_y = true;
     const RgbImage image = draw_chart(chart);
-    ASSERT_EQ(image.width, 640);
-    ASSERT_EQ(image.height, 480);
+    ASSERT_EQ(image.width(), 640);
+    ASSERT_EQ(image.height(), 480);
     const auto pixel = [&](int column, int row) {
-        const auto* p = &image.pixels[3 * (static_cast<std::size_t>(row) * image.width + column)];
+        const auto* p = image.pixel(column, row);
         return std::array<int, 3>{p[0], p[1], p[2]};
     };
     std::array<std::size_t, 3> found{};
     std::size_t flat_columns = 0;
-    for (int column = 0; column < image.width; ++column) {
+    for (int column = 0; column < image.width(); ++column) {
         bool flat_here = false;
-        for (int row = 0; row < image.height; ++row) {
+        for (int row = 0; row < image.height(); ++row) {
             for (std::size_t s = 0; s < 3; ++s) {
                 const Colour& c = chart.series[s].colour;
                 if (distance(pixel(column, row), {c[0], c[1], c[2]}) <= 20) {
@@ -283,7 +289,7 @@ TEST(Render, ChartsDrawUnbrokenLinesLogAxesAndMarkersWithoutADisplay) {
     }
     // The plot spans most of the width; the line from x = 0.001 to 2 covers about half its log
     // range, and the legend's sample adds a few columns.
-    EXPECT_GT(flat_columns, static_cast<std::size_t>(image.width / 4)) << "the flat line is broken";
+    EXPECT_GT(flat_columns, static_cast<std::size_t>(image.width() / 4)) << "the flat line is broken";
     EXPECT_GT(found[1], 300u) << "the rising line and its squares";
     EXPECT_GT(found[2], 20u) << "the crosses";
 }

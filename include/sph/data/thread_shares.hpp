@@ -11,8 +11,8 @@ namespace sph {
 
 /// Runs body(s) for every share s < shares, share 0 on the calling thread and each other on a
 /// thread of its own, and returns when all are done.
-/// Rethrows the exception of the lowest-numbered share that threw, if any. A body must not call
-/// run_shares itself: the inner call would wait for the outer one.
+/// Rethrows the exception of the lowest-numbered share that threw, if any. A call from inside a
+/// share, and the shares for which the system would start no thread, run on the calling thread.
 void run_shares(std::size_t shares, const std::function<void(std::size_t)>& body);
 
 /// How a rank shares its work: up to `threads` threads, none given fewer than `minimum_share`

@@ -20,6 +20,8 @@ public:
     virtual ~Comm() = default;
     virtual int rank() const = 0;
     virtual int size() const = 0;
+    /// The ranks of the job on this machine, this one included: they share its cores.
+    virtual int ranks_on_this_machine() const = 0;
     /// Element-wise sum over all ranks, in place. Integers, so the result is exact.
     virtual void sum_all(std::span<std::int64_t> values) = 0;
     /// Element-wise largest value over all ranks, in place (exact: max does not round).
@@ -48,6 +50,7 @@ class SerialComm final : public Comm {
 public:
     int rank() const override { return 0; }
     int size() const override { return 1; }
+    int ranks_on_this_machine() const override { return 1; }
     void sum_all(std::span<std::int64_t>) override {}
     void max_all(std::span<double>) override {}
     using Comm::max_all;

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <sys/types.h>
 
@@ -42,6 +43,7 @@ private:
     std::filesystem::path movie_, partial_;
     pid_t child_ = 0;
     int input_ = -1;
+    std::vector<std::uint8_t> rgb_;  // the frame as ffmpeg takes it (rows without filter bytes), reused
 };
 
 }  // namespace sph::render
