@@ -3,7 +3,9 @@
 # private Xvfb), without VTK (the core and MPI), the core alone (no VTK, no MPI), against the
 # OSMesa VTK of scripts/build-osmesa-vtk.sh when it has been built, the unit, CLI and MPI tests
 # under AddressSanitizer and UndefinedBehaviorSanitizer, the rendering tests under
-# ThreadSanitizer; then scripts/stress-x.sh on the release build.
+# ThreadSanitizer; then scripts/stress-x.sh on the release build. Without VTK, the MPI library
+# tests (mpi_ranks_N) are left out: they are the same program as the release build's, which
+# runs them, and the build without VTK changes only sph-vis, whose tests run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 presets=(release release-novtk release-core)

@@ -1,5 +1,5 @@
 // The kept state is whole: a run put back to it continues exactly as it did the first time, in
-// both schemes and both step modes, on one thread or several.
+// both schemes and both step modes, on one thread or several; a step stopped early goes back to it.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -47,6 +47,28 @@ TEST_P(SnapshotRestore, ContinuesToTheSameBits) {
         }
         EXPECT_EQ(bits(energies.total), bits(run.energies().total));
         EXPECT_EQ(run.step_record().steps(), steps);
+    }
+}
+
+TEST(SnapshotRestore, AStepThatCollapsesGoesBackToTheStateItStartedFrom) {
+    // k = 1e12: the first adaptive step falls below a millionth of dt = 1 s, so the step stops
+    // before its kick and drift, which on one rank are what leave positions and velocities in
+    // the kept state: they must be kept another way.
+    const Scene scene =
+        load_run_config({"--case", "dam-break", "--dt-mode", "adaptive", "--dt", "1", "--k", "1e12", "--T", "1"})
+            .scene;
+    SerialComm comm;
+    Simulation run(scene, comm);
+    const Particles start = run.gather();
+    EXPECT_THROW(run.step(), Unstable);
+    const Particles back = run.gather();
+    ASSERT_EQ(back.size(), start.size());
+    const auto bits = [](double value) { return std::bit_cast<std::uint64_t>(value); };
+    for (std::size_t id = 0; id < start.size(); ++id) {
+        ASSERT_EQ(bits(back.x[id]), bits(start.x[id])) << id;
+        ASSERT_EQ(bits(back.y[id]), bits(start.y[id])) << id;
+        ASSERT_EQ(bits(back.vx[id]), bits(start.vx[id])) << id;
+        ASSERT_EQ(bits(back.vy[id]), bits(start.vy[id])) << id;
     }
 }
 

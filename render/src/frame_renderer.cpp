@@ -10,6 +10,7 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkFloatArray.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkOutlineSource.h>
@@ -84,6 +85,7 @@ double field_value(const Particles& particles, std::size_t i, ColorField field) 
 }
 
 struct FrameRenderer::Pipeline {
+    vtkNew<vtkFloatArray> coordinates;  // the points' own array: floats are exact enough for pixels
     vtkNew<vtkPoints> points;
     vtkNew<vtkCellArray> vertices;
     vtkNew<vtkDoubleArray> values;
@@ -94,7 +96,7 @@ struct FrameRenderer::Pipeline {
     vtkNew<vtkPolyDataMapper> outline_mapper;
     vtkNew<vtkActor> walls;
     vtkNew<vtkScalarBarActor> colour_bar;
-    vtkNew<vtkTextActor> caption;
+    vtkNew<vtkTextActor> title, clock;
     vtkNew<vtkUnsignedCharArray> read_back;
     vtkNew<vtkRenderer> renderer;
     vtkNew<vtkRenderWindow> window;
@@ -108,6 +110,8 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     Pipeline& p = *pipeline_;
     p.table = make_lookup_table(style.range);
 
+    p.coordinates->SetNumberOfComponents(3);
+    p.points->SetData(p.coordinates);
     p.cloud->SetPoints(p.points);
     p.cloud->SetVerts(p.vertices);
     p.values->SetName(std::string(to_string(style.field)).c_str());
@@ -126,7 +130,7 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     camera->ParallelProjectionOn();
     camera->SetParallelScale(half_height);
     // The box's left edge a little inside the frame's, and its middle at 45 % of the frame's
-    // height, leaving the top tenth for the caption.
+    // height, leaving the top tenth for the title and the time.
     const double visible_width = 2 * half_height * aspect, visible_height = 2 * half_height;
     const double centre_x = box.x0 - margin - 0.02 * visible_width + 0.5 * visible_width;
     const double centre_y = 0.5 * (box.y0 + box.y1) + 0.05 * visible_height;
@@ -175,15 +179,25 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
         text->ShadowOff();
     }
 
-    p.caption->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
-    p.caption->GetTextProperty()->SetFontSize(std::max(10, style.height / 36));
-    p.caption->SetPosition(std::max(4, style.width / 60), style.height - std::max(16, style.height / 22));
+    // The title over the simulated time, each its own text: VTK renders a text again whenever it
+    // changes, and the title's glyphs were half of a frame's text (5.6M instructions a frame of
+    // the block drop with both on one line).
+    const int font_size = std::max(10, style.height / 36);
+    const int left = std::max(4, style.width / 60), title_bottom = style.height - std::max(16, style.height / 22);
+    for (vtkTextActor* text : {p.title.Get(), p.clock.Get()}) {
+        text->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+        text->GetTextProperty()->SetFontSize(font_size);
+    }
+    p.title->SetInput(style.title.c_str());
+    p.title->SetPosition(left, title_bottom);
+    p.clock->SetPosition(left, title_bottom - (5 * font_size + 3) / 4);
 
     p.renderer->SetBackground(background[0], background[1], background[2]);
     p.renderer->AddActor(p.walls);
     p.renderer->AddActor(p.particles);
     p.renderer->AddViewProp(p.colour_bar);
-    p.renderer->AddViewProp(p.caption);
+    p.renderer->AddViewProp(p.title);
+    p.renderer->AddViewProp(p.clock);
 
     p.window->SetOffScreenRendering(1);
     p.window->SetMultiSamples(0);  // exact colours: the render tests read them back
@@ -200,11 +214,16 @@ void FrameRenderer::render(const Particles& particles, double time) {
     throw_if_display_lost();
     Pipeline& p = *pipeline_;
     const auto n = static_cast<vtkIdType>(particles.size());
-    p.points->SetNumberOfPoints(n);
+    p.coordinates->SetNumberOfTuples(n);
     p.values->SetNumberOfTuples(n);
+    // Through the arrays' own memory: a virtual call per value was most of this loop.
+    float* xyz = p.coordinates->GetPointer(0);
+    double* values = p.values->GetPointer(0);
     for (vtkIdType i = 0; i < n; ++i) {
-        p.points->SetPoint(i, particles.x[i], particles.y[i], 0.0);
-        p.values->SetValue(i, field_value(particles, static_cast<std::size_t>(i), style_.field));
+        xyz[3 * i] = static_cast<float>(particles.x[i]);
+        xyz[3 * i + 1] = static_cast<float>(particles.y[i]);
+        xyz[3 * i + 2] = 0.0f;
+        values[i] = field_value(particles, static_cast<std::size_t>(i), style_.field);
     }
     if (p.vertices->GetNumberOfCells() != n) {
         p.vertices->Reset();
@@ -214,9 +233,9 @@ void FrameRenderer::render(const Particles& particles, double time) {
     p.points->Modified();
     p.values->Modified();
     p.cloud->Modified();
-    char caption[160];
-    std::snprintf(caption, sizeof caption, "%s    t = %.4f s", style_.title.c_str(), time);
-    p.caption->SetInput(caption);
+    char clock[64];
+    std::snprintf(clock, sizeof clock, "t = %.4f s", time);
+    p.clock->SetInput(clock);
     p.window->Render();
     if (!watching_display_) {  // the window has its X connection once it has rendered
         survive_display_loss(p.window->GetGenericDisplayId());

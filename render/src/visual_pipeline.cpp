@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -66,6 +67,11 @@ std::array<double, 2> default_range(const Scene& scene, const Particles& initial
 
 VisualPipeline::VisualPipeline(const RunConfig& config, Wanted wanted)
     : config_(config), wanted_(wanted), pvd_(config.output_dir / "particles.pvd") {
+    // VTK's own threads (TBB) left out, unless the user chose otherwise: the encoders already
+    // share the cores the solver leaves, and a .vtp's range computations over a few thousand
+    // values cost more to hand out than to do (a TBB thread spun beside every run with .vtp
+    // files). Read by VTK when it first runs a parallel loop, which is after this.
+    setenv("VTK_SMP_BACKEND_IN_USE", "Sequential", 0);
     if (wanted_.frames) fs::create_directories(config_.output_dir / "frames");
     if (wanted_.vtp) fs::create_directories(config_.output_dir / "vtp");
     if (wanted_.stream) {

@@ -137,8 +137,8 @@ TEST(Render, PngFilesDecodeToTheirPixelsThroughAnotherDecoder) {
 }
 
 TEST(Render, FrameMatchesItsBaseline) {
-    // The baseline, inspected by eye: a white frame, the caption "four particles    t = 0.2500 s"
-    // top left, a dark square outline (the walls) filling most of the left, four filled discs of
+    // The baseline, inspected by eye: a white frame, "four particles" over "t = 0.2500 s" top
+    // left, a dark square outline (the walls) filling most of the left, four filled discs of
     // radius 0.025 m: dark purple at (0.25, 0.3), blue-teal at (0.5, 0.55), green at (0.75, 0.2),
     // yellow at (0.4, 0.85), and on the right a viridis colour bar titled "speed [m/s]" from 0 to 3.
     FrameRenderer renderer(four_style);
