@@ -52,8 +52,7 @@ TEST_P(SnapshotRestore, ContinuesToTheSameBits) {
 
 TEST(SnapshotRestore, AStepThatCollapsesGoesBackToTheStateItStartedFrom) {
     // k = 1e12: the first adaptive step falls below a millionth of dt = 1 s, so the step stops
-    // before its kick and drift, which on one rank are what leave positions and velocities in
-    // the kept state: they must be kept another way.
+    // after the state was kept and before its kick and drift.
     const Scene scene =
         load_run_config({"--case", "dam-break", "--dt-mode", "adaptive", "--dt", "1", "--k", "1e12", "--T", "1"})
             .scene;

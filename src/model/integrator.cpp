@@ -15,44 +15,20 @@ void advance(double* __restrict x, const double* __restrict v, double dt, std::s
     for (std::size_t i = begin; i < end; ++i) x[i] += v[i] * dt;
 }
 
-// The same sums, into other arrays: the same bits.
-void advance_into(const double* __restrict x, const double* __restrict v, double* __restrict to, double dt,
-                  std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) to[i] = x[i] + v[i] * dt;
-}
-
-// x <- x + v dt for both axes, in place or, with `before`, by way of its arrays.
-void advance_pairs(std::vector<double>& x, const std::vector<double>& v, std::vector<double>& y,
-                   const std::vector<double>& w, double dt, const Threading& threading, std::vector<double>* before_x,
-                   std::vector<double>* before_y) {
-    const std::size_t n = x.size();
-    if (before_x == nullptr) {
-        for_shares_of(n, threading, [&](std::size_t begin, std::size_t end) {
-            advance(x.data(), v.data(), dt, begin, end);
-            advance(y.data(), w.data(), dt, begin, end);
-        });
-        return;
-    }
-    before_x->resize(n);
-    before_y->resize(n);
-    for_shares_of(n, threading, [&](std::size_t begin, std::size_t end) {
-        advance_into(x.data(), v.data(), before_x->data(), dt, begin, end);
-        advance_into(y.data(), w.data(), before_y->data(), dt, begin, end);
-    });
-    x.swap(*before_x);
-    y.swap(*before_y);
-}
-
 }  // namespace
 
-void kick(Particles& particles, double dt, const Threading& threading, Particles* before) {
-    advance_pairs(particles.vx, particles.ax, particles.vy, particles.ay, dt, threading,
-                  before ? &before->vx : nullptr, before ? &before->vy : nullptr);
+void kick(Particles& particles, double dt, const Threading& threading) {
+    for_shares_of(particles.size(), threading, [&particles, dt](std::size_t begin, std::size_t end) {
+        advance(particles.vx.data(), particles.ax.data(), dt, begin, end);
+        advance(particles.vy.data(), particles.ay.data(), dt, begin, end);
+    });
 }
 
-void drift(Particles& particles, double dt, const Threading& threading, Particles* before) {
-    advance_pairs(particles.x, particles.vx, particles.y, particles.vy, dt, threading,
-                  before ? &before->x : nullptr, before ? &before->y : nullptr);
+void drift(Particles& particles, double dt, const Threading& threading) {
+    for_shares_of(particles.size(), threading, [&particles, dt](std::size_t begin, std::size_t end) {
+        advance(particles.x.data(), particles.vx.data(), dt, begin, end);
+        advance(particles.y.data(), particles.vy.data(), dt, begin, end);
+    });
 }
 
 namespace {

@@ -131,10 +131,7 @@ void Simulation::step() {
     compute_forces();
     survey_and_keep();
     const auto dt = controller_.choose(limits_);
-    if (!dt) {
-        keep_good_motion();  // no kick to leave them in the kept state
-        fail(Problem::step_collapse);
-    }
+    if (!dt) fail(Problem::step_collapse);
     integrate(*dt);
     controller_.advance(*dt);
     if (scene_.exclude) exclude_escaped();
@@ -214,11 +211,9 @@ void Simulation::survey_and_keep() {
 void Simulation::integrate(double dt) {
     const double kick_dt = controller_.kick(dt);
     const auto* counted = halo_.counted_slots();
-    // On one rank the kept state takes the velocities and positions the kick and drift leave.
-    Particles* kept = keeps_by_swapping() ? &good_.particles : nullptr;
     {
         auto timer = timers_.time(stage_.integrate);
-        kick(particles_, kick_dt, bands_.threading(), kept);
+        kick(particles_, kick_dt, bands_.threading());
     }
     {
         auto timer = timers_.time(stage_.walls);
@@ -226,7 +221,7 @@ void Simulation::integrate(double dt) {
     }
     {
         auto timer = timers_.time(stage_.integrate);
-        drift(particles_, dt, bands_.threading(), kept);
+        drift(particles_, dt, bands_.threading());
     }
     {
         auto timer = timers_.time(stage_.walls);
@@ -283,18 +278,12 @@ void Simulation::measure_and_check() {
     if (const auto problem = guard_.check_motion(motion_)) fail(*problem);
 }
 
-bool Simulation::keeps_by_swapping() const {
-    return comm_.size() == 1;  // every slot owned: the kept arrays are the step's, not a selection
-}
-
 void Simulation::keep_good_state() {
-    // The state at the start of this step passed the survey: keep it, owned particles only. On
-    // one rank, positions and velocities are left in it by the kick and the drift (integrate)
-    // instead of copied: at 10^6 particles, 32 MB less to read and to write every step.
+    // The state at the start of this step passed the survey: keep it, owned particles only.
     const bool one_rank = comm_.size() == 1;
     copy_owned(particles_, one_rank ? nullptr : &halo_.owned_slots(), halo_.owned_count(),
                predict_velocities_ ? &previous_ax_ : nullptr, predict_velocities_ ? &previous_ay_ : nullptr,
-               good_.particles, bands_.threading(), /*motion=*/!keeps_by_swapping());
+               good_.particles, bands_.threading());
     good_.particle_count = global_count_;
     good_.mass = mass_;
     good_.stepping = controller_.state();
@@ -303,14 +292,6 @@ void Simulation::keep_good_state() {
     good_.tally = tally_;
     good_.baseline = guard_.baseline();
     good_.kept = true;
-}
-
-void Simulation::keep_good_motion() {
-    if (!keeps_by_swapping()) return;  // copied with the rest
-    for (auto [from, into] : {std::pair{&particles_.x, &good_.particles.x}, {&particles_.y, &good_.particles.y},
-                              {&particles_.vx, &good_.particles.vx}, {&particles_.vy, &good_.particles.vy}}) {
-        *into = *from;
-    }
 }
 
 void Simulation::restore(const Snapshot& state) {

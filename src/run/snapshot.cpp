@@ -6,7 +6,7 @@ namespace sph {
 
 void copy_owned(const Particles& from, const std::vector<std::uint8_t>* owned, std::size_t owned_count,
                 const std::vector<double>* ax, const std::vector<double>* ay, Particles& into,
-                const Threading& threading, bool motion) {
+                const Threading& threading) {
     if (owned == nullptr) {
         // Every step keeps the state: at 10^6 particles, 40 to 56 MB, shared among the threads.
         into.resize(from.size());
@@ -14,12 +14,10 @@ void copy_owned(const Particles& from, const std::vector<std::uint8_t>* owned, s
             const auto copy = [begin, end](const auto& source, auto& target) {
                 std::copy(source.begin() + begin, source.begin() + end, target.begin() + begin);
             };
-            if (motion) {
-                copy(from.x, into.x);
-                copy(from.y, into.y);
-                copy(from.vx, into.vx);
-                copy(from.vy, into.vy);
-            }
+            copy(from.x, into.x);
+            copy(from.y, into.y);
+            copy(from.vx, into.vx);
+            copy(from.vy, into.vy);
             copy(from.id, into.id);
             if (ax != nullptr) {
                 copy(*ax, into.ax);

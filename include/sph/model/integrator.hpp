@@ -12,13 +12,11 @@
 namespace sph {
 
 /// v <- v + a dt [dt in s]. The first step passes dt / 2 so that velocities live at half steps.
-/// `threading` may share the particles among threads (thread_shares.hpp). With `before`, the
-/// new velocities are written into its arrays, which are then swapped with the particles': the
-/// velocities before the kick are left in `before`, where keeping them costs no copy.
-void kick(Particles& particles, double dt, const Threading& threading = {}, Particles* before = nullptr);
+/// `threading` may share the particles among threads (thread_shares.hpp).
+void kick(Particles& particles, double dt, const Threading& threading = {});
 
-/// x <- x + v dt [dt in s]; with `before`, the positions before are left in it (as in kick).
-void drift(Particles& particles, double dt, const Threading& threading = {}, Particles* before = nullptr);
+/// x <- x + v dt [dt in s].
+void drift(Particles& particles, double dt, const Threading& threading = {});
 
 /// The walls: the lines at distance h [m] inside the box's sides, for each axis on its own,
 /// tangential velocity untouched. Strict inequalities: a particle exactly at h is not reflected.

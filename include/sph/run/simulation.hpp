@@ -155,10 +155,6 @@ private:
     void measure_and_check();
 
     void keep_good_state();
-    // On one rank the kept state's positions and velocities come from the kick and drift; when
-    // a step stops before them, keep_good_motion copies them instead.
-    bool keeps_by_swapping() const;
-    void keep_good_motion();
     [[noreturn]] void fail(Problem problem);
 
     Scene scene_;

@@ -34,10 +34,9 @@ struct Snapshot {
 /// Copies the positions, velocities and ids of the slots `owned` marks (all when null) of `from`
 /// into `into`, reusing its memory, with the accelerations (ax, ay) when given (the slots of
 /// `from`); the other arrays of `into` are only sized, not written. With every slot, the copy is
-/// shared among threads as `threading` allows, and without `motion` the positions and velocities
-/// are only sized too: kick and drift given `into` then leave them there (integrator.hpp).
+/// shared among threads as `threading` allows.
 void copy_owned(const Particles& from, const std::vector<std::uint8_t>* owned, std::size_t owned_count,
                 const std::vector<double>* ax, const std::vector<double>* ay, Particles& into,
-                const Threading& threading = {}, bool motion = true);
+                const Threading& threading = {});
 
 }  // namespace sph
