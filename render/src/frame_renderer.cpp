@@ -216,7 +216,7 @@ void FrameRenderer::render(const Particles& particles, double time) {
     const auto n = static_cast<vtkIdType>(particles.size());
     p.coordinates->SetNumberOfTuples(n);
     p.values->SetNumberOfTuples(n);
-    // Through the arrays' own memory: a virtual call per value was most of this loop.
+    // Through the arrays' own memory, without a virtual call per value.
     float* xyz = p.coordinates->GetPointer(0);
     double* values = p.values->GetPointer(0);
     for (vtkIdType i = 0; i < n; ++i) {

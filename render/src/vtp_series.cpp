@@ -21,8 +21,9 @@ namespace sph::render {
 
 void write_vtp(const Particles& particles, const std::filesystem::path& file) {
     const auto n = static_cast<vtkIdType>(particles.size());
-    // Filled through the arrays' own memory rather than a virtual call per value: at 102,400
-    // particles the per-value calls were most of the file's time.
+    // Filled through the arrays' own memory rather than a virtual call per value (at 102,400
+    // particles most of a file's time is elsewhere: VTK's copies of the appended data and the
+    // write, 160 ms against 167 ms before).
     vtkNew<vtkDoubleArray> coordinates, velocity, speed, density, pressure;
     vtkNew<vtkTypeInt64Array> id, offsets, connectivity;
     for (vtkDataArray* vectors : {static_cast<vtkDataArray*>(coordinates.Get()), static_cast<vtkDataArray*>(velocity.Get())}) {
