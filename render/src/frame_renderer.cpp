@@ -10,7 +10,6 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
-#include <vtkFloatArray.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkOutlineSource.h>
@@ -85,7 +84,6 @@ double field_value(const Particles& particles, std::size_t i, ColorField field) 
 }
 
 struct FrameRenderer::Pipeline {
-    vtkNew<vtkFloatArray> coordinates;  // the points' own array: floats are exact enough for pixels
     vtkNew<vtkPoints> points;
     vtkNew<vtkCellArray> vertices;
     vtkNew<vtkDoubleArray> values;
@@ -110,8 +108,6 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     Pipeline& p = *pipeline_;
     p.table = make_lookup_table(style.range);
 
-    p.coordinates->SetNumberOfComponents(3);
-    p.points->SetData(p.coordinates);
     p.cloud->SetPoints(p.points);
     p.cloud->SetVerts(p.vertices);
     p.values->SetName(std::string(to_string(style.field)).c_str());
@@ -214,16 +210,11 @@ void FrameRenderer::render(const Particles& particles, double time) {
     throw_if_display_lost();
     Pipeline& p = *pipeline_;
     const auto n = static_cast<vtkIdType>(particles.size());
-    p.coordinates->SetNumberOfTuples(n);
+    p.points->SetNumberOfPoints(n);
     p.values->SetNumberOfTuples(n);
-    // Through the arrays' own memory, without a virtual call per value.
-    float* xyz = p.coordinates->GetPointer(0);
-    double* values = p.values->GetPointer(0);
     for (vtkIdType i = 0; i < n; ++i) {
-        xyz[3 * i] = static_cast<float>(particles.x[i]);
-        xyz[3 * i + 1] = static_cast<float>(particles.y[i]);
-        xyz[3 * i + 2] = 0.0f;
-        values[i] = field_value(particles, static_cast<std::size_t>(i), style_.field);
+        p.points->SetPoint(i, particles.x[i], particles.y[i], 0.0);
+        p.values->SetValue(i, field_value(particles, static_cast<std::size_t>(i), style_.field));
     }
     if (p.vertices->GetNumberOfCells() != n) {
         p.vertices->Reset();

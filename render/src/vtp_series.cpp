@@ -9,7 +9,6 @@
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataWriter.h>
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -21,46 +20,30 @@ namespace sph::render {
 
 void write_vtp(const Particles& particles, const std::filesystem::path& file) {
     const auto n = static_cast<vtkIdType>(particles.size());
-    // Filled through the arrays' own memory rather than a virtual call per value (at 102,400
-    // particles most of a file's time is elsewhere: VTK's copies of the appended data and the
-    // write, 160 ms against 167 ms before).
-    vtkNew<vtkDoubleArray> coordinates, velocity, speed, density, pressure;
-    vtkNew<vtkTypeInt64Array> id, offsets, connectivity;
-    for (vtkDataArray* vectors : {static_cast<vtkDataArray*>(coordinates.Get()), static_cast<vtkDataArray*>(velocity.Get())}) {
-        vectors->SetNumberOfComponents(3);
-        vectors->SetNumberOfTuples(n);
-    }
-    for (auto* array : {speed.Get(), density.Get(), pressure.Get()}) array->SetNumberOfTuples(n);
-    id->SetNumberOfTuples(n);
-    connectivity->SetNumberOfTuples(n);
-    offsets->SetNumberOfTuples(n + 1);
-    double* xyz = coordinates->GetPointer(0);
-    double* uvw = velocity->GetPointer(0);
-    for (vtkIdType i = 0; i < n; ++i) {
-        xyz[3 * i] = particles.x[i];
-        xyz[3 * i + 1] = particles.y[i];
-        xyz[3 * i + 2] = 0.0;
-        uvw[3 * i] = particles.vx[i];
-        uvw[3 * i + 1] = particles.vy[i];
-        uvw[3 * i + 2] = 0.0;
-        speed->GetPointer(0)[i] = std::hypot(particles.vx[i], particles.vy[i]);
-        connectivity->GetPointer(0)[i] = i;  // one vertex cell per particle
-        offsets->GetPointer(0)[i] = i;
-    }
-    offsets->GetPointer(0)[n] = n;
-    std::copy(particles.rho.begin(), particles.rho.end(), density->GetPointer(0));
-    std::copy(particles.p.begin(), particles.p.end(), pressure->GetPointer(0));
-    std::copy(particles.id.begin(), particles.id.end(), id->GetPointer(0));
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(n);
+    vtkNew<vtkCellArray> vertices;
+    vtkNew<vtkDoubleArray> velocity, speed, density, pressure;
+    vtkNew<vtkTypeInt64Array> id;
     velocity->SetName("velocity");
+    velocity->SetNumberOfComponents(3);
+    velocity->SetNumberOfTuples(n);
+    for (auto* array : {speed.Get(), density.Get(), pressure.Get()}) array->SetNumberOfTuples(n);
     speed->SetName("speed");
     density->SetName("density");
     pressure->SetName("pressure");
     id->SetName("id");
-    coordinates->SetName("Points");  // the name vtkPoints gives its own array
-    vtkNew<vtkPoints> points;
-    points->SetData(coordinates);
-    vtkNew<vtkCellArray> vertices;
-    vertices->SetData(offsets, connectivity);
+    id->SetNumberOfTuples(n);
+    for (vtkIdType i = 0; i < n; ++i) {
+        points->SetPoint(i, particles.x[i], particles.y[i], 0.0);
+        vertices->InsertNextCell(1, &i);
+        velocity->SetTuple3(i, particles.vx[i], particles.vy[i], 0.0);
+        speed->SetValue(i, std::hypot(particles.vx[i], particles.vy[i]));
+        density->SetValue(i, particles.rho[i]);
+        pressure->SetValue(i, particles.p[i]);
+        id->SetValue(i, particles.id[i]);
+    }
     vtkNew<vtkPolyData> cloud;
     cloud->SetPoints(points);
     cloud->SetVerts(vertices);
