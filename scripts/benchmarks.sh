@@ -41,6 +41,16 @@ for size in "${sizes[@]}"; do
   done
 done
 
+# Ranks: a step's traffic on 1 to 4 ranks (3 and 4 oversubscribe the 2 cores: counts, not rates),
+# and the 1,000,000-particle dam break after one step, whose cells scripts/rank_cost_model.py
+# shares among 64 and 1,024 ranks.
+for ranks in 1 2 3 4; do
+  mpirun --oversubscribe --bind-to none -np "$ranks" "$build/sph-vis" --case dam-break --h 0.000625 --dt 6.25e-6 \
+    --T 0.000625 --threads 1 --quiet --outputs energy positions --output "$work/ranks-$ranks"
+done
+"$build/sph-vis" --case dam-break --h 0.0002 --dt 2e-6 --T 2e-6 --threads 1 --quiet --outputs positions \
+  --output "$work/million"
+
 # In-situ output: the same run with frames, .vtp and the energy plot against the run with no output
 # but energy.txt and output.txt, alternated; times from run.json.
 for trial in 1 2 3 4 5; do
@@ -191,4 +201,5 @@ for k, name in enumerate(builds):
                  f"{statistics.median(rate):.3g} ({min(rate):.3g} to {max(rate):.3g}) |")
 open(out, "w").write("\n".join(lines) + "\n")
 PY
+python3 scripts/rank_cost_model.py "$work" >>"$out"
 echo "wrote $out" >&2

@@ -5,6 +5,7 @@
 
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <random>
@@ -69,7 +70,7 @@ TEST(Mpi, HaloExchangeGivesEveryRankItsStripAndWholeHaloColumnsWithTheOwnersValu
     LoadBalancer balancer(*world, grid.domain_columns());
     balancer.place(mine, halo.owned_slots(), grid);
     const StripDecomposition& strips = balancer.strips();
-    halo.exchange_particles(mine, strips, grid);
+    halo.exchange_particles(mine, strips, grid, /*reach_every_rank=*/false);  // own_all: it does anyway
     grid.bin(mine, halo.kept_slots());
     halo.plan(mine.size(), grid, strips);
 
@@ -123,6 +124,111 @@ TEST(Mpi, HaloExchangeGivesEveryRankItsStripAndWholeHaloColumnsWithTheOwnersValu
         ASSERT_EQ(gathered.size(), n);
         for (std::size_t id = 0; id < n; ++id) EXPECT_EQ(bits(gathered.vy[id]), bits(all.vy[id]));
     }
+}
+
+TEST(Strips, NeighboursAreTheStripsThatTouchAndHoldEveryHaloRank) {
+    // Random cuts with many empty strips: a neighbour is a non-empty strip that shares a boundary
+    // with this one, which must cover every rank that needs one of its columns as halo.
+    std::mt19937 random(3);
+    for (int trial = 0; trial < 200; ++trial) {
+        const int ranks = 1 + static_cast<int>(random() % 9), columns = 1 + static_cast<int>(random() % 12);
+        std::vector<int> cuts(ranks + 1);
+        for (int& cut : cuts) cut = static_cast<int>(random() % (columns + 1));
+        std::sort(cuts.begin(), cuts.end());
+        cuts.front() = 0;
+        cuts.back() = columns;
+        StripDecomposition strips(ranks, columns);
+        strips.set_cuts(cuts);
+        const auto empty = [&](int r) { return cuts[r] == cuts[r + 1]; };
+        for (int r = 0; r < ranks; ++r) {
+            std::vector<int> touching;
+            for (int s = 0; s < ranks; ++s) {
+                if (s != r && !empty(r) && !empty(s) && (cuts[s + 1] == cuts[r] || cuts[r + 1] == cuts[s])) {
+                    touching.push_back(s);
+                }
+            }
+            EXPECT_EQ(strips.neighbours(r), touching) << "rank " << r << " of trial " << trial;
+            for (int c = cuts[r]; c < cuts[r + 1]; ++c) {
+                for (const int halo : strips.halo_ranks(c)) {
+                    EXPECT_NE(std::find(touching.begin(), touching.end(), halo), touching.end())
+                        << "rank " << halo << " needs column " << c << " of rank " << r << " but is no neighbour";
+                }
+            }
+        }
+    }
+}
+
+TEST(Mpi, ExchangesGoToTheStripsBesideUnlessAParticleJumpsFurther) {
+    const std::size_t n = 3000;
+    Particles mine = random_particles(n);
+    const int rank = world->rank(), ranks = world->size();
+    // Every particle starts on rank 0, so the first exchange reaches every strip.
+    if (rank != 0) mine.resize(0);
+    CellGrid grid(0.02);
+    HaloExchange halo(*world, /*carry_accelerations=*/false);
+    halo.own_all(mine.size());
+    LoadBalancer balancer(*world, grid.domain_columns());
+    balancer.place(mine, halo.owned_slots(), grid);
+    const StripDecomposition& strips = balancer.strips();
+    // As a step does: the flag comes from every rank's owned extremes, or-ed over the ranks.
+    const auto exchange = [&] {
+        double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+        for (std::size_t k = 0; k < mine.size(); ++k) {
+            if (!halo.owned(k)) continue;
+            lowest = std::min(lowest, mine.x[k]);
+            highest = std::max(highest, mine.x[k]);
+        }
+        const bool leaves = world->any(halo.leaves_neighbourhood(lowest, highest, grid));
+        halo.exchange_particles(mine, strips, grid, leaves);
+        grid.bin(mine, halo.kept_slots());
+        halo.plan(mine.size(), grid, strips);
+        return leaves;
+    };
+    exchange();  // the share-out from rank 0
+    const long first = halo.traffic().all_rank_exchanges;
+    EXPECT_EQ(first, ranks > 1 ? 1 : 0) << "the owners own_all() made reach every rank";
+    // Nothing moved: the next exchange is the neighbours' alone.
+    const std::int64_t messages = halo.traffic().messages;
+    EXPECT_FALSE(exchange());
+    EXPECT_EQ(halo.traffic().all_rank_exchanges, first);
+    EXPECT_EQ(halo.traffic().messages - messages, static_cast<std::int64_t>(strips.neighbours(rank).size()));
+    // A particle of rank 0's strip (the first column's) jumps to the last column. That exchange
+    // must reach beyond the neighbours when its new owner, or a rank that needs that column as
+    // halo, is not beside rank 0's strip: on 3 ranks or more.
+    const double right = 0.999;
+    const int to = strips.owner_of_column(grid.column_of(right));
+    std::int64_t jumped[] = {0, 0, 0};  // how many, its id, whether that is far
+    if (rank == 0) {
+        const auto k = static_cast<std::size_t>(std::find(halo.owned_slots().begin(), halo.owned_slots().end(), 1) -
+                                                halo.owned_slots().begin());
+        mine.x[k] = right;
+        jumped[0] = 1;
+        jumped[1] = mine.id[k];
+        std::vector<int> destinations = strips.halo_ranks(grid.column_of(right));
+        destinations.push_back(to);
+        const auto& beside = strips.neighbours(rank);
+        for (const int d : destinations) {
+            if (d != rank && std::find(beside.begin(), beside.end(), d) == beside.end()) jumped[2] = 1;
+        }
+    }
+    world->sum_all(jumped);
+    EXPECT_EQ(jumped[0], 1);
+    const bool far = jumped[2] != 0;
+    EXPECT_EQ(far, ranks > 2);
+    EXPECT_EQ(exchange(), far);
+    EXPECT_EQ(halo.traffic().all_rank_exchanges, first + (far ? 1 : 0));
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+        if (mine.id[k] == jumped[1] && halo.owned(k)) {
+            EXPECT_EQ(rank, to);
+            EXPECT_EQ(mine.x[k], right);
+        }
+    }
+    std::vector<std::int64_t> owners(n, 0);
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+        if (halo.owned(k)) ++owners[static_cast<std::size_t>(mine.id[k])];
+    }
+    world->sum_all(owners);
+    for (std::size_t id = 0; id < n; ++id) EXPECT_EQ(owners[id], 1) << "id " << id;
 }
 
 TEST(Mpi, BalancedCutsLeaveTheBusiestRankWithinOneColumnOfTheMean) {

@@ -1,5 +1,6 @@
 #include "sph/io/run_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -38,6 +39,7 @@ void RunReport::write(const RunView& run, const char* outcome) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     // Every rank's stage times (collective), to see where ranks wait for each other.
     const auto per_rank = run.stage_seconds_per_rank();
+    const ExchangeTraffic traffic = run.exchange_traffic();  // collective
     if (!run.writes_files()) return;
     const Scene& scene = run.scene();
     const ModelParams& p = scene.params;
@@ -69,6 +71,14 @@ void RunReport::write(const RunView& run, const char* outcome) {
                                 {"rebalances", balance.rebalances},
                                 {"halo_fraction", balance.halo_fraction},
                                 {"column_cuts", run.strip_cuts()}};
+    const auto steps_taken = static_cast<double>(std::max(1L, run.clock().steps - restart_steps_));
+    // Per step: the exchanges with the neighbours alone, summed over the ranks; those with every
+    // rank (the first share-out, moved cuts) are rare and large, so they are counted apart.
+    report["exchanges"] = {{"count", traffic.exchanges},
+                           {"with_every_rank", traffic.all_rank_exchanges},
+                           {"bytes_with_every_rank", traffic.all_rank_bytes},
+                           {"messages_per_step", static_cast<double>(traffic.messages) / steps_taken},
+                           {"bytes_per_step", static_cast<double>(traffic.bytes) / steps_taken}};
     report["outcome"] = outcome;
     if (run.went_unstable()) report["instability"] = run.instability();
     if (!run.failure().empty()) report["failure"] = run.failure();

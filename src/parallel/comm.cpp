@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <stdexcept>
 
 #include "sph/parallel/mpi_comm.hpp"
 
@@ -39,6 +40,11 @@ int launcher_world_size() {
         if (const char* value = std::getenv(name)) return std::max(1, std::atoi(value));
     }
     return 1;
+}
+
+std::vector<Bytes> SerialComm::exchange_with_neighbours(std::span<const int> neighbours, const std::vector<Bytes>&) {
+    if (!neighbours.empty()) throw std::logic_error("a single rank was asked to exchange with neighbours");
+    return {};
 }
 
 void SerialComm::abort(int exit_code) {

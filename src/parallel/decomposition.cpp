@@ -29,6 +29,14 @@ void StripDecomposition::set_cuts(std::vector<int> cuts) {
             if (c >= 0 && c < columns) halo_ranks_[c].push_back(r);
         }
     }
+    neighbours_.assign(ranks(), {});
+    for (int r = 0; r < ranks(); ++r) {
+        if (cuts_[r] == cuts_[r + 1]) continue;
+        // The columns just outside the strip belong to the nearest non-empty strips (empty ones
+        // own no column), and strips run in rank order: left has the lower rank.
+        if (cuts_[r] > 0) neighbours_[r].push_back(owner_[cuts_[r] - 1]);
+        if (cuts_[r + 1] < columns) neighbours_[r].push_back(owner_[cuts_[r + 1]]);
+    }
 }
 
 std::vector<int> StripDecomposition::balanced_cuts(const std::vector<std::int64_t>& per_column, int ranks) {

@@ -1,6 +1,7 @@
 #include "sph/parallel/halo_exchange.hpp"
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
@@ -56,11 +57,12 @@ void append_particle(Particles& p, const AcceleratedParticle& m) {
 }  // namespace
 
 HaloExchange::HaloExchange(Comm& comm, bool carry_accelerations)
-    : comm_(comm), carry_accelerations_(carry_accelerations), send_slots_(comm.size()), recv_slots_(comm.size()) {}
+    : comm_(comm), carry_accelerations_(carry_accelerations) {}
 
 void HaloExchange::own_all(std::size_t slots) {
     owned_.assign(slots, 1);
     owned_count_ = slots;
+    arbitrary_owners_ = true;
 }
 
 void HaloExchange::drop(const std::vector<std::uint8_t>& gone) {
@@ -72,20 +74,31 @@ void HaloExchange::drop(const std::vector<std::uint8_t>& gone) {
     owned_count_ = static_cast<std::size_t>(std::count(owned_.begin(), owned_.end(), std::uint8_t{1}));
 }
 
-void HaloExchange::exchange_particles(Particles& particles, const StripDecomposition& strips, const CellGrid& grid) {
+void HaloExchange::exchange_particles(Particles& particles, const StripDecomposition& strips, const CellGrid& grid,
+                                      bool reach_every_rank) {
     if (comm_.size() == 1) return;
+    const bool every_rank = reach_every_rank || arbitrary_owners_;
     if (carry_accelerations_) {
-        exchange_as<AcceleratedParticle>(particles, strips, grid);
+        exchange_as<AcceleratedParticle>(particles, strips, grid, every_rank);
     } else {
-        exchange_as<MovingParticle>(particles, strips, grid);
+        exchange_as<MovingParticle>(particles, strips, grid, every_rank);
     }
 }
 
 template <typename Record>
-void HaloExchange::exchange_as(Particles& particles, const StripDecomposition& strips, const CellGrid& grid) {
+void HaloExchange::exchange_as(Particles& particles, const StripDecomposition& strips, const CellGrid& grid,
+                               bool every_rank) {
     // Receivers tell owned from halo by the column, with the same cuts as everyone.
     const int self = comm_.rank();
-    std::vector<Bytes> outgoing(comm_.size());
+    const std::vector<int>& neighbours = strips.neighbours(self);
+    std::vector<Bytes> to_neighbour(neighbours.size());
+    // Ranks beyond the neighbours: after the cuts moved or a state was shared out anew, or a
+    // particle that crossed a whole strip in one step.
+    std::map<int, Bytes> to_far_rank;
+    const auto send = [&](int rank, const Record& record) {
+        const auto near = std::find(neighbours.begin(), neighbours.end(), rank);
+        append_record(near != neighbours.end() ? to_neighbour[near - neighbours.begin()] : to_far_rank[rank], record);
+    };
     keep_.assign(particles.size(), 0);
     // Columns strictly inside this rank's strip: their particles stay and nobody needs them.
     const int inner_begin = strips.cut(self) + 1, inner_end = strips.cut(self + 1) - 1;
@@ -97,20 +110,39 @@ void HaloExchange::exchange_as(Particles& particles, const StripDecomposition& s
             continue;
         }
         const int owner = strips.owner_of_column(column);
+        const Record record = record_of<Record>(particles, k);
         if (owner == self) {
             keep_[k] = 1;
         } else {
-            append_record(outgoing[owner], record_of<Record>(particles, k));
+            send(owner, record);
         }
         for (const int r : strips.halo_ranks(column)) {
             if (r == self) {
                 keep_[k] = 1;  // leaving, but this rank still needs it as halo
             } else {
-                append_record(outgoing[r], record_of<Record>(particles, k));
+                send(r, record);
             }
         }
     }
-    const auto incoming = comm_.exchange(outgoing);
+    // A step's usual traffic goes to the two strips beside each one; every rank exchanges with
+    // every other only when all know that some must (the survey at the end of the last step
+    // or-ed leaves_neighbourhood() over the ranks), so that no reduction is spent here.
+    std::vector<Bytes> incoming;
+    if (every_rank) {
+        std::vector<Bytes> to_rank(comm_.size());
+        for (std::size_t n = 0; n < neighbours.size(); ++n) to_rank[neighbours[n]] = std::move(to_neighbour[n]);
+        for (auto& [rank, bytes] : to_far_rank) to_rank[rank] = std::move(bytes);
+        count_sent(to_rank, true);
+        incoming = comm_.exchange(to_rank);
+    } else {
+        if (!to_far_rank.empty()) {
+            throw std::logic_error("rank " + std::to_string(self) + " has particles for rank " +
+                                   std::to_string(to_far_rank.begin()->first) +
+                                   ", beyond its neighbours, in an exchange with its neighbours only");
+        }
+        count_sent(to_neighbour, false);
+        incoming = comm_.exchange_with_neighbours(neighbours, to_neighbour);
+    }
     for (const Bytes& from : incoming) {
         for (const auto& m : records_of<Record>(from)) {
             append_particle(particles, m);
@@ -119,45 +151,99 @@ void HaloExchange::exchange_as(Particles& particles, const StripDecomposition& s
     }
 }
 
+void HaloExchange::count_sent(const std::vector<Bytes>& messages, bool to_all_ranks) {
+    ++traffic_.exchanges;
+    std::int64_t bytes = 0;
+    for (const Bytes& message : messages) bytes += static_cast<std::int64_t>(message.size());
+    if (to_all_ranks) {
+        ++traffic_.all_rank_exchanges;
+        traffic_.all_rank_bytes += bytes;
+    } else {
+        traffic_.messages += static_cast<std::int64_t>(messages.size());
+        traffic_.bytes += bytes;
+    }
+}
+
 void HaloExchange::plan(std::size_t slots, const CellGrid& grid, const StripDecomposition& strips) {
-    own_all(slots);
+    owned_.assign(slots, 1);
+    owned_count_ = slots;
+    arbitrary_owners_ = false;
     if (comm_.size() == 1) return;
     const int self = comm_.rank();
+    neighbours_ = strips.neighbours(self);
+    find_reach(strips);
+    send_slots_.assign(neighbours_.size(), {});
+    recv_slots_.assign(neighbours_.size(), {});
+    const auto neighbour_index = [&](int rank) {
+        const auto at = std::find(neighbours_.begin(), neighbours_.end(), rank);
+        if (at == neighbours_.end()) {
+            throw std::logic_error("rank " + std::to_string(rank) + " shares halo cells with rank " +
+                                   std::to_string(self) + " but is not beside its strip");
+        }
+        return static_cast<std::size_t>(at - neighbours_.begin());
+    };
     // Both sides walk the same global (cell, id) order, so the k-th value a rank sends to a
     // neighbour is the k-th halo slot that neighbour fills with values from it.
-    for (int r = 0; r < comm_.size(); ++r) {
-        send_slots_[r].clear();
-        recv_slots_[r].clear();
-    }
     // The cells are in (row, column) order: slots come out in ascending (cell, id) order.
     for (const Cell& cell : grid.cells()) {
         const int owner = strips.owner_of_column(cell.column);
         const IndexRange slots = cell.particles;
         if (owner == self) {
             for (const int r : strips.halo_ranks(cell.column)) {
-                for (std::uint32_t k = slots.begin; k < slots.end; ++k) send_slots_[r].push_back(k);
+                auto& to = send_slots_[neighbour_index(r)];
+                for (std::uint32_t k = slots.begin; k < slots.end; ++k) to.push_back(k);
             }
         } else {
-            for (std::uint32_t k = slots.begin; k < slots.end; ++k) recv_slots_[owner].push_back(k);
+            auto& from = recv_slots_[neighbour_index(owner)];
+            for (std::uint32_t k = slots.begin; k < slots.end; ++k) from.push_back(k);
             std::fill(owned_.begin() + slots.begin, owned_.begin() + slots.end, 0);
             owned_count_ -= slots.end - slots.begin;
         }
     }
 }
 
+void HaloExchange::find_reach(const StripDecomposition& strips) {
+    const int self = comm_.rank();
+    // A column is within reach when its owner and every rank that needs it as halo are this
+    // rank or beside it. Every column of the strip is; outside it, the reach ends at the first
+    // column that is not (in practice the one just outside, or the strip's edge when the
+    // neighbour there is one column wide).
+    const auto within_reach = [&](int column) {
+        const auto beside = [&](int rank) {
+            return rank == self || std::find(neighbours_.begin(), neighbours_.end(), rank) != neighbours_.end();
+        };
+        const auto& halo = strips.halo_ranks(column);
+        return beside(strips.owner_of_column(column)) && std::all_of(halo.begin(), halo.end(), beside);
+    };
+    reach_first_ = strips.cut(self);
+    reach_last_ = strips.cut(self + 1) - 1;
+    if (reach_first_ > reach_last_) return;  // an empty strip: any particle it holds goes further
+    while (reach_first_ > 0 && within_reach(reach_first_ - 1)) --reach_first_;
+    while (reach_last_ + 1 < strips.columns() && within_reach(reach_last_ + 1)) ++reach_last_;
+}
+
+bool HaloExchange::leaves_neighbourhood(double lowest_x, double highest_x, const CellGrid& grid) const {
+    if (comm_.size() == 1 || !(lowest_x <= highest_x)) return false;  // one rank, or no owned particle
+    // Columns grow with x, so the extremes decide for every particle between them.
+    return reach_first_ > reach_last_ || grid.column_of(lowest_x) < reach_first_ ||
+           grid.column_of(highest_x) > reach_last_;
+}
+
 void HaloExchange::exchange_field(std::vector<double>& field) {
     if (comm_.size() == 1) return;
-    std::vector<Bytes> outgoing(comm_.size());
-    for (int r = 0; r < comm_.size(); ++r) {
-        for (const std::uint32_t k : send_slots_[r]) append_record(outgoing[r], field[k]);
+    std::vector<Bytes> outgoing(neighbours_.size());
+    for (std::size_t n = 0; n < neighbours_.size(); ++n) {
+        for (const std::uint32_t k : send_slots_[n]) append_record(outgoing[n], field[k]);
     }
-    const auto received = comm_.exchange(outgoing);
-    for (int s = 0; s < comm_.size(); ++s) {
-        const auto values = records_of<double>(received[s]);
-        if (values.size() != recv_slots_[s].size()) {
-            throw std::logic_error("halo values from rank " + std::to_string(s) + " do not match its halo");
+    count_sent(outgoing, false);
+    const auto received = comm_.exchange_with_neighbours(neighbours_, outgoing);
+    for (std::size_t n = 0; n < neighbours_.size(); ++n) {
+        const auto values = records_of<double>(received[n]);
+        if (values.size() != recv_slots_[n].size()) {
+            throw std::logic_error("halo values from rank " + std::to_string(neighbours_[n]) +
+                                   " do not match its halo");
         }
-        for (std::size_t n = 0; n < values.size(); ++n) field[recv_slots_[s][n]] = values[n];
+        for (std::size_t v = 0; v < values.size(); ++v) field[recv_slots_[n][v]] = values[v];
     }
 }
 

@@ -10,9 +10,9 @@ void LoadBalancer::place(const Particles& particles, const std::vector<std::uint
     rebalance(particles, owned, grid);
 }
 
-void LoadBalancer::check(long step, std::size_t owned_count, std::size_t global_count, const Particles& particles,
+bool LoadBalancer::check(long step, std::size_t owned_count, std::size_t global_count, const Particles& particles,
                          const std::vector<std::uint8_t>& owned, const CellGrid& grid) {
-    if (comm_.size() == 1 || step % check_interval != 0) return;
+    if (comm_.size() == 1 || step % check_interval != 0) return false;
     const double most = comm_.max_all(static_cast<double>(owned_count));
     const double mean = static_cast<double>(global_count) / comm_.size();
     balance_.last_imbalance = mean > 0 ? most / mean : 1.0;
@@ -27,7 +27,11 @@ void LoadBalancer::check(long step, std::size_t owned_count, std::size_t global_
     balance_.halo_fraction = halo_sum_ / static_cast<double>(checks_);
     // No cut can do better than ceil(N / P) on the busiest rank.
     const double ideal = std::ceil(mean);
-    if (balance_.last_imbalance > threshold && most > ideal && rebalance(particles, owned, grid)) ++balance_.rebalances;
+    if (balance_.last_imbalance > threshold && most > ideal && rebalance(particles, owned, grid)) {
+        ++balance_.rebalances;
+        return true;
+    }
+    return false;
 }
 
 bool LoadBalancer::rebalance(const Particles& particles, const std::vector<std::uint8_t>& owned,

@@ -89,6 +89,32 @@ public:
         return from_rank;
     }
 
+    std::vector<Bytes> exchange_with_neighbours(std::span<const int> neighbours,
+                                                const std::vector<Bytes>& to_each) override {
+        // One message each way per neighbour: the receiver learns the length by probing, so no
+        // round of counts goes first. Messages between two ranks with one tag arrive in the
+        // order they were sent, so successive exchanges cannot mix.
+        constexpr int tag = 17;
+        const std::size_t n = neighbours.size();
+        std::vector<MPI_Request> sends(n, MPI_REQUEST_NULL);
+        for (std::size_t k = 0; k < n; ++k) {
+            MPI_Isend(to_each[k].data(), as_count(to_each[k].size()), MPI_BYTE, neighbours[k], tag, MPI_COMM_WORLD,
+                      &sends[k]);
+        }
+        std::vector<Bytes> from_each(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            MPI_Message message = MPI_MESSAGE_NULL;
+            MPI_Status status;
+            MPI_Mprobe(neighbours[k], tag, MPI_COMM_WORLD, &message, &status);
+            int count = 0;
+            MPI_Get_count(&status, MPI_BYTE, &count);
+            from_each[k].resize(static_cast<std::size_t>(count));
+            MPI_Mrecv(from_each[k].data(), count, MPI_BYTE, &message, MPI_STATUS_IGNORE);
+        }
+        MPI_Waitall(static_cast<int>(n), sends.data(), MPI_STATUSES_IGNORE);
+        return from_each;
+    }
+
     std::vector<Bytes> gather_to_root(const Bytes& bytes) override {
         int count = as_count(bytes.size());
         std::vector<int> counts(rank_ == 0 ? size_ : 0), displs(rank_ == 0 ? size_ : 0);

@@ -16,6 +16,16 @@ std::vector<std::pair<std::string, double>> RunView::stage_seconds() const {
     return stages;
 }
 
+ExchangeTraffic RunView::exchange_traffic() const {
+    ExchangeTraffic total = simulation_.exchange_traffic();
+    std::int64_t sums[] = {total.messages, total.bytes, total.all_rank_bytes};
+    simulation_.comm().sum_all(sums);
+    total.messages = sums[0];
+    total.bytes = sums[1];
+    total.all_rank_bytes = sums[2];
+    return total;
+}
+
 std::vector<std::vector<std::pair<std::string, double>>> RunView::stage_seconds_per_rank() const {
     const auto mine = stage_seconds();
     std::vector<double> seconds;

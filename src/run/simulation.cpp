@@ -141,10 +141,9 @@ void Simulation::step() {
 void Simulation::prepare_neighbours(double mass, bool balance) {
     {
         auto timer = timers_.time(stage_.exchange_particles);
-        if (balance) {
-            balancer_.check(steps_done(), halo_.owned_count(), global_count_, particles_, halo_.owned_slots(), grid_);
-        }
-        halo_.exchange_particles(particles_, balancer_.strips(), grid_);
+        const bool cuts_moved = balance && balancer_.check(steps_done(), halo_.owned_count(), global_count_,
+                                                           particles_, halo_.owned_slots(), grid_);
+        halo_.exchange_particles(particles_, balancer_.strips(), grid_, cuts_moved || motion_.reach_every_rank);
     }
     {
         auto timer = timers_.time(stage_.bin);
@@ -273,7 +272,10 @@ void Simulation::measure_and_check() {
     // Before any observer sees the state: nothing non-finite or blown up reaches a file.
     auto timer = timers_.time(stage_.energies);
     const double g = scene_.terms.has(Term::gravity) ? scene_.params.g : 0.0;
-    motion_ = survey_motion(particles_, halo_.owned_slots(), mass_, g, comm_, stop_wanted_, bands_.threading());
+    motion_ = survey_motion(particles_, halo_.owned_slots(), mass_, g, comm_, stop_wanted_, bands_.threading(),
+                            [this](double lowest_x, double highest_x) {
+                                return halo_.leaves_neighbourhood(lowest_x, highest_x, grid_);
+                            });
     tally_.add(motion_);
     if (const auto problem = guard_.check_motion(motion_)) fail(*problem);
 }

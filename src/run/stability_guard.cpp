@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sph/data/exact_sum.hpp"
 #include "sph/data/thread_shares.hpp"
@@ -15,6 +16,7 @@ namespace {
 struct MotionPart {
     ExactSum speed_squared, height;
     double fastest2 = 0.0;
+    double lowest_x = std::numeric_limits<double>::infinity(), highest_x = -std::numeric_limits<double>::infinity();
     bool non_finite = false;
 };
 
@@ -32,6 +34,8 @@ MotionPart survey_motion_of(const Particles& particles, const std::uint8_t* is_o
         height_bins.add(y[i]);
         part.fastest2 = std::max(part.fastest2, speed2);
         part.non_finite |= !std::isfinite(x[i] + y[i] + speed2);
+        part.lowest_x = std::min(part.lowest_x, x[i]);
+        part.highest_x = std::max(part.highest_x, x[i]);
     }
     part.speed_squared = speed_squared_bins.sum();
     part.height = height_bins.sum();
@@ -41,7 +45,8 @@ MotionPart survey_motion_of(const Particles& particles, const std::uint8_t* is_o
 }  // namespace
 
 MotionSurvey survey_motion(const Particles& particles, const std::vector<std::uint8_t>& owned, double mass, double g,
-                           Comm& comm, bool stop_requested, const Threading& threading) {
+                           Comm& comm, bool stop_requested, const Threading& threading,
+                           const LeavesNeighbourhood& leaves_neighbourhood) {
     // Exact sums and maxima: the shares' parts merge to the same bits in any grouping.
     const EvenShares shares(particles.size(), threading);
     std::vector<MotionPart> parts(shares.count);
@@ -54,12 +59,17 @@ MotionSurvey survey_motion(const Particles& particles, const std::vector<std::ui
         all.height.merge(parts[s].height);
         all.fastest2 = std::max(all.fastest2, parts[s].fastest2);
         all.non_finite |= parts[s].non_finite;
+        all.lowest_x = std::min(all.lowest_x, parts[s].lowest_x);
+        all.highest_x = std::max(all.highest_x, parts[s].highest_x);
     }
     sum_all(comm, {&all.speed_squared, &all.height});
-    double reduced[] = {all.fastest2, all.non_finite ? 1.0 : 0.0, stop_requested ? 1.0 : 0.0};
+    // A position that is not finite stops the run before any exchange: no reach to judge.
+    const bool leaves = leaves_neighbourhood && !all.non_finite && leaves_neighbourhood(all.lowest_x, all.highest_x);
+    double reduced[] = {all.fastest2, all.non_finite ? 1.0 : 0.0, stop_requested ? 1.0 : 0.0, leaves ? 1.0 : 0.0};
     comm.max_all(reduced);
     MotionSurvey survey;
     survey.stop_requested = reduced[2] != 0.0;
+    survey.reach_every_rank = reduced[3] != 0.0;
     survey.max_speed = std::sqrt(reduced[0]);
     survey.non_finite = reduced[1] != 0.0 || !std::isfinite(reduced[0]);
     survey.energies.kinetic = 0.5 * mass * all.speed_squared.value();

@@ -36,6 +36,11 @@ public:
     /// Sends to_rank[d] to rank d (to_rank has size() entries); returns what each rank sent to
     /// this one, indexed by the sender.
     virtual std::vector<Bytes> exchange(const std::vector<Bytes>& to_rank) = 0;
+    /// Sends to_each[k] to neighbours[k] and returns what each of them sent to this rank, in the
+    /// same order; an empty message is still sent. Only the named ranks take part, and each must
+    /// name this one in its own call: the cost grows with the neighbours, not with size().
+    virtual std::vector<Bytes> exchange_with_neighbours(std::span<const int> neighbours,
+                                                        const std::vector<Bytes>& to_each) = 0;
     /// Rank 0 gets every rank's `bytes`, indexed by rank; the others get an empty vector.
     virtual std::vector<Bytes> gather_to_root(const Bytes& bytes) = 0;
     /// Ends every rank of the job at once, for failures that the ranks cannot agree on.
@@ -56,6 +61,9 @@ public:
     using Comm::max_all;
     bool any(bool flag) override { return flag; }
     std::vector<Bytes> exchange(const std::vector<Bytes>& to_rank) override { return to_rank; }
+    /// A single rank has no neighbours.
+    std::vector<Bytes> exchange_with_neighbours(std::span<const int> neighbours,
+                                                const std::vector<Bytes>& to_each) override;
     std::vector<Bytes> gather_to_root(const Bytes& bytes) override { return {bytes}; }
     [[noreturn]] void abort(int exit_code) override;
 };

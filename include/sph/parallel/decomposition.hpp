@@ -25,6 +25,10 @@ public:
     /// Ranks that need the particles of `column` as halo: those that own a column next to it
     /// (never the column's owner).
     const std::vector<int>& halo_ranks(int column) const { return halo_ranks_[column]; }
+    /// The ranks of the nearest non-empty strips on either side of rank r's, in increasing rank
+    /// order (none for an empty strip). The relation is symmetric, and every halo rank of a
+    /// column r owns is among them.
+    const std::vector<int>& neighbours(int r) const { return neighbours_[r]; }
 
     /// Cuts at the count quantiles of a global histogram of particles per column.
     static std::vector<int> balanced_cuts(const std::vector<std::int64_t>& per_column, int ranks);
@@ -37,6 +41,7 @@ private:
     std::vector<int> cuts_;                     // size ranks + 1, cuts_[0] = 0, cuts_.back() = columns
     std::vector<int> owner_;                    // per column
     std::vector<std::vector<int>> halo_ranks_;  // per column
+    std::vector<std::vector<int>> neighbours_;  // per rank
 };
 
 }  // namespace sph

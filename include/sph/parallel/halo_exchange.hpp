@@ -16,6 +16,15 @@
 
 namespace sph {
 
+/// What this rank sent in the exchanges of particles and fields.
+struct ExchangeTraffic {
+    long exchanges = 0;
+    long all_rank_exchanges = 0;           ///< those that had to reach beyond the neighbours
+    std::int64_t messages = 0;             ///< in the exchanges with the neighbours alone, empty ones too
+    std::int64_t bytes = 0;                ///< their payload
+    std::int64_t all_rank_bytes = 0;       ///< the payload of the exchanges with every rank
+};
+
 class HaloExchange {
 public:
     /// `carry_accelerations`: the particles' accelerations cross with them (the second-order
@@ -23,7 +32,8 @@ public:
     HaloExchange(Comm& comm, bool carry_accelerations);
 
     /// Every slot of a store of `slots` particles is owned: before the first exchange, or after
-    /// a state of owned particles was put back.
+    /// a state of owned particles was put back. Such owners are arbitrary: the next exchange
+    /// reaches every rank.
     void own_all(std::size_t slots);
     /// The slots where `gone` is 1 were removed from the store (which was compacted, keeping the
     /// order of the others): their flags go too.
@@ -31,14 +41,23 @@ public:
 
     /// Migration and halo copies in one exchange (collective): each owned particle goes to the
     /// rank that owns its column now, a copy to every rank that needs that column as halo. What
-    /// arrives is appended to `particles`; kept_slots() then tells binning what stays.
-    void exchange_particles(Particles& particles, const StripDecomposition& strips, const CellGrid& grid);
+    /// arrives is appended to `particles`; kept_slots() then tells binning what stays. The
+    /// messages go to the strips beside this one alone unless `reach_every_rank` (which every
+    /// rank must give alike: the cuts moved, or leaves_neighbourhood() held on some rank) or the
+    /// owners were set by own_all().
+    void exchange_particles(Particles& particles, const StripDecomposition& strips, const CellGrid& grid,
+                            bool reach_every_rank);
     /// The slots binning keeps (the others left or were last step's halo copies); null on one rank.
     const std::vector<std::uint8_t>* kept_slots() const { return comm_.size() == 1 ? nullptr : &keep_; }
 
     /// After binning: which slots are owned, and the plan of the field exchange.
     void plan(std::size_t slots, const CellGrid& grid, const StripDecomposition& strips);
-    /// Halo copies receive their owners' values of `field` (collective).
+    /// Whether an owned particle of this rank whose x lies in [lowest_x, highest_x] (the extremes
+    /// of them all; an empty range when none) is where the next exchange, with the cuts of the
+    /// last plan(), could not deliver it or its halo copies through the neighbours alone. Local:
+    /// the end-of-step survey or-s it over the ranks in its own reduction.
+    bool leaves_neighbourhood(double lowest_x, double highest_x, const CellGrid& grid) const;
+    /// Halo copies receive their owners' values of `field`: one message each way per neighbour.
     void exchange_field(std::vector<double>& field);
 
     bool owned(std::size_t slot) const { return owned_[slot] != 0; }
@@ -54,17 +73,28 @@ public:
     Particles gather(const Particles& particles, std::size_t global_count, std::size_t id_range,
                      bool with_accelerations = false) const;
 
+    const ExchangeTraffic& traffic() const { return traffic_; }
+
 private:
+    void count_sent(const std::vector<Bytes>& messages, bool to_all_ranks);
+    void find_reach(const StripDecomposition& strips);
     template <typename Record>
     Particles gather_as(const Particles& particles, std::size_t global_count, std::size_t id_range) const;
     template <typename Record>
-    void exchange_as(Particles& particles, const StripDecomposition& strips, const CellGrid& grid);
+    void exchange_as(Particles& particles, const StripDecomposition& strips, const CellGrid& grid, bool every_rank);
 
     Comm& comm_;
     bool carry_accelerations_;
     std::vector<std::uint8_t> owned_, keep_;
     std::size_t owned_count_ = 0;
-    std::vector<std::vector<std::uint32_t>> send_slots_, recv_slots_;
+    // The field exchange's partners: the strips beside this one when the store was binned.
+    std::vector<int> neighbours_;
+    // The columns [first, last] whose particles and halo copies the neighbours alone can take
+    // (empty for an empty strip), and whether own_all() made owners the cuts did not choose.
+    int reach_first_ = 0, reach_last_ = -1;
+    bool arbitrary_owners_ = true;
+    std::vector<std::vector<std::uint32_t>> send_slots_, recv_slots_;  // per neighbour
+    ExchangeTraffic traffic_;
 };
 
 }  // namespace sph

@@ -41,8 +41,8 @@ public:
     /// as a rebalance.
     void place(const Particles& particles, const std::vector<std::uint8_t>& owned, const CellGrid& grid);
     /// At every check_interval-th step: measures the imbalance and moves the cuts if it is too
-    /// high and better cuts exist (collective).
-    void check(long step, std::size_t owned_count, std::size_t global_count, const Particles& particles,
+    /// high and better cuts exist (collective). Returns whether they moved.
+    bool check(long step, std::size_t owned_count, std::size_t global_count, const Particles& particles,
                const std::vector<std::uint8_t>& owned, const CellGrid& grid);
 
 private:

@@ -37,6 +37,9 @@ public:
     const EnergyBaseline& energy_baseline() const { return simulation_.energy_baseline(); }
     const LoadBalance& load_balance() const { return simulation_.load_balance(); }
     const std::vector<int>& strip_cuts() const { return simulation_.decomposition().cuts(); }
+    /// The exchanges' messages and bytes summed over the ranks (exchange counts are every
+    /// rank's own, the same on all). Collective.
+    ExchangeTraffic exchange_traffic() const;
 
     /// Whether this rank writes the files (rank 0).
     bool writes_files() const { return simulation_.comm().rank() == 0; }

@@ -139,6 +139,8 @@ public:
     const EnergyBaseline& energy_baseline() const { return guard_.baseline(); }
     const StripDecomposition& decomposition() const { return balancer_.strips(); }
     const LoadBalance& load_balance() const { return balancer_.statistics(); }
+    /// What this rank sent to others in the steps' exchanges.
+    const ExchangeTraffic& exchange_traffic() const { return halo_.traffic(); }
     const StageTimers& timers() const { return timers_; }
     const Threading& threading() const { return bands_.threading(); }
 

@@ -6,6 +6,7 @@
 // The guard judges them and names the problem; diagnosis.hpp turns that into words.
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -31,6 +32,9 @@ struct MotionSurvey {
     /// A rank was asked to stop the run (a signal): carried by the survey's reduction, so that
     /// every rank learns it after the same step at no extra cost.
     bool stop_requested = false;
+    /// Some rank holds a particle that the next exchange cannot deliver through the strips
+    /// beside it alone (HaloExchange::leaves_neighbourhood): that exchange reaches every rank.
+    bool reach_every_rank = false;
 };
 
 /// The survey after the forces.
@@ -43,11 +47,17 @@ struct ForceSurvey {
     std::int64_t deviation_units = 0;
 };
 
+/// Given the smallest and largest x of this rank's owned particles (an empty range when it owns
+/// none): whether the next exchange must reach beyond the strips beside this rank's.
+using LeavesNeighbourhood = std::function<bool(double lowest_x, double highest_x)>;
+
 /// Collective. `owned` marks the slots that count; `g` is 0 when the scene has no gravity;
 /// `stop_requested`: this rank's wish to stop, or-ed over the ranks into the survey's; `threading`:
-/// how many threads may share the work (thread_shares.hpp), with the same result.
+/// how many threads may share the work (thread_shares.hpp), with the same result;
+/// `leaves_neighbourhood` (none: never) or-ed over the ranks into reach_every_rank.
 MotionSurvey survey_motion(const Particles& particles, const std::vector<std::uint8_t>& owned, double mass, double g,
-                           Comm& comm, bool stop_requested = false, const Threading& threading = {});
+                           Comm& comm, bool stop_requested = false, const Threading& threading = {},
+                           const LeavesNeighbourhood& leaves_neighbourhood = {});
 ForceSurvey survey_forces(const Particles& particles, const std::vector<std::uint8_t>& owned, double rho0, Comm& comm,
                           const Threading& threading = {});
 
