@@ -9,6 +9,8 @@
 
 #include <vtkRenderingOpenGLConfigure.h>
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
@@ -54,21 +56,33 @@ bool display_works(const char* name) {
 // mpirun with "X connection to :0 broken".
 constexpr int first_display = 10, last_display = 99;
 
-// A fresh cookie for display `number` in a file only this user can read, in a folder of its
-// own: the private server admits only clients that present it (Xvfb -auth), so that no other
+constexpr char cookie_kind[] = "MIT-MAGIC-COOKIE-1";
+using CookieSecret = std::array<char, 16>;
+
+CookieSecret fresh_secret() {
+    std::random_device random;
+    CookieSecret secret;
+    for (char& byte : secret) byte = static_cast<char>(random() & 0xff);
+    return secret;
+}
+
+// `secret`, the cookie for display `number`, in a file only this user can read, in a folder of
+// its own under TMPDIR (or /tmp): the private server admits only clients that present it (Xvfb -auth), so that no other
 // user of the machine can connect to it or read its frames. Returns the file.
-std::string write_cookie(int number) {
-    char folder[] = "/tmp/sph-vis-xauth-XXXXXX";  // mkdtemp makes it 0700
-    if (mkdtemp(folder) == nullptr) throw CannotRender("cannot make an X cookie: " + std::string(std::strerror(errno)));
-    const std::string file = std::string(folder) + "/Xauthority";
+std::string write_cookie(int number, CookieSecret secret) {
+    const char* temporary = std::getenv("TMPDIR");
+    std::string folder = (temporary != nullptr && *temporary != '\0' ? temporary : "/tmp");
+    folder += "/sph-vis-xauth-XXXXXX";
+    if (mkdtemp(folder.data()) == nullptr) {  // it makes the folder 0700
+        throw CannotRender("cannot make an X cookie in " + folder + ": " + std::string(std::strerror(errno)));
+    }
+    const std::string file = folder + "/Xauthority";
     const int fd = open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
     FILE* out = fd >= 0 ? fdopen(fd, "wb") : nullptr;
     if (out == nullptr) throw CannotRender("cannot make an X cookie: " + std::string(std::strerror(errno)));
-    std::random_device random;
-    char secret[16];
-    for (char& byte : secret) byte = static_cast<char>(random() & 0xff);
     std::string display = std::to_string(number);
-    char address[] = "", name[] = "MIT-MAGIC-COOKIE-1";
+    char address[] = "", name[sizeof cookie_kind];
+    std::copy(std::begin(cookie_kind), std::end(cookie_kind), name);
     Xauth entry{};
     entry.family = FamilyWild;  // any address: the server listens on local sockets only
     entry.address = address;
@@ -77,8 +91,8 @@ std::string write_cookie(int number) {
     entry.number_length = static_cast<unsigned short>(display.size());
     entry.name = name;
     entry.name_length = static_cast<unsigned short>(sizeof name - 1);
-    entry.data = secret;
-    entry.data_length = sizeof secret;
+    entry.data = secret.data();
+    entry.data_length = static_cast<unsigned short>(secret.size());
     const bool written = XauWriteAuth(out, &entry) == 1;
     if (std::fclose(out) != 0 || !written) throw CannotRender("cannot write the X cookie " + file);
     return file;
@@ -157,14 +171,35 @@ void stop_xvfb(pid_t server) {
 struct StartedServer {
     pid_t pid = 0;
     int number = 0;
-    std::string cookie;
 };
+
+// Our clients present the cookie from memory (Xlib's XSetAuthorization), so its file is needed
+// only while the server starts: it is removed as soon as a client got in, and a run killed
+// outright (SIGKILL, the OOM killer) leaves nothing behind in /tmp.
+bool display_admits(const std::string& name, const std::string& cookie, CookieSecret secret) {
+    const char* before = std::getenv("XAUTHORITY");
+    const std::string users = before != nullptr ? before : "";
+    setenv("XAUTHORITY", cookie.c_str(), 1);
+    const bool works = display_works(name.c_str());
+    if (before == nullptr) {
+        unsetenv("XAUTHORITY");
+    } else {
+        setenv("XAUTHORITY", users.c_str(), 1);
+    }
+    if (works) {
+        char kind[sizeof cookie_kind];
+        std::copy(std::begin(cookie_kind), std::end(cookie_kind), kind);
+        XSetAuthorization(kind, static_cast<int>(sizeof kind - 1), secret.data(), static_cast<int>(secret.size()));
+    }
+    return works;
+}
 
 StartedServer start_xvfb(const std::string& xvfb, int width, int height) {
     const std::string screen = std::to_string(width) + "x" + std::to_string(height) + "x24";
     int refused = 0;
     for (int number = first_display; number <= last_display; ++number) {
-        const std::string cookie = write_cookie(number);
+        const CookieSecret secret = fresh_secret();
+        const std::string cookie = write_cookie(number, secret);
         const pid_t server = start_xvfb_on(xvfb, screen, number, cookie);
         if (server == 0) {  // the display is taken
             remove_cookie(cookie);
@@ -172,12 +207,14 @@ StartedServer start_xvfb(const std::string& xvfb, int width, int height) {
         }
         std::string name(":");
         name += std::to_string(number);
-        setenv("XAUTHORITY", cookie.c_str(), 1);
-        if (display_works(name.c_str())) return {server, number, cookie};
+        // Xvfb read its -auth file before it said it was ready, and reads it again only on a
+        // reset, which -noreset turns off.
+        const bool admitted = display_admits(name, cookie, secret);
+        remove_cookie(cookie);
+        if (admitted) return {server, number};
         // Started, yet refuses clients: it lost a race for the display with another server
         // starting at the same moment. The next number.
         stop_xvfb(server);
-        remove_cookie(cookie);
         if (++refused == 5) {
             throw CannotRender("Xvfb started on " + name + " and four displays before but accepted no client");
         }
@@ -279,7 +316,7 @@ std::unique_ptr<HeadlessDisplay> HeadlessDisplay::prepare(int width, int height)
     // this object stops the server; and if the run dies, the kernel stops it.
     for (const int signal_number : {SIGHUP, SIGQUIT}) ::signal(signal_number, stop_server_and_reraise);
     setenv("DISPLAY", name.c_str(), 1);
-    return std::unique_ptr<HeadlessDisplay>(new HeadlessDisplay("xvfb " + name, server.pid, server.cookie));
+    return std::unique_ptr<HeadlessDisplay>(new HeadlessDisplay("xvfb " + name, server.pid));
 #endif
 }
 
@@ -289,7 +326,6 @@ HeadlessDisplay::~HeadlessDisplay() {
         running_server = 0;
         stop_xvfb(server_);
     }
-    remove_cookie(cookie_);
 #endif
 }
 

@@ -29,6 +29,8 @@
 #include "sph/render/vtp_series.hpp"
 
 #ifndef VTK_OPENGL_HAS_OSMESA
+#include <sys/wait.h>
+#include <unistd.h>
 #include <X11/Xlib.h>
 #endif
 
@@ -36,6 +38,13 @@ namespace sph::render {
 namespace {
 
 namespace fs = std::filesystem;
+
+}  // namespace
+
+// How this process renders (HeadlessDisplay::mode), set by main.
+std::string rendering_mode;
+
+namespace {
 
 fs::path scratch(const std::string& name) {
     const fs::path dir = fs::temp_directory_path() / ("sph-render-" + std::to_string(::getpid()));
@@ -357,21 +366,24 @@ TEST(Render, PvdListsEveryDatasetWithItsTime) {
 
 #ifndef VTK_OPENGL_HAS_OSMESA
 TEST(Render, ThePrivateXServerAdmitsOnlyClientsWithItsCookie) {
-    const char* cookie = std::getenv("XAUTHORITY");
-    if (cookie == nullptr || std::string(cookie).find("/sph-vis-xauth-") == std::string::npos) {
-        GTEST_SKIP() << "rendering on a display of the machine, not on a private Xvfb";
-    }
-    EXPECT_EQ(fs::status(cookie).permissions() & (fs::perms::group_all | fs::perms::others_all), fs::perms::none);
-    const std::string mine = cookie;
+    if (rendering_mode.rfind("xvfb", 0) != 0) GTEST_SKIP() << "rendering with " << rendering_mode << ", not a private Xvfb";
+    // This process presents the cookie from memory (its file is gone by now).
     Display* with_cookie = XOpenDisplay(nullptr);
     ASSERT_NE(with_cookie, nullptr);
     XCloseDisplay(with_cookie);
-    // A client of another user, who cannot read the cookie, presents none.
-    setenv("XAUTHORITY", "/dev/null", 1);
-    Display* without = XOpenDisplay(nullptr);
-    setenv("XAUTHORITY", mine.c_str(), 1);
-    EXPECT_EQ(without, nullptr) << "the server let in a client without its cookie";
-    if (without != nullptr) XCloseDisplay(without);
+    // A client of another user knows no cookie: a child that forgets this one's and reads none.
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        XSetAuthorization(nullptr, 0, nullptr, 0);
+        setenv("XAUTHORITY", "/dev/null", 1);
+        Display* without = XOpenDisplay(nullptr);
+        _exit(without == nullptr ? 0 : 1);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0) << "the server let in a client without its cookie";
 }
 #endif
 
@@ -384,5 +396,6 @@ int main(int argc, char** argv) {
     // The same headless set-up as sph-vis: OSMesa, the display there is, or a private Xvfb.
     const auto display = sph::render::HeadlessDisplay::prepare(1024, 1024);
     std::printf("rendering with %s\n", display->mode().c_str());
+    sph::render::rendering_mode = display->mode();
     return RUN_ALL_TESTS();
 }

@@ -1,8 +1,9 @@
 #pragma once
 // Where this process can render. A VTK built with OSMesa renders with no display at all; Debian's
 // VTK renders through X, so without a usable display a private Xvfb is started for the run (on the
-// first free display from :10, out of the way of hwloc's probe of :0 to :9; no TCP; a cookie in a
-// file only this user can read, named by XAUTHORITY for the run's clients) and stopped
+// first free display from :10, out of the way of hwloc's probe of :0 to :9; no TCP; a cookie that
+// the server reads from a file only this user can read, removed once the first client got in, and
+// that the run's clients present from memory) and stopped
 // when this object goes, when the process is interrupted by a signal, or when it dies (the server
 // gets SIGTERM from the kernel).
 
@@ -44,11 +45,9 @@ public:
     pid_t server() const { return server_; }
 
 private:
-    HeadlessDisplay(std::string mode, pid_t server, std::string cookie = {})
-        : mode_(std::move(mode)), server_(server), cookie_(std::move(cookie)) {}
+    HeadlessDisplay(std::string mode, pid_t server) : mode_(std::move(mode)), server_(server) {}
     std::string mode_;
-    pid_t server_;        // the Xvfb this process started, or 0
-    std::string cookie_;  // its authority file (XAUTHORITY), removed with the server
+    pid_t server_;  // the Xvfb this process started, or 0
 };
 
 }  // namespace sph::render
