@@ -8,7 +8,7 @@
 
 It measures a step's traffic on up to 4 ranks, checks a count of it from the particles' positions
 against that measurement, and applies the same count to 64 and 1,024 ranks at 1,000,000 particles,
-for the strips of today and for rectangles. Prints markdown lines."""
+for strips and for rectangles (the layouts the load balancer chooses among). Prints markdown lines."""
 import json
 import math
 import statistics
@@ -38,9 +38,33 @@ def cells_of(folder, h):
     return cells
 
 
+def owner_of(decomposition):
+    """The rank owning cell (column, row) under the cuts run.json reports."""
+    column_cuts, row_cuts = decomposition["column_cuts"], decomposition["row_cuts"]
+    per_strip = decomposition["blocks_per_strip"]
+
+    def owner(column, row):
+        strip = next(s for s in range(len(column_cuts) - 1) if column < column_cuts[s + 1])
+        block = next(b for b in range(per_strip) if row < row_cuts[strip][b + 1])
+        return strip * per_strip + block
+    return owner
+
+
+def halo_copies(cells, owner, columns, rows):
+    """The copies a step sends: each cell's particles once to every other rank owning a cell
+    around it."""
+    copies = 0
+    for (column, row), n in cells.items():
+        mine = owner(column, row)
+        around = {owner(c, r) for c in range(max(column - 1, 0), min(column + 2, columns))
+                  for r in range(max(row - 1, 0), min(row + 2, rows))}
+        copies += n * len(around - {mine})
+    return copies
+
+
 def strip_halo(cells, cuts):
     """Per rank, the particles its strip receives as halo copies: those of the column on either
-    side of it that another rank owns (the cuts as run.json reports them)."""
+    side of it that another rank owns."""
     per_column = Counter()
     for (column, _), n in cells.items():
         per_column[column] += n
@@ -68,9 +92,12 @@ lines = ["", "## Ranks: a step's traffic, and what it would be at 64 and 1,024 r
          "`mpirun --oversubscribe -np P sph-vis --case dam-break --h 0.000625 --dt 6.25e-6 --T 0.000625 --threads 1`",
          "(102,400 particles, 100 steps). 3 and 4 ranks share the 2 cores, so their rates say nothing; their counts",
          "are the figures. `run.json` (`exchanges`, summed over the ranks): a step has two exchanges, the particles",
-         "(migration and halo copies) and the halo's densities, each one message to each strip beside a rank; one",
-         "reaches every rank only after the cuts moved or a particle left the reach of the strips beside it.", "",
-         "| ranks | exchanges with every rank, of all (their bytes) | messages per step | bytes per step | "
+         "(migration and halo copies) and the halo's densities, each one message to each block around a rank; one",
+         "reaches every rank only after the cuts moved or a particle left the reach of the blocks around it.",
+         "\"Counted from positions\": the halo copies of the final state (`output.txt`, the cuts of `run.json`), each",
+         f"crossing once with its record and once with its density ({PARTICLE_BYTES} + {DENSITY_BYTES} bytes); the rest of the",
+         "measured bytes are the particles that changed rank.", "",
+         "| ranks (strips x blocks) | exchanges with every rank, of all (their bytes) | messages per step | bytes per step | "
          "counted from positions | halo share | particle-steps per second |",
          "| --- | --- | --- | --- | --- | --- | --- |"]
 h = 0.000625
@@ -80,8 +107,9 @@ for ranks in (1, 2, 3, 4):
     # The halo copies of the final state, each crossing once with its record and once with its
     # density: the count the model below uses, set against the measured bytes (which also hold
     # the migrants and the states of the steps before).
-    counted = sum(strip_halo(cells_of(f"ranks-{ranks}", h), r["load_imbalance"]["column_cuts"]))
-    lines.append(f"| {ranks} | {traffic['with_every_rank']} of {traffic['count']} ({traffic['bytes_with_every_rank']:,}) | "
+    layout = r["load_imbalance"]
+    counted = halo_copies(cells_of(f"ranks-{ranks}", h), owner_of(layout), round(1 / h), round(1 / h))
+    lines.append(f"| {ranks} ({layout['strips']} x {layout['blocks_per_strip']}) | {traffic['with_every_rank']} of {traffic['count']} ({traffic['bytes_with_every_rank']:,}) | "
                  f"{traffic['messages_per_step']:.2f} | "
                  f"{traffic['bytes_per_step']:,.0f} | {counted * (PARTICLE_BYTES + DENSITY_BYTES):,} | "
                  f"{r['load_imbalance']['halo_fraction']:.3f} | {r['particle_steps_per_second']:.3g} |")

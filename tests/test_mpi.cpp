@@ -49,7 +49,7 @@ Particles random_particles(std::size_t n) {
     return all;
 }
 
-TEST(Mpi, HaloExchangeGivesEveryRankItsStripAndWholeHaloColumnsWithTheOwnersValues) {
+TEST(Mpi, HaloExchangeGivesEveryRankItsBlockAndWholeHaloCellsWithTheOwnersValues) {
     const std::size_t n = 3000;
     const Particles all = random_particles(n);
     const double h = 0.02;
@@ -67,15 +67,19 @@ TEST(Mpi, HaloExchangeGivesEveryRankItsStripAndWholeHaloColumnsWithTheOwnersValu
     mine.p.assign(mine.size(), 0.0);
     HaloExchange halo(*world, /*carry_accelerations=*/true);
     halo.own_all(mine.size());
-    LoadBalancer balancer(*world, grid.domain_columns());
+    LoadBalancer balancer(*world, grid.domain_columns(), grid.domain_rows());
     balancer.place(mine, halo.owned_slots(), grid);
-    const StripDecomposition& strips = balancer.strips();
-    halo.exchange_particles(mine, strips, grid, /*reach_every_rank=*/false);  // own_all: it does anyway
+    const BlockDecomposition& blocks = balancer.blocks();
+    halo.exchange_particles(mine, blocks, grid, /*reach_every_rank=*/false);  // own_all: it does anyway
     grid.bin(mine, halo.kept_slots());
-    halo.plan(mine.size(), grid, strips);
+    halo.plan(mine.size(), grid, blocks);
 
     // Each copy carries its particle's values, to the bit, and sits where the cuts say.
-    const int first = strips.cut(rank), last = strips.cut(rank + 1);  // owned columns [first, last)
+    const CellBlock& own = blocks.block(rank);
+    const auto near_block = [&](int column, int row) {  // within one cell of this rank's block
+        return !own.empty() && column >= own.column_begin - 1 && column <= own.column_end &&
+               row >= own.row_begin - 1 && row <= own.row_end;
+    };
     std::vector<std::int64_t> owners(n, 0);
     std::size_t copies = 0;
     std::vector<bool> present(n, false);
@@ -88,27 +92,24 @@ TEST(Mpi, HaloExchangeGivesEveryRankItsStripAndWholeHaloColumnsWithTheOwnersValu
         EXPECT_EQ(bits(mine.vy[k]), bits(all.vy[id]));
         EXPECT_EQ(bits(mine.ax[k]), bits(all.ax[id]));
         EXPECT_EQ(bits(mine.ay[k]), bits(all.ay[id]));
-        const int column = grid.column_of(mine.x[k]);
-        const bool inside = column >= first && column < last;
-        EXPECT_EQ(halo.owned(k), inside) << "id " << id << " in column " << column;
+        const int column = grid.column_of(mine.x[k]), row = grid.row_of(mine.y[k]);
+        const bool inside = own.contains(column, row);
+        EXPECT_EQ(halo.owned(k), inside) << "id " << id << " in cell " << column << ", " << row;
         if (inside) ++owners[id];
         if (!inside) {
             ++copies;
-            EXPECT_TRUE(column == first - 1 || column == last) << "a copy beyond the halo columns";
+            EXPECT_TRUE(near_block(column, row)) << "a copy beyond the halo cells";
         }
     }
-    // Brute force: every particle of the strip and of the columns next to it is here.
-    if (last > first) {
-        for (std::size_t id = 0; id < n; ++id) {
-            const int column = grid.column_of(all.x[id]);
-            if (column >= first - 1 && column <= last) {
-                EXPECT_TRUE(present[id]) << "id " << id << " missing";
-            }
+    // Brute force: every particle of the block and of the cells around it is here.
+    for (std::size_t id = 0; id < n; ++id) {
+        if (near_block(grid.column_of(all.x[id]), grid.row_of(all.y[id]))) {
+            EXPECT_TRUE(present[id]) << "id " << id << " missing";
         }
     }
     world->sum_all(owners);
     for (std::size_t id = 0; id < n; ++id) EXPECT_EQ(owners[id], 1) << "id " << id << " owned by several ranks or none";
-    if (ranks > 1 && last > first) {
+    if (ranks > 1 && !own.empty()) {
         EXPECT_GT(copies, 0u);
     }
 
@@ -126,62 +127,107 @@ TEST(Mpi, HaloExchangeGivesEveryRankItsStripAndWholeHaloColumnsWithTheOwnersValu
     }
 }
 
-TEST(Strips, NeighboursAreTheStripsThatTouchAndHoldEveryHaloRank) {
-    // Random cuts with many empty strips: a neighbour is a non-empty strip that shares a boundary
-    // with this one, which must cover every rank that needs one of its columns as halo.
+// Random cuts with some coinciding (empty strips and blocks), against brute force over the cells.
+TEST(Blocks, OwnersHaloRanksAndNeighboursAreThoseOfTheCellsAroundEachBlock) {
     std::mt19937 random(3);
-    for (int trial = 0; trial < 200; ++trial) {
-        const int ranks = 1 + static_cast<int>(random() % 9), columns = 1 + static_cast<int>(random() % 12);
-        std::vector<int> cuts(ranks + 1);
-        for (int& cut : cuts) cut = static_cast<int>(random() % (columns + 1));
+    const auto random_cuts = [&](int parts, int length) {
+        std::vector<int> cuts(parts + 1);
+        for (int& cut : cuts) cut = static_cast<int>(random() % (length + 1));
         std::sort(cuts.begin(), cuts.end());
         cuts.front() = 0;
-        cuts.back() = columns;
-        StripDecomposition strips(ranks, columns);
-        strips.set_cuts(cuts);
-        const auto empty = [&](int r) { return cuts[r] == cuts[r + 1]; };
-        for (int r = 0; r < ranks; ++r) {
-            std::vector<int> touching;
-            for (int s = 0; s < ranks; ++s) {
-                if (s != r && !empty(r) && !empty(s) && (cuts[s + 1] == cuts[r] || cuts[r + 1] == cuts[s])) {
-                    touching.push_back(s);
+        cuts.back() = length;
+        return cuts;
+    };
+    for (int trial = 0; trial < 300; ++trial) {
+        const int strips = 1 + static_cast<int>(random() % 5), per_strip = 1 + static_cast<int>(random() % 4);
+        const int columns = 1 + static_cast<int>(random() % 12), rows = 1 + static_cast<int>(random() % 12);
+        const int ranks = strips * per_strip;
+        BlockDecomposition blocks(ranks, columns, rows);
+        std::vector<std::vector<int>> row_cuts;
+        for (int s = 0; s < strips; ++s) row_cuts.push_back(random_cuts(per_strip, rows));
+        const auto column_cuts = random_cuts(strips, columns);
+        blocks.set_cuts(column_cuts, row_cuts);
+        // The owner of each cell, straight from the cuts.
+        std::vector<int> owner(columns * rows, -1);
+        for (int s = 0; s < strips; ++s) {
+            for (int b = 0; b < per_strip; ++b) {
+                for (int c = column_cuts[s]; c < column_cuts[s + 1]; ++c) {
+                    for (int r = row_cuts[s][b]; r < row_cuts[s][b + 1]; ++r) owner[r * columns + c] = s * per_strip + b;
                 }
             }
-            EXPECT_EQ(strips.neighbours(r), touching) << "rank " << r << " of trial " << trial;
-            for (int c = cuts[r]; c < cuts[r + 1]; ++c) {
-                for (const int halo : strips.halo_ranks(c)) {
-                    EXPECT_NE(std::find(touching.begin(), touching.end(), halo), touching.end())
-                        << "rank " << halo << " needs column " << c << " of rank " << r << " but is no neighbour";
+        }
+        const auto owners_within = [&](int rank, int distance) {  // of cells within `distance` of rank's cells
+            std::vector<int> found;
+            for (int r = 0; r < rows; ++r) {
+                for (int c = 0; c < columns; ++c) {
+                    if (owner[r * columns + c] != rank) continue;
+                    for (int dr = -distance; dr <= distance; ++dr) {
+                        for (int dc = -distance; dc <= distance; ++dc) {
+                            const int rr = r + dr, cc = c + dc;
+                            if (rr < 0 || rr >= rows || cc < 0 || cc >= columns) continue;
+                            if (owner[rr * columns + cc] != rank) found.push_back(owner[rr * columns + cc]);
+                        }
+                    }
                 }
+            }
+            std::sort(found.begin(), found.end());
+            found.erase(std::unique(found.begin(), found.end()), found.end());
+            return found;
+        };
+        for (int r = 0; r < rows; ++r) {
+            for (int c = 0; c < columns; ++c) {
+                ASSERT_EQ(blocks.owner(c, r), owner[r * columns + c]) << "trial " << trial;
+                const RankSet halo = blocks.halo_ranks(c, r);
+                std::vector<int> got(halo.begin(), halo.end());
+                std::sort(got.begin(), got.end());
+                std::vector<int> expected;
+                for (int dr = -1; dr <= 1; ++dr) {
+                    for (int dc = -1; dc <= 1; ++dc) {
+                        const int rr = r + dr, cc = c + dc;
+                        if (rr < 0 || rr >= rows || cc < 0 || cc >= columns) continue;
+                        if (owner[rr * columns + cc] != owner[r * columns + c]) expected.push_back(owner[rr * columns + cc]);
+                    }
+                }
+                std::sort(expected.begin(), expected.end());
+                expected.erase(std::unique(expected.begin(), expected.end()), expected.end());
+                EXPECT_EQ(got, expected) << "cell " << c << ", " << r << " of trial " << trial;
+            }
+        }
+        for (int rank = 0; rank < ranks; ++rank) {
+            EXPECT_EQ(blocks.neighbours(rank), owners_within(rank, 2)) << "rank " << rank << " of trial " << trial;
+            for (const int other : blocks.neighbours(rank)) {
+                const auto& back = blocks.neighbours(other);
+                EXPECT_NE(std::find(back.begin(), back.end(), rank), back.end()) << "not symmetric";
             }
         }
     }
 }
 
-TEST(Mpi, ExchangesGoToTheStripsBesideUnlessAParticleJumpsFurther) {
+TEST(Mpi, ExchangesGoToTheBlocksAroundUnlessAParticleJumpsFurther) {
     const std::size_t n = 3000;
     Particles mine = random_particles(n);
     const int rank = world->rank(), ranks = world->size();
-    // Every particle starts on rank 0, so the first exchange reaches every strip.
+    // Every particle starts on rank 0, so the first exchange reaches every block.
     if (rank != 0) mine.resize(0);
     CellGrid grid(0.02);
     HaloExchange halo(*world, /*carry_accelerations=*/false);
     halo.own_all(mine.size());
-    LoadBalancer balancer(*world, grid.domain_columns());
+    LoadBalancer balancer(*world, grid.domain_columns(), grid.domain_rows());
     balancer.place(mine, halo.owned_slots(), grid);
-    const StripDecomposition& strips = balancer.strips();
-    // As a step does: the flag comes from every rank's owned extremes, or-ed over the ranks.
+    const BlockDecomposition& blocks = balancer.blocks();
+    // As a step does: the flag comes from every rank's owned extent, or-ed over the ranks.
     const auto exchange = [&] {
-        double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+        const double inf = std::numeric_limits<double>::infinity();
+        ParticleExtent extent{inf, -inf, inf, -inf};
         for (std::size_t k = 0; k < mine.size(); ++k) {
             if (!halo.owned(k)) continue;
-            lowest = std::min(lowest, mine.x[k]);
-            highest = std::max(highest, mine.x[k]);
+            extent = {std::min(extent.lowest_x, mine.x[k]), std::max(extent.highest_x, mine.x[k]),
+                      std::min(extent.lowest_y, mine.y[k]), std::max(extent.highest_y, mine.y[k])};
         }
-        const bool leaves = world->any(halo.leaves_neighbourhood(lowest, highest, grid));
-        halo.exchange_particles(mine, strips, grid, leaves);
+        const bool leaves = world->any(halo.leaves_neighbourhood(extent, grid));
+        halo.exchange_particles(mine, blocks, grid, leaves);
         grid.bin(mine, halo.kept_slots());
-        halo.plan(mine.size(), grid, strips);
+        halo.plan(mine.size(), grid, blocks);
         return leaves;
     };
     exchange();  // the share-out from rank 0
@@ -191,36 +237,39 @@ TEST(Mpi, ExchangesGoToTheStripsBesideUnlessAParticleJumpsFurther) {
     const std::int64_t messages = halo.traffic().messages;
     EXPECT_FALSE(exchange());
     EXPECT_EQ(halo.traffic().all_rank_exchanges, first);
-    EXPECT_EQ(halo.traffic().messages - messages, static_cast<std::int64_t>(strips.neighbours(rank).size()));
-    // A particle of rank 0's strip (the first column's) jumps to the last column. That exchange
-    // must reach beyond the neighbours when its new owner, or a rank that needs that column as
-    // halo, is not beside rank 0's strip: on 3 ranks or more.
-    const double right = 0.999;
-    const int to = strips.owner_of_column(grid.column_of(right));
+    EXPECT_EQ(halo.traffic().messages - messages, static_cast<std::int64_t>(blocks.neighbours(rank).size()));
+    // A particle of rank 0's block (the bottom left one) jumps to the top right cell. That
+    // exchange must reach beyond the neighbours when its new owner, or a rank that needs that
+    // cell as halo, is not among rank 0's neighbours: on 3 strips or 4, not on 2 x 2 blocks.
+    const double corner = 0.999;
+    const int column = grid.column_of(corner), row = grid.row_of(corner);
+    const int to = blocks.owner(column, row);
     std::int64_t jumped[] = {0, 0, 0};  // how many, its id, whether that is far
     if (rank == 0) {
         const auto k = static_cast<std::size_t>(std::find(halo.owned_slots().begin(), halo.owned_slots().end(), 1) -
                                                 halo.owned_slots().begin());
-        mine.x[k] = right;
+        mine.x[k] = corner;
+        mine.y[k] = corner;
         jumped[0] = 1;
         jumped[1] = mine.id[k];
-        std::vector<int> destinations = strips.halo_ranks(grid.column_of(right));
+        const RankSet halo_ranks = blocks.halo_ranks(column, row);
+        std::vector<int> destinations(halo_ranks.begin(), halo_ranks.end());
         destinations.push_back(to);
-        const auto& beside = strips.neighbours(rank);
+        const auto& around = blocks.neighbours(rank);
         for (const int d : destinations) {
-            if (d != rank && std::find(beside.begin(), beside.end(), d) == beside.end()) jumped[2] = 1;
+            if (d != rank && std::find(around.begin(), around.end(), d) == around.end()) jumped[2] = 1;
         }
     }
     world->sum_all(jumped);
     EXPECT_EQ(jumped[0], 1);
     const bool far = jumped[2] != 0;
-    EXPECT_EQ(far, ranks > 2);
-    EXPECT_EQ(exchange(), far);
-    EXPECT_EQ(halo.traffic().all_rank_exchanges, first + (far ? 1 : 0));
+    EXPECT_EQ(far, ranks > 2 && blocks.blocks_per_strip() == 1) << blocks.strips() << " strips";
+    EXPECT_EQ(exchange(), ranks > 1) << "the jump leaves the reach of rank 0's block";
+    EXPECT_EQ(halo.traffic().all_rank_exchanges, 2 * first);
     for (std::size_t k = 0; k < mine.size(); ++k) {
         if (mine.id[k] == jumped[1] && halo.owned(k)) {
             EXPECT_EQ(rank, to);
-            EXPECT_EQ(mine.x[k], right);
+            EXPECT_EQ(mine.x[k], corner);
         }
     }
     std::vector<std::int64_t> owners(n, 0);
@@ -231,9 +280,11 @@ TEST(Mpi, ExchangesGoToTheStripsBesideUnlessAParticleJumpsFurther) {
     for (std::size_t id = 0; id < n; ++id) EXPECT_EQ(owners[id], 1) << "id " << id;
 }
 
-TEST(Mpi, BalancedCutsLeaveTheBusiestRankWithinOneColumnOfTheMean) {
-    // Cuts at count quantiles: each strip is off the ideal N / P by at most the largest column.
-    // Checked on states of the dam break as it spreads, rebuilt from their positions.
+TEST(Mpi, BalancedCutsLeaveTheBusiestRankWithinAColumnAndARowOfTheMean) {
+    // Cuts at count quantiles: each of P_x strips is off N / P_x by at most the largest column,
+    // each of its P_y blocks off the strip's share by at most its largest row, so a block holds at
+    // most N / P + largest column / P_y + largest row. Checked on states of the dam break as it
+    // spreads, rebuilt from their positions.
     SerialComm serial;
     Simulation run(scene("dam-break"), serial);
     for (int round = 0; round < 4; ++round) {
@@ -243,11 +294,18 @@ TEST(Mpi, BalancedCutsLeaveTheBusiestRankWithinOneColumnOfTheMean) {
         for (std::size_t id = 0; id < state.size(); ++id) moment.particles.points.push_back({state.x[id], state.y[id]});
         Simulation parallel(moment, *world);
         const CellGrid grid(moment.params.h);
-        std::vector<long> per_column(grid.domain_columns(), 0);
-        for (const double x : state.x) ++per_column[grid.column_of(x)];
-        const long largest = *std::max_element(per_column.begin(), per_column.end());
+        std::vector<long> per_column(grid.domain_columns(), 0), per_row(grid.domain_rows(), 0);
+        for (std::size_t id = 0; id < state.size(); ++id) {
+            ++per_column[grid.column_of(state.x[id])];
+            ++per_row[grid.row_of(state.y[id])];
+        }
+        const long largest_column = *std::max_element(per_column.begin(), per_column.end());
+        const long largest_row = *std::max_element(per_row.begin(), per_row.end());
+        const int per_strip = parallel.decomposition().blocks_per_strip();
+        const double bound = std::ceil(400.0 / world->size()) + static_cast<double>(largest_column) / per_strip +
+                             (per_strip > 1 ? static_cast<double>(largest_row) : 0.0);
         const double busiest = world->max_all(static_cast<double>(parallel.owned_count()));
-        EXPECT_LE(busiest, std::ceil(400.0 / world->size()) + largest) << "round " << round;
+        EXPECT_LE(busiest, bound) << "round " << round << ", " << parallel.decomposition().strips() << " strips";
         for (int s = 0; s < 1500; ++s) run.step();
     }
 }
@@ -312,6 +370,10 @@ TEST(Mpi, EnergiesAndStatesAreBitwiseThoseOfOneRank) {
     for (const std::string name : {"one-particle", "two-particles", "three-particles", "four-particles", "droplet"}) {
         Simulation parallel(scene(name, {"--T", "0.35"}), *world);
         Simulation reference(scene(name, {"--T", "0.35"}), serial);
+        // The round drop on 4 ranks: 2 x 2 blocks, so that blocks of rows are checked too.
+        if (name == "droplet" && world->size() == 4) {
+            EXPECT_EQ(parallel.decomposition().blocks_per_strip(), 2);
+        }
         expect_the_bits_of(parallel, reference, name);
     }
 }
@@ -354,9 +416,9 @@ TEST(Mpi, RebalanceMovesTheCutsAsTheColumnCollapses) {
     // The dam break starts in the left fifth of the box and runs to the far wall: cuts by count
     // must follow it.
     Simulation simulation(scene("dam-break", {"--T", "0.6"}), *world);
-    const auto start = simulation.decomposition().cuts();
+    const auto start = simulation.decomposition().column_cuts();
     while (!simulation.finished()) simulation.step();
-    const auto end = simulation.decomposition().cuts();
+    const auto end = simulation.decomposition().column_cuts();
     if (world->size() > 1) {
         EXPECT_GT(simulation.load_balance().rebalances, 0);
         EXPECT_GT(end[1], start[1]) << "the first cut should move right with the fluid";

@@ -18,10 +18,11 @@ namespace {
 // Measured with /usr/bin/time -v (maximum resident set) on dam breaks of 102,400 and 409,600
 // particles writing only energy.txt (278 bytes per particle: its cell, and its interacting pairs
 // and the force terms' sums, 46 of them) and on two points in boxes of 1e3 and 1e5
-// cells across (per column or row of cells, 7 bytes in a process of 1 rank and 19 in each of 2:
-// the strips' owners and halo lists, the load balance, the sort's histograms); a process holds
-// 31 MB before its first particle. Rank 0 also gathers the whole set for its outputs.
-constexpr double bytes_per_particle = 280, bytes_per_line = 20, bytes_per_process = 31e6, bytes_gathered = 72;
+// cells across (per column or row of cells, 7 bytes in a process of 1 rank and 19 in each of 2,
+// 26 more in each of 4 ranks cut into 2 x 2 blocks than on 1: the blocks' owners, the load
+// balance's histograms, the sort's); a process holds 31 MB before its first particle. Rank 0 also
+// gathers the whole set for its outputs.
+constexpr double bytes_per_particle = 280, bytes_per_line = 33, bytes_per_process = 31e6, bytes_gathered = 72;
 // Measured on the coursework scenes' outputs: a line of energy.txt, a particle in output.txt, in
 // a .vtp file (LZ4) and in a checkpoint; a pixel of a PNG frame (they compress well; 0.19 bytes
 // at 128 x 128, 0.026 at 1024 x 1024).

@@ -66,11 +66,16 @@ void RunReport::write(const RunView& run, const char* outcome) {
     report["ranks"] = run.ranks();
     report["threads_per_rank"] = run.threads_per_rank();
     const LoadBalance& balance = run.load_balance();
+    auto row_cuts = nlohmann::json::array();  // per strip
+    for (int s = 0; s < run.decomposition().strips(); ++s) row_cuts.push_back(run.decomposition().row_cuts(s));
     report["load_imbalance"] = {{"mean", balance.mean_imbalance},
                                 {"last", balance.last_imbalance},
                                 {"rebalances", balance.rebalances},
                                 {"halo_fraction", balance.halo_fraction},
-                                {"column_cuts", run.strip_cuts()}};
+                                {"strips", run.decomposition().strips()},
+                                {"blocks_per_strip", run.decomposition().blocks_per_strip()},
+                                {"column_cuts", run.decomposition().column_cuts()},
+                                {"row_cuts", row_cuts}};
     const auto steps_taken = static_cast<double>(std::max(1L, run.clock().steps - restart_steps_));
     // Per step: the exchanges with the neighbours alone, summed over the ranks; those with every
     // rank (the first share-out, moved cuts) are rare and large, so they are counted apart.

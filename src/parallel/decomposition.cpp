@@ -1,72 +1,102 @@
 #include "sph/parallel/decomposition.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 namespace sph {
+namespace {
 
-StripDecomposition::StripDecomposition(int ranks, int columns) {
-    std::vector<int> cuts(ranks + 1);
-    for (int r = 0; r <= ranks; ++r) cuts[r] = static_cast<int>(static_cast<long>(columns) * r / ranks);
-    set_cuts(std::move(cuts));
-}
-
-void StripDecomposition::set_cuts(std::vector<int> cuts) {
-    if (cuts.size() < 2 || cuts.front() != 0 || !std::is_sorted(cuts.begin(), cuts.end())) {
-        throw std::logic_error("strip cuts must start at 0 and never decrease");
-    }
-    cuts_ = std::move(cuts);
-    const int columns = cuts_.back();
-    owner_.assign(columns, 0);
-    for (int r = 0; r < ranks(); ++r) {
-        for (int c = cuts_[r]; c < cuts_[r + 1]; ++c) owner_[c] = r;
-    }
-    halo_ranks_.assign(columns, {});
-    for (int r = 0; r < ranks(); ++r) {
-        if (cuts_[r] == cuts_[r + 1]) continue;  // an empty strip computes nothing and needs no halo
-        for (const int c : {cuts_[r] - 1, cuts_[r + 1]}) {
-            if (c >= 0 && c < columns) halo_ranks_[c].push_back(r);
-        }
-    }
-    neighbours_.assign(ranks(), {});
-    for (int r = 0; r < ranks(); ++r) {
-        if (cuts_[r] == cuts_[r + 1]) continue;
-        // The columns just outside the strip belong to the nearest non-empty strips (empty ones
-        // own no column), and strips run in rank order: left has the lower rank.
-        if (cuts_[r] > 0) neighbours_[r].push_back(owner_[cuts_[r] - 1]);
-        if (cuts_[r + 1] < columns) neighbours_[r].push_back(owner_[cuts_[r + 1]]);
-    }
-}
-
-std::vector<int> StripDecomposition::balanced_cuts(const std::vector<std::int64_t>& per_column, int ranks) {
-    const int columns = static_cast<int>(per_column.size());
-    std::vector<std::int64_t> before(columns + 1, 0);  // particles in columns [0, c)
-    for (int c = 0; c < columns; ++c) before[c + 1] = before[c] + per_column[c];
-    const double total = static_cast<double>(before.back());
-    std::vector<int> cuts(ranks + 1, 0);
-    cuts[ranks] = columns;
-    for (int r = 1; r < ranks; ++r) {
-        const double target = total * r / ranks;
-        // First cut with at least `target` particles to its left, or the one before if closer.
-        int c = static_cast<int>(std::lower_bound(before.begin(), before.end(), target,
-                                                  [](std::int64_t n, double t) { return static_cast<double>(n) < t; }) -
-                                 before.begin());
-        c = std::min(c, columns);
-        if (c > 0 && target - static_cast<double>(before[c - 1]) < static_cast<double>(before[c]) - target) --c;
-        cuts[r] = std::max(c, cuts[r - 1]);
-    }
+std::vector<int> even_cuts(int parts, int length) {
+    std::vector<int> cuts(parts + 1);
+    for (int p = 0; p <= parts; ++p) cuts[p] = static_cast<int>(static_cast<long>(length) * p / parts);
     return cuts;
 }
 
-std::int64_t StripDecomposition::busiest(const std::vector<std::int64_t>& per_column, const std::vector<int>& cuts) {
-    std::int64_t most = 0;
-    for (std::size_t r = 0; r + 1 < cuts.size(); ++r) {
-        std::int64_t owned = 0;
-        for (int c = cuts[r]; c < cuts[r + 1]; ++c) owned += per_column[c];
-        most = std::max(most, owned);
+bool valid_cuts(const std::vector<int>& cuts, int length) {
+    return cuts.size() >= 2 && cuts.front() == 0 && cuts.back() == length && std::is_sorted(cuts.begin(), cuts.end());
+}
+
+}  // namespace
+
+BlockDecomposition::BlockDecomposition(int ranks, int columns, int rows) : rows_(rows) {
+    set_cuts(even_cuts(ranks, columns), std::vector<std::vector<int>>(ranks, {0, rows}));
+}
+
+void BlockDecomposition::set_cuts(std::vector<int> column_cuts, std::vector<std::vector<int>> row_cuts) {
+    const int columns = column_cuts.empty() ? 0 : column_cuts.back();
+    if (!valid_cuts(column_cuts, columns) || row_cuts.size() + 1 != column_cuts.size()) {
+        throw std::logic_error("column cuts must run from 0 to the last column, never decreasing, one strip each");
     }
-    return most;
+    for (const auto& cuts : row_cuts) {
+        if (!valid_cuts(cuts, rows_) || cuts.size() != row_cuts.front().size()) {
+            throw std::logic_error("row cuts must run from 0 to the last row, never decreasing, as many in every strip");
+        }
+    }
+    column_cuts_ = std::move(column_cuts);
+    row_cuts_ = std::move(row_cuts);
+    const int strip_count = strips(), per_strip = blocks_per_strip();
+    strip_of_column_.assign(columns, 0);
+    blocks_.assign(strip_count * per_strip, {});
+    for (int s = 0; s < strip_count; ++s) {
+        for (int c = column_cuts_[s]; c < column_cuts_[s + 1]; ++c) strip_of_column_[c] = s;
+        for (int b = 0; b < per_strip; ++b) {
+            blocks_[s * per_strip + b] = {column_cuts_[s], column_cuts_[s + 1], row_cuts_[s][b], row_cuts_[s][b + 1]};
+        }
+    }
+    // Two cells around each block: the ring a particle may reach in the exchange after it was
+    // last binned, and the ring around that, whose owners need it as halo there.
+    neighbours_.assign(ranks(), {});
+    for (int r = 0; r < ranks(); ++r) {
+        const CellBlock& own = blocks_[r];
+        if (own.empty()) continue;
+        std::vector<int>& around = neighbours_[r];
+        const int c0 = std::max(own.column_begin - 2, 0), c1 = std::min(own.column_end + 2, columns);
+        const int r0 = std::max(own.row_begin - 2, 0), r1 = std::min(own.row_end + 2, rows_);
+        for (int row = r0; row < r1; ++row) {
+            for (int column = c0; column < c1; ++column) {
+                // Inside the block every cell is r's: skip across it.
+                if (own.contains(column, row)) {
+                    column = own.column_end - 1;
+                } else if (const int rank = owner(column, row); around.empty() || around.back() != rank) {
+                    around.push_back(rank);  // runs of one owner along the ring kept once: a few entries
+                }
+            }
+        }
+        std::sort(around.begin(), around.end());
+        around.erase(std::unique(around.begin(), around.end()), around.end());
+    }
+}
+
+RankSet BlockDecomposition::halo_ranks(int column, int row) const {
+    const int self = owner(column, row);
+    RankSet set;
+    for (int r = std::max(row - 1, 0); r <= std::min(row + 1, rows_ - 1); ++r) {
+        for (int c = std::max(column - 1, 0); c <= std::min(column + 1, columns() - 1); ++c) {
+            const int rank = owner(c, r);
+            if (rank != self && std::find(set.begin(), set.end(), rank) == set.end()) set.ranks[set.count++] = rank;
+        }
+    }
+    return set;
+}
+
+std::vector<int> BlockDecomposition::balanced_cuts(const std::vector<std::int64_t>& counts, int parts) {
+    const int length = static_cast<int>(counts.size());
+    std::vector<std::int64_t> before(length + 1, 0);  // the count in [0, c)
+    for (int c = 0; c < length; ++c) before[c + 1] = before[c] + counts[c];
+    const double total = static_cast<double>(before.back());
+    std::vector<int> cuts(parts + 1, 0);
+    cuts[parts] = length;
+    for (int p = 1; p < parts; ++p) {
+        const double target = total * p / parts;
+        // First cut with at least `target` to its left, or the one before if closer.
+        int c = static_cast<int>(std::lower_bound(before.begin(), before.end(), target,
+                                                  [](std::int64_t n, double t) { return static_cast<double>(n) < t; }) -
+                                 before.begin());
+        c = std::min(c, length);
+        if (c > 0 && target - static_cast<double>(before[c - 1]) < static_cast<double>(before[c]) - target) --c;
+        cuts[p] = std::max(c, cuts[p - 1]);
+    }
+    return cuts;
 }
 
 }  // namespace sph

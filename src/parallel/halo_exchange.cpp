@@ -74,49 +74,50 @@ void HaloExchange::drop(const std::vector<std::uint8_t>& gone) {
     owned_count_ = static_cast<std::size_t>(std::count(owned_.begin(), owned_.end(), std::uint8_t{1}));
 }
 
-void HaloExchange::exchange_particles(Particles& particles, const StripDecomposition& strips, const CellGrid& grid,
+void HaloExchange::exchange_particles(Particles& particles, const BlockDecomposition& blocks, const CellGrid& grid,
                                       bool reach_every_rank) {
     if (comm_.size() == 1) return;
     const bool every_rank = reach_every_rank || arbitrary_owners_;
     if (carry_accelerations_) {
-        exchange_as<AcceleratedParticle>(particles, strips, grid, every_rank);
+        exchange_as<AcceleratedParticle>(particles, blocks, grid, every_rank);
     } else {
-        exchange_as<MovingParticle>(particles, strips, grid, every_rank);
+        exchange_as<MovingParticle>(particles, blocks, grid, every_rank);
     }
 }
 
 template <typename Record>
-void HaloExchange::exchange_as(Particles& particles, const StripDecomposition& strips, const CellGrid& grid,
+void HaloExchange::exchange_as(Particles& particles, const BlockDecomposition& blocks, const CellGrid& grid,
                                bool every_rank) {
-    // Receivers tell owned from halo by the column, with the same cuts as everyone.
+    // Receivers tell owned from halo by the cell, with the same cuts as everyone.
     const int self = comm_.rank();
-    const std::vector<int>& neighbours = strips.neighbours(self);
+    const std::vector<int>& neighbours = blocks.neighbours(self);
     std::vector<Bytes> to_neighbour(neighbours.size());
     // Ranks beyond the neighbours: after the cuts moved or a state was shared out anew, or a
-    // particle that crossed a whole strip in one step.
+    // particle that crossed a whole block in one step.
     std::map<int, Bytes> to_far_rank;
     const auto send = [&](int rank, const Record& record) {
         const auto near = std::find(neighbours.begin(), neighbours.end(), rank);
         append_record(near != neighbours.end() ? to_neighbour[near - neighbours.begin()] : to_far_rank[rank], record);
     };
     keep_.assign(particles.size(), 0);
-    // Columns strictly inside this rank's strip: their particles stay and nobody needs them.
-    const int inner_begin = strips.cut(self) + 1, inner_end = strips.cut(self + 1) - 1;
+    // Cells strictly inside this rank's block: their particles stay and nobody needs them.
+    const CellBlock& own = blocks.block(self);
+    const CellBlock inner{own.column_begin + 1, own.column_end - 1, own.row_begin + 1, own.row_end - 1};
     for (std::size_t k = 0; k < particles.size(); ++k) {
         if (!owned_[k]) continue;  // last step's halo copy: its owner sends a fresh one
-        const int column = grid.column_of(particles.x[k]);
-        if (column >= inner_begin && column < inner_end) {
+        const int column = grid.column_of(particles.x[k]), row = grid.row_of(particles.y[k]);
+        if (inner.contains(column, row)) {
             keep_[k] = 1;
             continue;
         }
-        const int owner = strips.owner_of_column(column);
+        const int owner = blocks.owner(column, row);
         const Record record = record_of<Record>(particles, k);
         if (owner == self) {
             keep_[k] = 1;
         } else {
             send(owner, record);
         }
-        for (const int r : strips.halo_ranks(column)) {
+        for (const int r : blocks.halo_ranks(column, row)) {
             if (r == self) {
                 keep_[k] = 1;  // leaving, but this rank still needs it as halo
             } else {
@@ -124,7 +125,7 @@ void HaloExchange::exchange_as(Particles& particles, const StripDecomposition& s
             }
         }
     }
-    // A step's usual traffic goes to the two strips beside each one; every rank exchanges with
+    // A step's usual traffic goes to the blocks around each one; every rank exchanges with
     // every other only when all know that some must (the survey at the end of the last step
     // or-ed leaves_neighbourhood() over the ranks), so that no reduction is spent here.
     std::vector<Bytes> incoming;
@@ -164,21 +165,25 @@ void HaloExchange::count_sent(const std::vector<Bytes>& messages, bool to_all_ra
     }
 }
 
-void HaloExchange::plan(std::size_t slots, const CellGrid& grid, const StripDecomposition& strips) {
+void HaloExchange::plan(std::size_t slots, const CellGrid& grid, const BlockDecomposition& blocks) {
     owned_.assign(slots, 1);
     owned_count_ = slots;
     arbitrary_owners_ = false;
     if (comm_.size() == 1) return;
     const int self = comm_.rank();
-    neighbours_ = strips.neighbours(self);
-    find_reach(strips);
+    neighbours_ = blocks.neighbours(self);
+    // A particle binned in this rank's block can be taken by the neighbours alone while it stays
+    // within one cell of the block (decomposition.hpp).
+    const CellBlock& own = blocks.block(self);
+    reach_ = own.empty() ? CellBlock{} : CellBlock{own.column_begin - 1, own.column_end + 1, own.row_begin - 1,
+                                                   own.row_end + 1};
     send_slots_.assign(neighbours_.size(), {});
     recv_slots_.assign(neighbours_.size(), {});
     const auto neighbour_index = [&](int rank) {
         const auto at = std::find(neighbours_.begin(), neighbours_.end(), rank);
         if (at == neighbours_.end()) {
             throw std::logic_error("rank " + std::to_string(rank) + " shares halo cells with rank " +
-                                   std::to_string(self) + " but is not beside its strip");
+                                   std::to_string(self) + " but is not among its neighbours");
         }
         return static_cast<std::size_t>(at - neighbours_.begin());
     };
@@ -186,10 +191,10 @@ void HaloExchange::plan(std::size_t slots, const CellGrid& grid, const StripDeco
     // neighbour is the k-th halo slot that neighbour fills with values from it.
     // The cells are in (row, column) order: slots come out in ascending (cell, id) order.
     for (const Cell& cell : grid.cells()) {
-        const int owner = strips.owner_of_column(cell.column);
+        const int owner = blocks.owner(cell.column, cell.row);
         const IndexRange slots = cell.particles;
         if (owner == self) {
-            for (const int r : strips.halo_ranks(cell.column)) {
+            for (const int r : blocks.halo_ranks(cell.column, cell.row)) {
                 auto& to = send_slots_[neighbour_index(r)];
                 for (std::uint32_t k = slots.begin; k < slots.end; ++k) to.push_back(k);
             }
@@ -202,31 +207,11 @@ void HaloExchange::plan(std::size_t slots, const CellGrid& grid, const StripDeco
     }
 }
 
-void HaloExchange::find_reach(const StripDecomposition& strips) {
-    const int self = comm_.rank();
-    // A column is within reach when its owner and every rank that needs it as halo are this
-    // rank or beside it. Every column of the strip is; outside it, the reach ends at the first
-    // column that is not (in practice the one just outside, or the strip's edge when the
-    // neighbour there is one column wide).
-    const auto within_reach = [&](int column) {
-        const auto beside = [&](int rank) {
-            return rank == self || std::find(neighbours_.begin(), neighbours_.end(), rank) != neighbours_.end();
-        };
-        const auto& halo = strips.halo_ranks(column);
-        return beside(strips.owner_of_column(column)) && std::all_of(halo.begin(), halo.end(), beside);
-    };
-    reach_first_ = strips.cut(self);
-    reach_last_ = strips.cut(self + 1) - 1;
-    if (reach_first_ > reach_last_) return;  // an empty strip: any particle it holds goes further
-    while (reach_first_ > 0 && within_reach(reach_first_ - 1)) --reach_first_;
-    while (reach_last_ + 1 < strips.columns() && within_reach(reach_last_ + 1)) ++reach_last_;
-}
-
-bool HaloExchange::leaves_neighbourhood(double lowest_x, double highest_x, const CellGrid& grid) const {
-    if (comm_.size() == 1 || !(lowest_x <= highest_x)) return false;  // one rank, or no owned particle
-    // Columns grow with x, so the extremes decide for every particle between them.
-    return reach_first_ > reach_last_ || grid.column_of(lowest_x) < reach_first_ ||
-           grid.column_of(highest_x) > reach_last_;
+bool HaloExchange::leaves_neighbourhood(const ParticleExtent& owned, const CellGrid& grid) const {
+    if (comm_.size() == 1 || !(owned.lowest_x <= owned.highest_x)) return false;  // one rank, or none owned
+    // Cells grow with x and y, so the extremes decide for every particle between them.
+    return reach_.empty() || !reach_.contains(grid.column_of(owned.lowest_x), grid.row_of(owned.lowest_y)) ||
+           !reach_.contains(grid.column_of(owned.highest_x), grid.row_of(owned.highest_y));
 }
 
 void HaloExchange::exchange_field(std::vector<double>& field) {

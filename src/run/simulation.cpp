@@ -17,7 +17,7 @@ Simulation::Simulation(const Scene& scene, Comm& comm, const Threading& threadin
       kernels_(scene.params.h),
       grid_(scene.params.h, scene.box),
       bands_(threading),
-      balancer_(comm, grid_.domain_columns()),
+      balancer_(comm, grid_.domain_columns(), grid_.domain_rows()),
       halo_(comm, scene.stepping.scheme == Scheme::second_order),
       accelerations_(scene.params, scene.terms),
       walls_{scene.walls, scene.box, scene.params.h, scene.params.e, scene.stepping.scheme == Scheme::second_order},
@@ -143,7 +143,7 @@ void Simulation::prepare_neighbours(double mass, bool balance) {
         auto timer = timers_.time(stage_.exchange_particles);
         const bool cuts_moved = balance && balancer_.check(steps_done(), halo_.owned_count(), global_count_,
                                                            particles_, halo_.owned_slots(), grid_);
-        halo_.exchange_particles(particles_, balancer_.strips(), grid_, cuts_moved || motion_.reach_every_rank);
+        halo_.exchange_particles(particles_, balancer_.blocks(), grid_, cuts_moved || motion_.reach_every_rank);
     }
     {
         auto timer = timers_.time(stage_.bin);
@@ -151,7 +151,7 @@ void Simulation::prepare_neighbours(double mass, bool balance) {
         // second-order scheme's prediction reads the step before's.
         grid_.bin(particles_, halo_.kept_slots(), {.density_and_pressure = false, .accelerations = predict_velocities_},
                   bands_.threading());
-        halo_.plan(particles_.size(), grid_, balancer_.strips());
+        halo_.plan(particles_.size(), grid_, balancer_.blocks());
     }
     {
         auto timer = timers_.time(stage_.density);
@@ -273,9 +273,7 @@ void Simulation::measure_and_check() {
     auto timer = timers_.time(stage_.energies);
     const double g = scene_.terms.has(Term::gravity) ? scene_.params.g : 0.0;
     motion_ = survey_motion(particles_, halo_.owned_slots(), mass_, g, comm_, stop_wanted_, bands_.threading(),
-                            [this](double lowest_x, double highest_x) {
-                                return halo_.leaves_neighbourhood(lowest_x, highest_x, grid_);
-                            });
+                            [this](const ParticleExtent& owned) { return halo_.leaves_neighbourhood(owned, grid_); });
     tally_.add(motion_);
     if (const auto problem = guard_.check_motion(motion_)) fail(*problem);
 }

@@ -16,7 +16,8 @@ namespace {
 struct MotionPart {
     ExactSum speed_squared, height;
     double fastest2 = 0.0;
-    double lowest_x = std::numeric_limits<double>::infinity(), highest_x = -std::numeric_limits<double>::infinity();
+    ParticleExtent extent{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                          std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
     bool non_finite = false;
 };
 
@@ -34,8 +35,10 @@ MotionPart survey_motion_of(const Particles& particles, const std::uint8_t* is_o
         height_bins.add(y[i]);
         part.fastest2 = std::max(part.fastest2, speed2);
         part.non_finite |= !std::isfinite(x[i] + y[i] + speed2);
-        part.lowest_x = std::min(part.lowest_x, x[i]);
-        part.highest_x = std::max(part.highest_x, x[i]);
+        part.extent.lowest_x = std::min(part.extent.lowest_x, x[i]);
+        part.extent.highest_x = std::max(part.extent.highest_x, x[i]);
+        part.extent.lowest_y = std::min(part.extent.lowest_y, y[i]);
+        part.extent.highest_y = std::max(part.extent.highest_y, y[i]);
     }
     part.speed_squared = speed_squared_bins.sum();
     part.height = height_bins.sum();
@@ -59,12 +62,14 @@ MotionSurvey survey_motion(const Particles& particles, const std::vector<std::ui
         all.height.merge(parts[s].height);
         all.fastest2 = std::max(all.fastest2, parts[s].fastest2);
         all.non_finite |= parts[s].non_finite;
-        all.lowest_x = std::min(all.lowest_x, parts[s].lowest_x);
-        all.highest_x = std::max(all.highest_x, parts[s].highest_x);
+        all.extent.lowest_x = std::min(all.extent.lowest_x, parts[s].extent.lowest_x);
+        all.extent.highest_x = std::max(all.extent.highest_x, parts[s].extent.highest_x);
+        all.extent.lowest_y = std::min(all.extent.lowest_y, parts[s].extent.lowest_y);
+        all.extent.highest_y = std::max(all.extent.highest_y, parts[s].extent.highest_y);
     }
     sum_all(comm, {&all.speed_squared, &all.height});
     // A position that is not finite stops the run before any exchange: no reach to judge.
-    const bool leaves = leaves_neighbourhood && !all.non_finite && leaves_neighbourhood(all.lowest_x, all.highest_x);
+    const bool leaves = leaves_neighbourhood && !all.non_finite && leaves_neighbourhood(all.extent);
     double reduced[] = {all.fastest2, all.non_finite ? 1.0 : 0.0, stop_requested ? 1.0 : 0.0, leaves ? 1.0 : 0.0};
     comm.max_all(reduced);
     MotionSurvey survey;

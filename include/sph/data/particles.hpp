@@ -18,6 +18,12 @@ struct Carried {
     bool accelerations = true;
 };
 
+/// The smallest and largest coordinates of a set of particles [m]; lowest above highest when the
+/// set is empty.
+struct ParticleExtent {
+    double lowest_x, highest_x, lowest_y, highest_y;
+};
+
 struct Particles {
     std::vector<double> x, y;    ///< position [m]
     std::vector<double> vx, vy;  ///< velocity [m/s] (at half steps once the run has started)

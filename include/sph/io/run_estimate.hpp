@@ -1,6 +1,6 @@
 #pragma once
 // What a run will need, estimated from the scene before anything is allocated or written: the
-// memory of its particles and of the strips of cells, and the size of its files. A run that cannot fit is bad
+// memory of its particles and of the cells, and the size of its files. A run that cannot fit is bad
 // input (exit 2, with the estimate); a very long one says so in its first line.
 
 #include <cstdint>

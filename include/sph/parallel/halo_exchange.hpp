@@ -1,7 +1,7 @@
 #pragma once
 // What crosses between ranks in a step, and which slots of a rank's particle store it owns. A step
-// starts with one exchange: every owned particle goes to the owner of its column and a copy to
-// every rank that owns a column next to it. Once the store is binned, a plan lists per neighbour
+// starts with one exchange: every owned particle goes to the owner of its cell and a copy to
+// every rank that owns a cell next to it. Once the store is binned, a plan lists per neighbour
 // rank the slots whose values go out and come in, in the same global (cell, id) order on both
 // sides, so that a field (the densities) crosses with no ids. On one rank all of it is a no-op.
 
@@ -40,23 +40,23 @@ public:
     void drop(const std::vector<std::uint8_t>& gone);
 
     /// Migration and halo copies in one exchange (collective): each owned particle goes to the
-    /// rank that owns its column now, a copy to every rank that needs that column as halo. What
+    /// rank that owns its cell now, a copy to every rank that needs that cell as halo. What
     /// arrives is appended to `particles`; kept_slots() then tells binning what stays. The
-    /// messages go to the strips beside this one alone unless `reach_every_rank` (which every
+    /// messages go to the blocks around this one alone unless `reach_every_rank` (which every
     /// rank must give alike: the cuts moved, or leaves_neighbourhood() held on some rank) or the
     /// owners were set by own_all().
-    void exchange_particles(Particles& particles, const StripDecomposition& strips, const CellGrid& grid,
+    void exchange_particles(Particles& particles, const BlockDecomposition& blocks, const CellGrid& grid,
                             bool reach_every_rank);
     /// The slots binning keeps (the others left or were last step's halo copies); null on one rank.
     const std::vector<std::uint8_t>* kept_slots() const { return comm_.size() == 1 ? nullptr : &keep_; }
 
     /// After binning: which slots are owned, and the plan of the field exchange.
-    void plan(std::size_t slots, const CellGrid& grid, const StripDecomposition& strips);
-    /// Whether an owned particle of this rank whose x lies in [lowest_x, highest_x] (the extremes
-    /// of them all; an empty range when none) is where the next exchange, with the cuts of the
-    /// last plan(), could not deliver it or its halo copies through the neighbours alone. Local:
-    /// the end-of-step survey or-s it over the ranks in its own reduction.
-    bool leaves_neighbourhood(double lowest_x, double highest_x, const CellGrid& grid) const;
+    void plan(std::size_t slots, const CellGrid& grid, const BlockDecomposition& blocks);
+    /// Whether some owned particle of this rank, all of which lie in `owned`, is where the next
+    /// exchange, with the cuts of the last plan(), could not deliver it or its halo copies
+    /// through the neighbours alone: beyond one cell around the rank's block. Local: the
+    /// end-of-step survey or-s it over the ranks in its own reduction.
+    bool leaves_neighbourhood(const ParticleExtent& owned, const CellGrid& grid) const;
     /// Halo copies receive their owners' values of `field`: one message each way per neighbour.
     void exchange_field(std::vector<double>& field);
 
@@ -77,21 +77,20 @@ public:
 
 private:
     void count_sent(const std::vector<Bytes>& messages, bool to_all_ranks);
-    void find_reach(const StripDecomposition& strips);
     template <typename Record>
     Particles gather_as(const Particles& particles, std::size_t global_count, std::size_t id_range) const;
     template <typename Record>
-    void exchange_as(Particles& particles, const StripDecomposition& strips, const CellGrid& grid, bool every_rank);
+    void exchange_as(Particles& particles, const BlockDecomposition& blocks, const CellGrid& grid, bool every_rank);
 
     Comm& comm_;
     bool carry_accelerations_;
     std::vector<std::uint8_t> owned_, keep_;
     std::size_t owned_count_ = 0;
-    // The field exchange's partners: the strips beside this one when the store was binned.
+    // The field exchange's partners: the blocks around this one when the store was binned.
     std::vector<int> neighbours_;
-    // The columns [first, last] whose particles and halo copies the neighbours alone can take
-    // (empty for an empty strip), and whether own_all() made owners the cuts did not choose.
-    int reach_first_ = 0, reach_last_ = -1;
+    // The cells whose particles and halo copies the neighbours alone can take (empty for an empty
+    // block), and whether own_all() made owners the cuts did not choose.
+    CellBlock reach_;
     bool arbitrary_owners_ = true;
     std::vector<std::vector<std::uint32_t>> send_slots_, recv_slots_;  // per neighbour
     ExchangeTraffic traffic_;

@@ -1,7 +1,9 @@
 #pragma once
-// Keeps the strips' cuts where the particles are: cuts at the count quantiles of the particles per
-// column, moved when the busiest rank holds more than 10 % above the mean and better cuts exist.
-// Every rank sees the same histogram, so every rank takes the same decision.
+// Keeps the blocks' cuts where the particles are: the layout (strips x blocks per strip) whose cuts
+// are shortest across the particles' extent, cuts at the count quantiles of the particles per
+// column and, in each strip, per row; moved when the busiest rank holds more than 10 % above the
+// mean and better cuts exist. Every rank sees the same histograms, so every rank takes the same
+// decision.
 
 #include <cstddef>
 #include <cstdint>
@@ -32,9 +34,9 @@ public:
     /// keeps the balance while saving a reduction on the others.
     static constexpr long check_interval = 8;
 
-    LoadBalancer(Comm& comm, int columns);
+    LoadBalancer(Comm& comm, int columns, int rows);
 
-    const StripDecomposition& strips() const { return strips_; }
+    const BlockDecomposition& blocks() const { return blocks_; }
     const LoadBalance& statistics() const { return balance_; }
 
     /// The first cuts, at the quantiles of the particles `owned` marks (collective). Not counted
@@ -46,10 +48,12 @@ public:
                const std::vector<std::uint8_t>& owned, const CellGrid& grid);
 
 private:
-    bool rebalance(const Particles& particles, const std::vector<std::uint8_t>& owned, const CellGrid& grid);
+    // New cuts from the particles `owned` marks, taken when no rank would hold `most` or more.
+    bool rebalance(const Particles& particles, const std::vector<std::uint8_t>& owned, const CellGrid& grid,
+                   double most);
 
     Comm& comm_;
-    StripDecomposition strips_;
+    BlockDecomposition blocks_;
     LoadBalance balance_;
     double imbalance_sum_ = 0.0, halo_sum_ = 0.0;
     long checks_ = 0;

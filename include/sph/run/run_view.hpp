@@ -36,7 +36,7 @@ public:
     double energy_scale() const { return simulation_.energy_scale(); }
     const EnergyBaseline& energy_baseline() const { return simulation_.energy_baseline(); }
     const LoadBalance& load_balance() const { return simulation_.load_balance(); }
-    const std::vector<int>& strip_cuts() const { return simulation_.decomposition().cuts(); }
+    const BlockDecomposition& decomposition() const { return simulation_.decomposition(); }
     /// The exchanges' messages and bytes summed over the ranks (exchange counts are every
     /// rank's own, the same on all). Collective.
     ExchangeTraffic exchange_traffic() const;

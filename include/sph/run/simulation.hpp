@@ -137,7 +137,7 @@ public:
     /// E_k + E_p and the elastic energy after the first step: E_k + E_p above baseline total +
     /// baseline elastic by more than energy_growth_tolerance x energy_scale() is a blow-up.
     const EnergyBaseline& energy_baseline() const { return guard_.baseline(); }
-    const StripDecomposition& decomposition() const { return balancer_.strips(); }
+    const BlockDecomposition& decomposition() const { return balancer_.blocks(); }
     const LoadBalance& load_balance() const { return balancer_.statistics(); }
     /// What this rank sent to others in the steps' exchanges.
     const ExchangeTraffic& exchange_traffic() const { return halo_.traffic(); }

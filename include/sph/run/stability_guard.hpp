@@ -32,8 +32,8 @@ struct MotionSurvey {
     /// A rank was asked to stop the run (a signal): carried by the survey's reduction, so that
     /// every rank learns it after the same step at no extra cost.
     bool stop_requested = false;
-    /// Some rank holds a particle that the next exchange cannot deliver through the strips
-    /// beside it alone (HaloExchange::leaves_neighbourhood): that exchange reaches every rank.
+    /// Some rank holds a particle that the next exchange cannot deliver through the blocks
+    /// around it alone (HaloExchange::leaves_neighbourhood): that exchange reaches every rank.
     bool reach_every_rank = false;
 };
 
@@ -47,9 +47,9 @@ struct ForceSurvey {
     std::int64_t deviation_units = 0;
 };
 
-/// Given the smallest and largest x of this rank's owned particles (an empty range when it owns
-/// none): whether the next exchange must reach beyond the strips beside this rank's.
-using LeavesNeighbourhood = std::function<bool(double lowest_x, double highest_x)>;
+/// Given the extent of this rank's owned particles: whether the next exchange must reach beyond
+/// the blocks around this rank's.
+using LeavesNeighbourhood = std::function<bool(const ParticleExtent& owned)>;
 
 /// Collective. `owned` marks the slots that count; `g` is 0 when the scene has no gravity;
 /// `stop_requested`: this rank's wish to stop, or-ed over the ranks into the survey's; `threading`:
