@@ -9,6 +9,7 @@
 It measures a step's traffic on up to 4 ranks, checks a count of it from the particles' positions
 against that measurement, and applies the same count to 64 and 1,024 ranks at 1,000,000 particles,
 for strips and for rectangles (the layouts the load balancer chooses among). Prints markdown lines."""
+import bisect
 import json
 import math
 import statistics
@@ -30,62 +31,124 @@ def report(folder):
 
 
 def cells_of(folder, h):
-    """Particles per cell (column, row) of side h in the box [0, 1]^2, from output.txt."""
+    """Particles per cell (column, row) of the box [0, 1]^2, from output.txt, cut as CellGrid cuts
+    it (cells a hair wider than h, the last ones clamped)."""
+    inverse = 1 / (h * (1 + 1e-12))
+    last = int(inverse)
     cells = Counter()
     for line in open(f"{work}/{folder}/output.txt"):
         x, y = map(float, line.split())
-        cells[(min(int(x / h), round(1 / h) - 1), min(int(y / h), round(1 / h) - 1))] += 1
-    return cells
+        cells[(min(int(x * inverse), last), min(int(y * inverse), last))] += 1
+    return cells, last + 1
 
 
-def owner_of(decomposition):
-    """The rank owning cell (column, row) under the cuts run.json reports."""
-    column_cuts, row_cuts = decomposition["column_cuts"], decomposition["row_cuts"]
-    per_strip = decomposition["blocks_per_strip"]
+def balanced_cuts(counts, parts):
+    """Cuts at the count quantiles, nearest to each (BlockDecomposition::balanced_cuts)."""
+    before = [0]
+    for n in counts:
+        before.append(before[-1] + n)
+    total, cuts = before[-1], [0] * (parts + 1)
+    cuts[parts] = len(counts)
+    for p in range(1, parts):
+        target = total * p / parts
+        c = bisect.bisect_left(before, target)
+        c = min(c, len(counts))
+        if c > 0 and target - before[c - 1] < before[c] - target:
+            c -= 1
+        cuts[p] = max(c, cuts[p - 1])
+    return cuts
 
-    def owner(column, row):
-        strip = next(s for s in range(len(column_cuts) - 1) if column < column_cuts[s + 1])
-        block = next(b for b in range(per_strip) if row < row_cuts[strip][b + 1])
-        return strip * per_strip + block
-    return owner
+
+def strips_for(ranks, width, height):
+    """The layout the load balancer picks (load_balancer.cpp)."""
+    best, shortest = ranks, math.inf
+    for strips in range(ranks, 0, -1):
+        if ranks % strips:
+            continue
+        blocks = ranks // strips
+        if (strips > width or blocks > height) and strips != ranks:
+            continue
+        length = (strips - 1) * height + (blocks - 1) * width
+        if length < shortest:
+            best, shortest = strips, length
+    return best
 
 
-def halo_copies(cells, owner, columns, rows):
+class Blocks:
+    """The cuts of run.json (`load_imbalance`), or those the load balancer would place for `ranks`
+    on `cells`, with each block's owner, neighbours and halo as decomposition.cpp has them."""
+
+    def __init__(self, size, column_cuts, row_cuts):
+        self.size, self.column_cuts, self.row_cuts = size, column_cuts, row_cuts
+        self.per_strip = len(row_cuts[0]) - 1
+        self.ranks = (len(column_cuts) - 1) * self.per_strip
+
+    @classmethod
+    def placed(cls, cells, size, ranks):
+        columns, rows = [0] * size, [0] * size
+        for (c, r), n in cells.items():
+            columns[c] += n
+            rows[r] += n
+        extent = lambda counts: (next(i for i, n in enumerate(counts) if n),
+                                 size - next(i for i, n in enumerate(reversed(counts)) if n))
+        (c0, c1), (r0, r1) = extent(columns), extent(rows)
+        strips = strips_for(ranks, c1 - c0, r1 - r0)
+        column_cuts = balanced_cuts(columns, strips)
+        per_strip = [[0] * size for _ in range(strips)]
+        for (c, r), n in cells.items():
+            per_strip[bisect.bisect_right(column_cuts, c) - 1][r] += n
+        blocks = ranks // strips
+        row_cuts = [balanced_cuts(counts, blocks) if blocks > 1 else [0, size] for counts in per_strip]
+        return cls(size, column_cuts, row_cuts)
+
+    def block(self, rank):
+        s, b = divmod(rank, self.per_strip)
+        return self.column_cuts[s], self.column_cuts[s + 1], self.row_cuts[s][b], self.row_cuts[s][b + 1]
+
+    def owner(self, column, row):
+        s = bisect.bisect_right(self.column_cuts, column) - 1
+        return s * self.per_strip + bisect.bisect_right(self.row_cuts[s], row) - 1
+
+    def neighbours(self, rank):
+        c0, c1, r0, r1 = self.block(rank)
+        if c0 >= c1 or r0 >= r1:
+            return []
+        g = (max(c0 - 2, 0), min(c1 + 2, self.size), max(r0 - 2, 0), min(r1 + 2, self.size))
+        found = []
+        for other in range(self.ranks):
+            o = self.block(other)
+            if other != rank and o[0] < o[1] and o[2] < o[3] and o[0] < g[1] and o[1] > g[0] and o[2] < g[3] and o[3] > g[2]:
+                found.append(other)
+        return found
+
+    def halo(self, rank, cells):
+        """The particles of the cells around the block that others own: the copies it receives."""
+        c0, c1, r0, r1 = self.block(rank)
+        if c0 >= c1 or r0 >= r1:
+            return 0
+        ring = [(c, r) for c in range(max(c0 - 1, 0), min(c1 + 1, self.size))
+                for r in (r0 - 1, r1) if 0 <= r < self.size]
+        ring += [(c, r) for r in range(r0, r1) for c in (c0 - 1, c1) if 0 <= c < self.size]
+        return sum(cells.get(cell, 0) for cell in ring)
+
+    def owned(self, cells):
+        """The particles of each rank's block."""
+        per_rank = [0] * self.ranks
+        for (c, r), n in cells.items():
+            per_rank[self.owner(c, r)] += n
+        return per_rank
+
+
+def halo_copies(cells, blocks):
     """The copies a step sends: each cell's particles once to every other rank owning a cell
     around it."""
     copies = 0
     for (column, row), n in cells.items():
-        mine = owner(column, row)
-        around = {owner(c, r) for c in range(max(column - 1, 0), min(column + 2, columns))
-                  for r in range(max(row - 1, 0), min(row + 2, rows))}
+        mine = blocks.owner(column, row)
+        around = {blocks.owner(c, r) for c in range(max(column - 1, 0), min(column + 2, blocks.size))
+                  for r in range(max(row - 1, 0), min(row + 2, blocks.size))}
         copies += n * len(around - {mine})
     return copies
-
-
-def strip_halo(cells, cuts):
-    """Per rank, the particles its strip receives as halo copies: those of the column on either
-    side of it that another rank owns."""
-    per_column = Counter()
-    for (column, _), n in cells.items():
-        per_column[column] += n
-    halo = []
-    for r in range(len(cuts) - 1):
-        if cuts[r] == cuts[r + 1]:
-            halo.append(0)
-            continue
-        halo.append(sum(per_column[c] for c in (cuts[r] - 1, cuts[r + 1]) if 0 <= c < cuts[-1]))
-    return halo
-
-
-def quantile_cuts(per_column, ranks):
-    """Cuts at the count quantiles, as the load balancer places them."""
-    total, before, cuts, c = sum(per_column), 0, [0], 0
-    for r in range(1, ranks):
-        while c < len(per_column) and before + per_column[c] <= total * r / ranks:
-            before += per_column[c]
-            c += 1
-        cuts.append(max(c, cuts[-1]))
-    return cuts + [len(per_column)]
 
 
 lines = ["", "## Ranks: a step's traffic, and what it would be at 64 and 1,024 ranks", "",
@@ -108,52 +171,49 @@ for ranks in (1, 2, 3, 4):
     # density: the count the model below uses, set against the measured bytes (which also hold
     # the migrants and the states of the steps before).
     layout = r["load_imbalance"]
-    counted = halo_copies(cells_of(f"ranks-{ranks}", h), owner_of(layout), round(1 / h), round(1 / h))
+    cells, size = cells_of(f"ranks-{ranks}", h)
+    counted = halo_copies(cells, Blocks(size, layout["column_cuts"], layout["row_cuts"]))
     lines.append(f"| {ranks} ({layout['strips']} x {layout['blocks_per_strip']}) | {traffic['with_every_rank']} of {traffic['count']} ({traffic['bytes_with_every_rank']:,}) | "
                  f"{traffic['messages_per_step']:.2f} | "
                  f"{traffic['bytes_per_step']:,.0f} | {counted * (PARTICLE_BYTES + DENSITY_BYTES):,} | "
                  f"{r['load_imbalance']['halo_fraction']:.3f} | {r['particle_steps_per_second']:.3g} |")
 
-# The model at scale: the 1,000,000-particle dam break's occupied cells, shared by P ranks.
-million = cells_of("million", 0.0002)
+# The model at scale: the 1,000,000-particle dam break as it starts, cut by the load balancer's
+# own rules for P ranks, and as plain strips for comparison.
+million, size = cells_of("million", 0.0002)
 count = sum(million.values())
-columns = [0] * 5000
-for (column, _), n in million.items():
-    columns[column] += n
-occupied_columns = sum(1 for n in columns if n)
-rows = {row for _, row in million}
-per_cell = count / len(million)
+occupied_columns = len({c for c, _ in million})
+occupied_rows = len({r for _, r in million})
 rate = statistics.median(report(f"scaling-1000000-1x1-{t}")["particle_steps_per_second"] for t in (1, 2, 3))
 lines += ["", f"At scale, counted for the 1,000,000-particle dam break (h = 0.0002) as it starts: {count:,} particles in "
-          f"{len(million):,} cells, {occupied_columns} columns by {len(rows)} rows, {per_cell:.2f} per cell. Per rank and "
-          f"step: the messages it sends in the two exchanges, the {REDUCTIONS_PER_STEP} reductions (each log2 P rounds), and "
-          f"the bytes its halo brings ({PARTICLE_BYTES} + {DENSITY_BYTES} per copy; migrants, a few per step, left out). "
-          f"Rectangles: a grid of px x py equal blocks of the occupied cells, a halo of their ring of cells, "
-          f"8 neighbours. One core computes {rate:.3g} particle-steps per second at this size (1 x 1 above), so a "
-          "step of N / P particles (and its halo) takes the time in the last column.", "",
-          "| layout | ranks | owned per rank | halo per rank (share) | messages | reduction rounds | bytes in | "
-          "compute per step |",
+          f"{len(million):,} cells, {occupied_columns} columns by {occupied_rows} rows. Its cells are cut as the load "
+          "balancer cuts them (its layout, or plain strips), and per rank and step, for the busiest rank: the messages "
+          f"it sends in the two exchanges (one per neighbour in each), the {REDUCTIONS_PER_STEP} reductions (each log2 P "
+          f"rounds), and the bytes its halo brings ({PARTICLE_BYTES} + {DENSITY_BYTES} per copy; migrants, a few per step, "
+          f"left out). One core computes {rate:.3g} particle-steps per second at this size (1 x 1 above), so a step of the "
+          "rank's particles and its halo takes the time in the last column.", "",
+          "| layout | ranks | owned, busiest rank | halo, largest (share) | messages, most | reduction rounds | "
+          "bytes in, most | compute per step |",
           "| --- | --- | --- | --- | --- | --- | --- | --- |"]
 for ranks in (2, 64, 1024):
-    owned = count / ranks
     rounds = REDUCTIONS_PER_STEP * math.ceil(math.log2(ranks))
-    if ranks > occupied_columns:
-        lines.append(f"| strips | {ranks:,} | {owned:,.0f} | impossible: {occupied_columns} columns | | | | |")
-    else:
-        halo = max(strip_halo(million, quantile_cuts(columns, ranks)))
-        lines.append(f"| strips | {ranks:,} | {owned:,.0f} | {halo:,} ({halo / owned:.0%}) | 4 | {rounds} | "
-                     f"{halo * (PARTICLE_BYTES + DENSITY_BYTES):,} | {1e3 * (owned + halo) / rate:.3g} ms |")
-    px = min((d for d in range(1, ranks + 1) if ranks % d == 0), key=lambda d: abs(d - math.sqrt(ranks)))
-    py = ranks // px
-    a, b = occupied_columns / px, len(rows) / py
-    # The busiest block: an inner one, or for a grid one block wide, one with neighbours on both
-    # of its long sides. Its halo is the ring of cells around it where blocks lie.
-    sides_x, sides_y = min(px - 1, 2), min(py - 1, 2)
-    halo = (sides_x * b + sides_y * a + sides_x * sides_y) * per_cell
-    neighbours = sides_x + sides_y + sides_x * sides_y
-    lines.append(f"| {px} x {py} rectangles | {ranks:,} | {owned:,.0f} | {halo:,.0f} ({halo / owned:.0%}) | "
-                 f"{2 * neighbours} | {rounds} | {halo * (PARTICLE_BYTES + DENSITY_BYTES):,.0f} | "
-                 f"{1e3 * (owned + halo) / rate:.3g} ms |")
+    chosen = Blocks.placed(million, size, ranks)
+    layouts = [("balancer's layout", chosen)]
+    if chosen.per_strip > 1:
+        per_column = [0] * size
+        for (c, _), n in million.items():
+            per_column[c] += n
+        layouts.append(("strips", Blocks(size, balanced_cuts(per_column, ranks), [[0, size]] * ranks)))
+    for name, blocks in layouts:
+        owned = blocks.owned(million)
+        halo = [blocks.halo(r, million) for r in range(ranks)]
+        busiest = max(range(ranks), key=lambda r: owned[r] + halo[r])
+        messages = max(2 * len(blocks.neighbours(r)) for r in range(ranks))
+        empty = sum(1 for r in range(ranks) if owned[r] == 0)
+        label = f"{len(blocks.column_cuts) - 1} x {blocks.per_strip} ({name})" + (f", {empty} ranks own nothing" if empty else "")
+        lines.append(f"| {label} | {ranks:,} | {owned[busiest]:,} | {max(halo):,} ({max(halo) / max(owned[busiest], 1):.0%}) | "
+                     f"{messages} | {rounds} | {max(halo) * (PARTICLE_BYTES + DENSITY_BYTES):,} | "
+                     f"{1e3 * (owned[busiest] + halo[busiest]) / rate:.3g} ms |")
 
 # Frames: every particle travels to rank 0, which renders it and writes its .vtp alone.
 on = [report(f"insitu-on-{t}")["rendering"] for t in range(1, 6)]

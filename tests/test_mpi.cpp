@@ -49,14 +49,11 @@ Particles random_particles(std::size_t n) {
     return all;
 }
 
-TEST(Mpi, HaloExchangeGivesEveryRankItsBlockAndWholeHaloCellsWithTheOwnersValues) {
-    const std::size_t n = 3000;
-    const Particles all = random_particles(n);
-    const double h = 0.02;
-    CellGrid grid(h);
+// This rank's share of `all` by ids, round robin, as a run starts.
+Particles share_of(const Particles& all) {
     const int rank = world->rank(), ranks = world->size();
     Particles mine;
-    for (std::size_t id = rank; id < n; id += ranks) {
+    for (std::size_t id = rank; id < all.size(); id += ranks) {
         for (auto [from, to] : {std::pair{&all.x, &mine.x}, {&all.y, &mine.y}, {&all.vx, &mine.vx},
                                 {&all.vy, &mine.vy}, {&all.ax, &mine.ax}, {&all.ay, &mine.ay}}) {
             to->push_back((*from)[id]);
@@ -65,15 +62,26 @@ TEST(Mpi, HaloExchangeGivesEveryRankItsBlockAndWholeHaloCellsWithTheOwnersValues
     }
     mine.rho.assign(mine.size(), 0.0);
     mine.p.assign(mine.size(), 0.0);
-    HaloExchange halo(*world, /*carry_accelerations=*/true);
-    halo.own_all(mine.size());
-    LoadBalancer balancer(*world, grid.domain_columns(), grid.domain_rows());
-    balancer.place(mine, halo.owned_slots(), grid);
-    const BlockDecomposition& blocks = balancer.blocks();
-    halo.exchange_particles(mine, blocks, grid, /*reach_every_rank=*/false);  // own_all: it does anyway
-    grid.bin(mine, halo.kept_slots());
-    halo.plan(mine.size(), grid, blocks);
+    return mine;
+}
 
+// As a run starts: the first cuts from `mine`, owned as given, then the exchange (with every rank,
+// after own_all), binning and the plan.
+void first_exchange(Particles& mine, HaloExchange& halo, LoadBalancer& balancer, CellGrid& grid) {
+    halo.own_all(mine.size());
+    balancer.place(mine, halo.owned_slots(), grid);
+    halo.exchange_particles(mine, balancer.blocks(), grid, /*reach_every_rank=*/false);
+    grid.bin(mine, halo.kept_slots());
+    halo.plan(mine.size(), grid, balancer.blocks());
+}
+
+// After an exchange, binning and plan: this rank owns exactly the particles of its block and
+// holds every particle of the cells around it, each with the values of `all` to the bit; over
+// the ranks, each particle is owned once.
+void expect_block_and_whole_halo(const Particles& mine, const Particles& all, const HaloExchange& halo,
+                                 const BlockDecomposition& blocks, const CellGrid& grid, bool with_accelerations) {
+    const std::size_t n = all.size();
+    const int rank = world->rank(), ranks = world->size();
     // Each copy carries its particle's values, to the bit, and sits where the cuts say.
     const CellBlock& own = blocks.block(rank);
     const auto near_block = [&](int column, int row) {  // within one cell of this rank's block
@@ -90,8 +98,10 @@ TEST(Mpi, HaloExchangeGivesEveryRankItsBlockAndWholeHaloCellsWithTheOwnersValues
         EXPECT_EQ(bits(mine.y[k]), bits(all.y[id]));
         EXPECT_EQ(bits(mine.vx[k]), bits(all.vx[id]));
         EXPECT_EQ(bits(mine.vy[k]), bits(all.vy[id]));
-        EXPECT_EQ(bits(mine.ax[k]), bits(all.ax[id]));
-        EXPECT_EQ(bits(mine.ay[k]), bits(all.ay[id]));
+        if (with_accelerations) {
+            EXPECT_EQ(bits(mine.ax[k]), bits(all.ax[id]));
+            EXPECT_EQ(bits(mine.ay[k]), bits(all.ay[id]));
+        }
         const int column = grid.column_of(mine.x[k]), row = grid.row_of(mine.y[k]);
         const bool inside = own.contains(column, row);
         EXPECT_EQ(halo.owned(k), inside) << "id " << id << " in cell " << column << ", " << row;
@@ -112,6 +122,19 @@ TEST(Mpi, HaloExchangeGivesEveryRankItsBlockAndWholeHaloCellsWithTheOwnersValues
     if (ranks > 1 && !own.empty()) {
         EXPECT_GT(copies, 0u);
     }
+}
+
+TEST(Mpi, HaloExchangeGivesEveryRankItsBlockAndWholeHaloCellsWithTheOwnersValues) {
+    const std::size_t n = 3000;
+    const Particles all = random_particles(n);
+    const double h = 0.02;
+    CellGrid grid(h);
+    Particles mine = share_of(all);
+    HaloExchange halo(*world, /*carry_accelerations=*/true);
+    LoadBalancer balancer(*world, grid.domain_columns(), grid.domain_rows());
+    first_exchange(mine, halo, balancer, grid);
+    const BlockDecomposition& blocks = balancer.blocks();
+    expect_block_and_whole_halo(mine, all, halo, blocks, grid, /*with_accelerations=*/true);
 
     // A field crosses with no ids: each halo slot gets its owner's value.
     std::vector<double> field(mine.size());
@@ -121,10 +144,58 @@ TEST(Mpi, HaloExchangeGivesEveryRankItsBlockAndWholeHaloCellsWithTheOwnersValues
 
     // And rank 0 gathers each particle once.
     const Particles gathered = halo.gather(mine, n, n);
-    if (rank == 0) {
+    if (world->rank() == 0) {
         ASSERT_EQ(gathered.size(), n);
         for (std::size_t id = 0; id < n; ++id) EXPECT_EQ(bits(gathered.vy[id]), bits(all.vy[id]));
     }
+}
+
+TEST(Mpi, ParticlesThatMoveLessThanACellReachTheirNewOwnersThroughTheNeighboursAlone) {
+    // Every particle moves by up to 0.9 h each way (cells are a hair wider than h): none leaves
+    // the reach of its block, so the exchange after goes to the neighbours only, and migration
+    // and halos must come out as brute force says.
+    const std::size_t n = 3000;
+    Particles all = random_particles(n);
+    const double h = 0.02;
+    CellGrid grid(h);
+    Particles mine = share_of(all);
+    HaloExchange halo(*world, /*carry_accelerations=*/false);
+    LoadBalancer balancer(*world, grid.domain_columns(), grid.domain_rows());
+    first_exchange(mine, halo, balancer, grid);
+    const BlockDecomposition& blocks = balancer.blocks();
+    const auto step = [&](std::size_t id) {  // the same on every rank
+        std::mt19937_64 random(id);
+        std::uniform_real_distribution<double> within(-0.9 * h, 0.9 * h);
+        const double dx = within(random);
+        return std::pair{dx, within(random)};
+    };
+    long crossings = 0;  // particles whose cell's owner changes
+    for (std::size_t id = 0; id < n; ++id) {
+        const int before = blocks.owner(grid.column_of(all.x[id]), grid.row_of(all.y[id]));
+        all.x[id] += step(id).first;
+        all.y[id] += step(id).second;
+        if (blocks.owner(grid.column_of(all.x[id]), grid.row_of(all.y[id])) != before) ++crossings;
+    }
+    if (world->size() > 1) {
+        EXPECT_GT(crossings, 10);
+    }
+    const double inf = std::numeric_limits<double>::infinity();
+    ParticleExtent extent{inf, -inf, inf, -inf};
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+        if (!halo.owned(k)) continue;
+        const auto [dx, dy] = step(static_cast<std::size_t>(mine.id[k]));
+        mine.x[k] += dx;
+        mine.y[k] += dy;
+        extent = {std::min(extent.lowest_x, mine.x[k]), std::max(extent.highest_x, mine.x[k]),
+                  std::min(extent.lowest_y, mine.y[k]), std::max(extent.highest_y, mine.y[k])};
+    }
+    EXPECT_FALSE(world->any(halo.leaves_neighbourhood(extent, grid)));
+    const long every_rank = halo.traffic().all_rank_exchanges;
+    halo.exchange_particles(mine, blocks, grid, false);
+    EXPECT_EQ(halo.traffic().all_rank_exchanges, every_rank);
+    grid.bin(mine, halo.kept_slots());
+    halo.plan(mine.size(), grid, blocks);
+    expect_block_and_whole_halo(mine, all, halo, blocks, grid, /*with_accelerations=*/false);
 }
 
 // Random cuts with some coinciding (empty strips and blocks), against brute force over the cells.

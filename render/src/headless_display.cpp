@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -66,23 +67,25 @@ CookieSecret fresh_secret() {
     return secret;
 }
 
-// `secret`, the cookie for display `number`, in a file only this user can read, in a folder of
-// its own under TMPDIR (or /tmp): the private server admits only clients that present it (Xvfb -auth), so that no other
-// user of the machine can connect to it or read its frames. Returns the file.
-std::string write_cookie(int number, CookieSecret secret) {
-    const char* temporary = std::getenv("TMPDIR");
-    std::string folder = (temporary != nullptr && *temporary != '\0' ? temporary : "/tmp");
-    folder += "/sph-vis-xauth-XXXXXX";
-    if (mkdtemp(folder.data()) == nullptr) {  // it makes the folder 0700
-        throw CannotRender("cannot make an X cookie in " + folder + ": " + std::string(std::strerror(errno)));
+// `secret`, the cookie for display `number`, in a file that exists only in memory (memfd) and
+// that the server reads through /dev/fd: the private server admits only clients that present it
+// (Xvfb -auth), and there is no path on disk that another user could read, or replace with a
+// cookie of theirs (the server reads its -auth file again whenever the file changes), and nothing
+// that a run killed outright could leave behind. Returns the descriptor, closed on exec.
+int cookie_in_memory(int number, const CookieSecret& secret) {
+    const int fd = memfd_create("sph-vis-xauth", MFD_CLOEXEC);
+    const int writing = fd >= 0 ? dup(fd) : -1;
+    FILE* out = writing >= 0 ? fdopen(writing, "wb") : nullptr;
+    if (out == nullptr) {
+        const std::string why = std::strerror(errno);
+        if (writing >= 0) close(writing);
+        if (fd >= 0) close(fd);
+        throw CannotRender("cannot make an X cookie: " + why);
     }
-    const std::string file = folder + "/Xauthority";
-    const int fd = open(file.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
-    FILE* out = fd >= 0 ? fdopen(fd, "wb") : nullptr;
-    if (out == nullptr) throw CannotRender("cannot make an X cookie: " + std::string(std::strerror(errno)));
     std::string display = std::to_string(number);
     char address[] = "", name[sizeof cookie_kind];
     std::copy(std::begin(cookie_kind), std::end(cookie_kind), name);
+    CookieSecret data = secret;
     Xauth entry{};
     entry.family = FamilyWild;  // any address: the server listens on local sockets only
     entry.address = address;
@@ -91,30 +94,28 @@ std::string write_cookie(int number, CookieSecret secret) {
     entry.number_length = static_cast<unsigned short>(display.size());
     entry.name = name;
     entry.name_length = static_cast<unsigned short>(sizeof name - 1);
-    entry.data = secret.data();
-    entry.data_length = static_cast<unsigned short>(secret.size());
+    entry.data = data.data();
+    entry.data_length = static_cast<unsigned short>(data.size());
     const bool written = XauWriteAuth(out, &entry) == 1;
-    if (std::fclose(out) != 0 || !written) throw CannotRender("cannot write the X cookie " + file);
-    return file;
+    if (std::fclose(out) != 0 || !written) {
+        close(fd);
+        throw CannotRender("cannot write the X cookie");
+    }
+    return fd;
 }
 
-void remove_cookie(const std::string& file) {
-    if (file.empty()) return;
-    std::error_code ignored;
-    std::filesystem::remove_all(std::filesystem::path(file).parent_path(), ignored);
-}
-
-// Starts Xvfb on display `number` with the cookie in `cookie`; Xvfb writes the number to
-// `ready` once it accepts clients. Returns its process id, or 0 when it ended without starting:
-// the display is taken. fork, not posix_spawn: only a forked child can ask the kernel to stop it
-// when sph-vis ends however it ends (PR_SET_PDEATHSIG); it calls only async-signal-safe
+// Starts Xvfb on display `number` with the cookie in the memory file `cookie`; Xvfb writes the
+// number to `ready` once it accepts clients. Returns its process id, or 0 when it ended without
+// starting: the display is taken. fork, not posix_spawn: only a forked child can ask the kernel to
+// stop it when sph-vis ends however it ends (PR_SET_PDEATHSIG); it calls only async-signal-safe
 // functions between fork and exec, its arguments all made before the fork.
-pid_t start_xvfb_on(const std::string& xvfb, const std::string& screen, int number, const std::string& cookie) {
+pid_t start_xvfb_on(const std::string& xvfb, const std::string& screen, int number, int cookie) {
     int ready[2];
     if (pipe(ready) != 0) throw CannotRender("cannot start Xvfb: " + std::string(std::strerror(errno)));
     std::string display(":");  // built in two steps: GCC 12 warns falsely (-Wrestrict) on ":" + string
     display += std::to_string(number);
     const std::string fd = std::to_string(ready[1]);
+    const std::string cookie_file = "/dev/fd/" + std::to_string(cookie);
     const pid_t parent = getpid();
     const pid_t child = fork();
     if (child < 0) throw CannotRender("cannot start Xvfb: " + std::string(std::strerror(errno)));
@@ -126,6 +127,7 @@ pid_t start_xvfb_on(const std::string& xvfb, const std::string& screen, int numb
         // the server), not the server under the run's frames.
         setpgid(0, 0);
         close(ready[0]);
+        fcntl(cookie, F_SETFD, 0);  // the server keeps the cookie open: its -auth file
         const int quiet = open("/dev/null", O_WRONLY);
         dup2(quiet, STDOUT_FILENO);
         dup2(quiet, STDERR_FILENO);
@@ -133,7 +135,7 @@ pid_t start_xvfb_on(const std::string& xvfb, const std::string& screen, int numb
         // the clients that are still connecting, such as the render thread's while the check in
         // prepare() closes its own connection.
         execl(xvfb.c_str(), "Xvfb", display.c_str(), "-displayfd", fd.c_str(), "-noreset", "-nolisten", "tcp",
-              "-auth", cookie.c_str(), "-screen", "0", screen.c_str(), static_cast<char*>(nullptr));
+              "-auth", cookie_file.c_str(), "-screen", "0", screen.c_str(), static_cast<char*>(nullptr));
         _exit(127);
     }
     close(ready[1]);
@@ -173,25 +175,15 @@ struct StartedServer {
     int number = 0;
 };
 
-// Our clients present the cookie from memory (Xlib's XSetAuthorization), so its file is needed
-// only while the server starts: it is removed as soon as a client got in, and a run killed
-// outright (SIGKILL, the OOM killer) leaves nothing behind in /tmp.
-bool display_admits(const std::string& name, const std::string& cookie, CookieSecret secret) {
-    const char* before = std::getenv("XAUTHORITY");
-    const std::string users = before != nullptr ? before : "";
-    setenv("XAUTHORITY", cookie.c_str(), 1);
-    const bool works = display_works(name.c_str());
-    if (before == nullptr) {
-        unsetenv("XAUTHORITY");
-    } else {
-        setenv("XAUTHORITY", users.c_str(), 1);
-    }
-    if (works) {
-        char kind[sizeof cookie_kind];
-        std::copy(std::begin(cookie_kind), std::end(cookie_kind), kind);
-        XSetAuthorization(kind, static_cast<int>(sizeof kind - 1), secret.data(), static_cast<int>(secret.size()));
-    }
-    return works;
+// Our clients present the cookie from memory (Xlib's XSetAuthorization), for every connection
+// this process makes, VTK's included. A display that does not admit them is forgotten again.
+bool display_admits(const std::string& name, CookieSecret secret) {
+    char kind[sizeof cookie_kind];
+    std::copy(std::begin(cookie_kind), std::end(cookie_kind), kind);
+    XSetAuthorization(kind, static_cast<int>(sizeof kind - 1), secret.data(), static_cast<int>(secret.size()));
+    if (display_works(name.c_str())) return true;
+    XSetAuthorization(nullptr, 0, nullptr, 0);
+    return false;
 }
 
 StartedServer start_xvfb(const std::string& xvfb, int width, int height) {
@@ -199,19 +191,19 @@ StartedServer start_xvfb(const std::string& xvfb, int width, int height) {
     int refused = 0;
     for (int number = first_display; number <= last_display; ++number) {
         const CookieSecret secret = fresh_secret();
-        const std::string cookie = write_cookie(number, secret);
-        const pid_t server = start_xvfb_on(xvfb, screen, number, cookie);
-        if (server == 0) {  // the display is taken
-            remove_cookie(cookie);
-            continue;
+        const int cookie = cookie_in_memory(number, secret);
+        pid_t server = 0;
+        try {
+            server = start_xvfb_on(xvfb, screen, number, cookie);
+        } catch (...) {
+            close(cookie);
+            throw;
         }
+        close(cookie);  // the server has its own descriptor
+        if (server == 0) continue;  // the display is taken
         std::string name(":");
         name += std::to_string(number);
-        // Xvfb read its -auth file before it said it was ready, and reads it again only on a
-        // reset, which -noreset turns off.
-        const bool admitted = display_admits(name, cookie, secret);
-        remove_cookie(cookie);
-        if (admitted) return {server, number};
+        if (display_admits(name, secret)) return {server, number};
         // Started, yet refuses clients: it lost a race for the display with another server
         // starting at the same moment. The next number.
         stop_xvfb(server);

@@ -44,26 +44,26 @@ void BlockDecomposition::set_cuts(std::vector<int> column_cuts, std::vector<std:
         }
     }
     // Two cells around each block: the ring a particle may reach in the exchange after it was
-    // last binned, and the ring around that, whose owners need it as halo there.
+    // last binned, and the ring around that, whose owners need it as halo there. A block owns a
+    // cell within two of r's exactly when it meets r's block grown by two cells each way, so the
+    // search runs over the strips and blocks, never over the cells.
     neighbours_.assign(ranks(), {});
     for (int r = 0; r < ranks(); ++r) {
         const CellBlock& own = blocks_[r];
         if (own.empty()) continue;
-        std::vector<int>& around = neighbours_[r];
-        const int c0 = std::max(own.column_begin - 2, 0), c1 = std::min(own.column_end + 2, columns);
-        const int r0 = std::max(own.row_begin - 2, 0), r1 = std::min(own.row_end + 2, rows_);
-        for (int row = r0; row < r1; ++row) {
-            for (int column = c0; column < c1; ++column) {
-                // Inside the block every cell is r's: skip across it.
-                if (own.contains(column, row)) {
-                    column = own.column_end - 1;
-                } else if (const int rank = owner(column, row); around.empty() || around.back() != rank) {
-                    around.push_back(rank);  // runs of one owner along the ring kept once: a few entries
+        const CellBlock grown{std::max(own.column_begin - 2, 0), std::min(own.column_end + 2, columns),
+                              std::max(own.row_begin - 2, 0), std::min(own.row_end + 2, rows_)};
+        for (int s = strip_of_column_[grown.column_begin]; s < strip_count; ++s) {
+            if (column_cuts_[s] >= grown.column_end) break;
+            for (int b = 0; b < per_strip; ++b) {
+                const int rank = s * per_strip + b;
+                const CellBlock& other = blocks_[rank];
+                if (rank != r && !other.empty() && other.row_begin < grown.row_end && other.row_end > grown.row_begin &&
+                    other.column_begin < grown.column_end && other.column_end > grown.column_begin) {
+                    neighbours_[r].push_back(rank);
                 }
             }
         }
-        std::sort(around.begin(), around.end());
-        around.erase(std::unique(around.begin(), around.end()), around.end());
     }
 }
 

@@ -9,7 +9,7 @@ namespace sph {
 LoadBalancer::LoadBalancer(Comm& comm, int columns, int rows) : comm_(comm), blocks_(comm.size(), columns, rows) {}
 
 void LoadBalancer::place(const Particles& particles, const std::vector<std::uint8_t>& owned, const CellGrid& grid) {
-    rebalance(particles, owned, grid, std::numeric_limits<double>::infinity());
+    rebalance(particles, owned, grid, /*only_if_better=*/false);
 }
 
 bool LoadBalancer::check(long step, std::size_t owned_count, std::size_t global_count, const Particles& particles,
@@ -29,7 +29,7 @@ bool LoadBalancer::check(long step, std::size_t owned_count, std::size_t global_
     balance_.halo_fraction = halo_sum_ / static_cast<double>(checks_);
     // No cut can do better than ceil(N / P) on the busiest rank.
     const double ideal = std::ceil(mean);
-    if (balance_.last_imbalance > threshold && most > ideal && rebalance(particles, owned, grid, most)) {
+    if (balance_.last_imbalance > threshold && most > ideal && rebalance(particles, owned, grid, /*only_if_better=*/true)) {
         ++balance_.rebalances;
         return true;
     }
@@ -68,18 +68,23 @@ int strips_for(int ranks, int width, int height) {
 }  // namespace
 
 bool LoadBalancer::rebalance(const Particles& particles, const std::vector<std::uint8_t>& owned,
-                             const CellGrid& grid, double most) {
+                             const CellGrid& grid, bool only_if_better) {
     const int columns = blocks_.columns(), rows = blocks_.rows(), ranks = comm_.size();
-    // Particles per column, then per row, over every rank: one reduction.
-    std::vector<std::int64_t> histogram(static_cast<std::size_t>(columns) + rows, 0);
+    // Particles per column, per row, and per block of the present cuts, over every rank: one
+    // reduction. The present cuts are scored where the particles are now, as the new ones are.
+    const std::size_t per_row = static_cast<std::size_t>(columns), per_block = per_row + rows;
+    std::vector<std::int64_t> histogram(per_block + ranks, 0);
     for (std::size_t k = 0; k < particles.size(); ++k) {
         if (!owned[k]) continue;
-        ++histogram[grid.column_of(particles.x[k])];
-        ++histogram[static_cast<std::size_t>(columns) + grid.row_of(particles.y[k])];
+        const int column = grid.column_of(particles.x[k]), row = grid.row_of(particles.y[k]);
+        ++histogram[column];
+        ++histogram[per_row + row];
+        ++histogram[per_block + blocks_.owner(column, row)];
     }
     comm_.sum_all(histogram);
+    const std::int64_t busiest_now = *std::max_element(histogram.begin() + per_block, histogram.end());
     const auto [first_column, last_column] = extent(histogram.data(), columns);
-    const auto [first_row, last_row] = extent(histogram.data() + columns, rows);
+    const auto [first_row, last_row] = extent(histogram.data() + per_row, rows);
     const int strips = strips_for(ranks, last_column - first_column, last_row - first_row);
     const int blocks = ranks / strips;
     auto column_cuts = BlockDecomposition::balanced_cuts({histogram.begin(), histogram.begin() + columns}, strips);
@@ -120,7 +125,7 @@ bool LoadBalancer::rebalance(const Particles& particles, const std::vector<std::
             busiest = std::max(busiest, held);
         }
     }
-    if (static_cast<double>(busiest) >= most) return false;
+    if (only_if_better && busiest >= busiest_now) return false;
     blocks_.set_cuts(std::move(column_cuts), std::move(row_cuts));
     return true;
 }

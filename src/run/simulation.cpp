@@ -333,7 +333,7 @@ Snapshot Simulation::whole_state() const {
 
 void Simulation::resume(const Snapshot& whole) {
     // A round-robin share of the set, as at the start; the first exchange sends each particle
-    // to the owner of its column. Binning orders every cell by id, so how the set was shared
+    // to the owner of its cell. Binning orders every cell by id, so how the set was shared
     // among the ranks of the run that kept it does not reach the bits.
     const auto ranks = static_cast<std::size_t>(comm_.size());
     Snapshot mine;

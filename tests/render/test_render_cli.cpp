@@ -143,19 +143,19 @@ TEST_F(RenderCli, AKilledRunLeavesOnlyWholeFiles) {
     // Killed at once (SIGKILL, no chance to clean up) while frames and .vtp files are being
     // written: every file under its own name is whole, because each is written beside it and
     // renamed; energy.txt holds whole lines, flushed at least once a second; run.json is there
-    // from the start and says the run did not end. Nor is its private X server's cookie left in
-    // the temporary folder: its file goes once the server admitted the run.
-    const fs::path out = dir_ / "killed", temporary = dir_ / "tmp";
-    fs::create_directories(temporary);
+    // from the start and says the run did not end. Nor can its private X server's cookie be left
+    // behind: the server reads it from a file in memory (-auth /dev/fd/N), never from a path.
+    const fs::path out = dir_ / "killed";
     // Killed once 50 frames and the first flush of energy.txt are out, with some 20,000 frames to
     // go: in the middle of writing them.
     const std::string frames = sph::shell_quoted((out / "frames" / "frame_000050.png").string());
     const std::string energy_file = sph::shell_quoted((out / "energy.txt").string());
     const std::string command =
-        "TMPDIR=" + sph::shell_quoted(temporary.string()) + " " + std::string(SPH_VIS_EXECUTABLE) +
-        " --case block-drop --T 20 --frame-every 10 --frame-size 160x160 --quiet " +
+        std::string(SPH_VIS_EXECUTABLE) + " --case block-drop --T 20 --frame-every 10 --frame-size 160x160 --quiet " +
         "--output " + sph::shell_quoted(out.string()) + " 2>/dev/null & pid=$!; i=0; until [ -e " + frames + " ] && [ -s " +
-        energy_file + " ] || [ $i -ge 1200 ]; do sleep 0.05; i=$((i+1)); done; sleep 0.2; kill -KILL $pid; wait $pid";
+        energy_file + " ] || [ $i -ge 1200 ]; do sleep 0.05; i=$((i+1)); done; sleep 0.2; "
+        "for server in $(pgrep -P $pid Xvfb); do tr '\\0' ' ' < /proc/$server/cmdline; echo; done; "
+        "kill -KILL $pid; wait $pid";
     const Result killed = run("sh", {"-c", command});
     EXPECT_EQ(killed.exit_code, 128 + 9) << "the run should still have been going";
     std::size_t vtp = 0, png = 0;
@@ -179,7 +179,10 @@ TEST_F(RenderCli, AKilledRunLeavesOnlyWholeFiles) {
     }
     EXPECT_GT(vtp, 1u);
     EXPECT_GT(png, 1u);
-    for (const auto& entry : fs::directory_iterator(temporary)) ADD_FAILURE() << "left behind: " << entry.path();
+    // The run's own Xvfb, when it had one (not when frames went to a display of the machine).
+    if (killed.out.find("Xvfb") != std::string::npos) {
+        EXPECT_NE(killed.out.find(" -auth /dev/fd/"), std::string::npos) << killed.out;
+    }
     const auto report = nlohmann::json::parse(read_file(out / "run.json"));
     EXPECT_EQ(report["outcome"], "running");
     const std::string energy = read_file(out / "energy.txt");

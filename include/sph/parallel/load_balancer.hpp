@@ -48,9 +48,10 @@ public:
                const std::vector<std::uint8_t>& owned, const CellGrid& grid);
 
 private:
-    // New cuts from the particles `owned` marks, taken when no rank would hold `most` or more.
+    // New cuts from the particles `owned` marks; `only_if_better`: kept only when their busiest
+    // block holds fewer than the present cuts' busiest, both counted where the particles are now.
     bool rebalance(const Particles& particles, const std::vector<std::uint8_t>& owned, const CellGrid& grid,
-                   double most);
+                   bool only_if_better);
 
     Comm& comm_;
     BlockDecomposition blocks_;

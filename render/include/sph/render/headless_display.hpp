@@ -2,8 +2,8 @@
 // Where this process can render. A VTK built with OSMesa renders with no display at all; Debian's
 // VTK renders through X, so without a usable display a private Xvfb is started for the run (on the
 // first free display from :10, out of the way of hwloc's probe of :0 to :9; no TCP; a cookie that
-// the server reads from a file only this user can read, removed once the first client got in, and
-// that the run's clients present from memory) and stopped
+// the server reads from a file in memory, never on disk, and that the run's clients present from
+// memory) and stopped
 // when this object goes, when the process is interrupted by a signal, or when it dies (the server
 // gets SIGTERM from the kernel).
 
