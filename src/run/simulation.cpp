@@ -272,8 +272,10 @@ void Simulation::measure_and_check() {
     // Before any observer sees the state: nothing non-finite or blown up reaches a file.
     auto timer = timers_.time(stage_.energies);
     const double g = scene_.terms.has(Term::gravity) ? scene_.params.g : 0.0;
-    motion_ = survey_motion(particles_, halo_.owned_slots(), mass_, g, comm_, stop_wanted_, bands_.threading(),
-                            [this](const ParticleExtent& owned) { return halo_.leaves_neighbourhood(owned, grid_); });
+    // On one rank there is no exchange to choose, and the survey skips the extent.
+    LeavesNeighbourhood reach;
+    if (comm_.size() > 1) reach = [this](const ParticleExtent& owned) { return halo_.leaves_neighbourhood(owned, grid_); };
+    motion_ = survey_motion(particles_, halo_.owned_slots(), mass_, g, comm_, stop_wanted_, bands_.threading(), reach);
     tally_.add(motion_);
     if (const auto problem = guard_.check_motion(motion_)) fail(*problem);
 }

@@ -21,6 +21,8 @@ struct MotionPart {
     bool non_finite = false;
 };
 
+// `WithExtent`: also the extent of the particles, which only a run on several ranks asks for.
+template <bool WithExtent>
 MotionPart survey_motion_of(const Particles& particles, const std::uint8_t* is_owned, std::size_t begin,
                             std::size_t end) {
     ExactSumBins speed_squared_bins, height_bins;
@@ -35,10 +37,12 @@ MotionPart survey_motion_of(const Particles& particles, const std::uint8_t* is_o
         height_bins.add(y[i]);
         part.fastest2 = std::max(part.fastest2, speed2);
         part.non_finite |= !std::isfinite(x[i] + y[i] + speed2);
-        part.extent.lowest_x = std::min(part.extent.lowest_x, x[i]);
-        part.extent.highest_x = std::max(part.extent.highest_x, x[i]);
-        part.extent.lowest_y = std::min(part.extent.lowest_y, y[i]);
-        part.extent.highest_y = std::max(part.extent.highest_y, y[i]);
+        if constexpr (WithExtent) {
+            part.extent.lowest_x = std::min(part.extent.lowest_x, x[i]);
+            part.extent.highest_x = std::max(part.extent.highest_x, x[i]);
+            part.extent.lowest_y = std::min(part.extent.lowest_y, y[i]);
+            part.extent.highest_y = std::max(part.extent.highest_y, y[i]);
+        }
     }
     part.speed_squared = speed_squared_bins.sum();
     part.height = height_bins.sum();
@@ -54,7 +58,9 @@ MotionSurvey survey_motion(const Particles& particles, const std::vector<std::ui
     const EvenShares shares(particles.size(), threading);
     std::vector<MotionPart> parts(shares.count);
     run_shares(shares.count, [&](std::size_t s) {
-        parts[s] = survey_motion_of(particles, owned.data(), shares.begin(s), shares.end(s));
+        parts[s] = leaves_neighbourhood
+                       ? survey_motion_of<true>(particles, owned.data(), shares.begin(s), shares.end(s))
+                       : survey_motion_of<false>(particles, owned.data(), shares.begin(s), shares.end(s));
     });
     MotionPart all = parts[0];
     for (std::size_t s = 1; s < parts.size(); ++s) {
