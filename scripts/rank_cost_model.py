@@ -159,7 +159,7 @@ lines = ["", "## Ranks: a step's traffic, and what it would be at 64 and 1,024 r
          "reaches every rank only after the cuts moved or a particle left the reach of the blocks around it.",
          "\"Counted from positions\": the halo copies of the final state (`output.txt`, the cuts of `run.json`), each",
          f"crossing once with its record and once with its density ({PARTICLE_BYTES} + {DENSITY_BYTES} bytes); the rest of the",
-         "measured bytes are the particles that changed rank.", "",
+         "measured bytes are the particles that changed rank and the start's own exchanges of densities.", "",
          "| ranks (strips x blocks) | exchanges with every rank, of all (their bytes) | messages per step | bytes per step | "
          "counted from positions | halo share | particle-steps per second |",
          "| --- | --- | --- | --- | --- | --- | --- |"]
@@ -211,9 +211,20 @@ for ranks in (2, 64, 1024):
         messages = max(2 * len(blocks.neighbours(r)) for r in range(ranks))
         empty = sum(1 for r in range(ranks) if owned[r] == 0)
         label = f"{len(blocks.column_cuts) - 1} x {blocks.per_strip} ({name})" + (f", {empty} ranks own nothing" if empty else "")
+        compute = (owned[busiest] + halo[busiest]) / rate
+        if name == "balancer's layout":
+            last_compute, last_rounds = compute, rounds
         lines.append(f"| {label} | {ranks:,} | {owned[busiest]:,} | {max(halo):,} ({max(halo) / max(owned[busiest], 1):.0%}) | "
                      f"{messages} | {rounds} | {max(halo) * (PARTICLE_BYTES + DENSITY_BYTES):,} | "
-                     f"{1e3 * (owned[busiest] + halo[busiest]) / rate:.3g} ms |")
+                     f"{1e3 * compute:.3g} ms |")
+# What ends the scaling first is the latency, not the bytes: tens of kilobytes cross in
+# microseconds, while every reduction round waits for a message.
+lines += ["", f"At 1,024 ranks a step computes for {1e6 * last_compute:.0f} µs, and its reductions take {last_rounds} rounds "
+          f"of latency: at 1 to 2 µs a round (a cluster's network, an assumption: not measured here) that is "
+          f"{last_rounds} to {2 * last_rounds} µs, {last_rounds / (1e6 * last_compute):.0%} to "
+          f"{2 * last_rounds / (1e6 * last_compute):.0%} of the computing. "
+          + ("A million particles are too few for 1,024 ranks; the latency, not the bytes, stops them."
+             if last_rounds >= 0.25 * 1e6 * last_compute else "Both the bytes and the latency stay small beside it.")]
 
 # Frames: every particle travels to rank 0, which renders it and writes its .vtp alone.
 on = [report(f"insitu-on-{t}")["rendering"] for t in range(1, 6)]
