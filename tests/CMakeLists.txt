@@ -6,6 +6,7 @@ add_executable(sph_unit_tests
   test_cell_grid.cpp
   test_checkpoint.cpp
   test_config.cpp
+  test_decomposition.cpp
   test_domain.cpp
   test_exact_sum.cpp
   test_initial_conditions.cpp

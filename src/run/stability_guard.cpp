@@ -16,8 +16,7 @@ namespace {
 struct MotionPart {
     ExactSum speed_squared, height;
     double fastest2 = 0.0;
-    ParticleExtent extent{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
-                          std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    ParticleExtent extent;
     bool non_finite = false;
 };
 
@@ -37,12 +36,7 @@ MotionPart survey_motion_of(const Particles& particles, const std::uint8_t* is_o
         height_bins.add(y[i]);
         part.fastest2 = std::max(part.fastest2, speed2);
         part.non_finite |= !std::isfinite(x[i] + y[i] + speed2);
-        if constexpr (WithExtent) {
-            part.extent.lowest_x = std::min(part.extent.lowest_x, x[i]);
-            part.extent.highest_x = std::max(part.extent.highest_x, x[i]);
-            part.extent.lowest_y = std::min(part.extent.lowest_y, y[i]);
-            part.extent.highest_y = std::max(part.extent.highest_y, y[i]);
-        }
+        if constexpr (WithExtent) part.extent.include(x[i], y[i]);
     }
     part.speed_squared = speed_squared_bins.sum();
     part.height = height_bins.sum();
@@ -68,10 +62,7 @@ MotionSurvey survey_motion(const Particles& particles, const std::vector<std::ui
         all.height.merge(parts[s].height);
         all.fastest2 = std::max(all.fastest2, parts[s].fastest2);
         all.non_finite |= parts[s].non_finite;
-        all.extent.lowest_x = std::min(all.extent.lowest_x, parts[s].extent.lowest_x);
-        all.extent.highest_x = std::max(all.extent.highest_x, parts[s].extent.highest_x);
-        all.extent.lowest_y = std::min(all.extent.lowest_y, parts[s].extent.lowest_y);
-        all.extent.highest_y = std::max(all.extent.highest_y, parts[s].extent.highest_y);
+        all.extent.include(parts[s].extent);
     }
     sum_all(comm, {&all.speed_squared, &all.height});
     // A position that is not finite stops the run before any exchange: no reach to judge.

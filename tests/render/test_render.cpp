@@ -39,12 +39,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-}  // namespace
-
 // How this process renders (HeadlessDisplay::mode), set by main.
 std::string rendering_mode;
-
-namespace {
 
 fs::path scratch(const std::string& name) {
     const fs::path dir = fs::temp_directory_path() / ("sph-render-" + std::to_string(::getpid()));

@@ -3,8 +3,10 @@
 // through memory. The order of the arrays is the cell order of the last binning; the global id is
 // the identity that outputs and tests match on.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "sph/data/thread_shares.hpp"
@@ -19,9 +21,20 @@ struct Carried {
 };
 
 /// The smallest and largest coordinates of a set of particles [m]; lowest above highest when the
-/// set is empty.
+/// set is empty, as one made by default is.
 struct ParticleExtent {
-    double lowest_x, highest_x, lowest_y, highest_y;
+    double lowest_x = std::numeric_limits<double>::infinity(), highest_x = -std::numeric_limits<double>::infinity();
+    double lowest_y = std::numeric_limits<double>::infinity(), highest_y = -std::numeric_limits<double>::infinity();
+    void include(double x, double y) {
+        lowest_x = std::min(lowest_x, x);
+        highest_x = std::max(highest_x, x);
+        lowest_y = std::min(lowest_y, y);
+        highest_y = std::max(highest_y, y);
+    }
+    void include(const ParticleExtent& other) {
+        include(other.lowest_x, other.lowest_y);
+        include(other.highest_x, other.highest_y);
+    }
 };
 
 struct Particles {
