@@ -89,6 +89,7 @@ struct FrameRenderer::Pipeline {
     vtkNew<vtkDoubleArray> values;
     vtkNew<vtkPolyData> cloud;
     vtkNew<vtkPointGaussianMapper> discs;
+    vtkNew<vtkPolyDataMapper> dots;  // for discs a pixel across: see the constructor
     vtkNew<vtkActor> particles;
     vtkNew<vtkOutlineSource> outline;
     vtkNew<vtkPolyDataMapper> outline_mapper;
@@ -135,17 +136,28 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     camera->SetViewUp(0.0, 1.0, 0.0);
     camera->SetClippingRange(1.0, 20.0);
 
-    p.discs->SetInputData(p.cloud);
-    p.discs->SetLookupTable(p.table);
-    p.discs->SetScalarRange(p.table->GetRange());
-    p.discs->SetScalarModeToUsePointData();
-    p.discs->SetColorModeToMapScalars();
-    p.discs->SetSplatShaderCode(disc_shader);
-    p.discs->SetTriangleScale(1.0f);
-    p.discs->EmissiveOff();
-    // Radius h / 2, so that particles at rest spacing h touch; never below one pixel.
-    p.discs->SetScaleFactor(std::max(0.5 * style.h, world_per_pixel));
-    p.particles->SetMapper(p.discs);
+    // Radius h / 2, so that particles at rest spacing h touch; never below one pixel. Discs at
+    // that floor are drawn as points two pixels wide: the same pixels to the eye, and a third
+    // of the frame's time at 102,400 particles (llvmpipe rasterises a point for less than a
+    // splat's triangle).
+    const double radius = std::max(0.5 * style.h, world_per_pixel);
+    vtkPolyDataMapper* particle_mapper = p.discs;
+    if (0.5 * style.h < world_per_pixel) {
+        particle_mapper = p.dots;
+        p.particles->GetProperty()->SetPointSize(2.0f);
+        p.particles->GetProperty()->LightingOff();
+    } else {
+        p.discs->SetSplatShaderCode(disc_shader);
+        p.discs->SetTriangleScale(1.0f);
+        p.discs->EmissiveOff();
+        p.discs->SetScaleFactor(radius);
+    }
+    particle_mapper->SetInputData(p.cloud);
+    particle_mapper->SetLookupTable(p.table);
+    particle_mapper->SetScalarRange(p.table->GetRange());
+    particle_mapper->SetScalarModeToUsePointData();
+    particle_mapper->SetColorModeToMapScalars();
+    p.particles->SetMapper(particle_mapper);
     p.particles->GetProperty()->SetAmbient(1.0);
     p.particles->GetProperty()->SetDiffuse(0.0);
     p.particles->GetProperty()->SetSpecular(0.0);
@@ -212,9 +224,16 @@ void FrameRenderer::render(const Particles& particles, double time) {
     const auto n = static_cast<vtkIdType>(particles.size());
     p.points->SetNumberOfPoints(n);
     p.values->SetNumberOfTuples(n);
+    // Through the arrays' pointers: a virtual call per value was a tenth of the frame at 102,400
+    // particles. The points are VTK's default floats, as SetPoint would have made them.
+    auto* xyz = static_cast<float*>(p.points->GetVoidPointer(0));
+    double* value = p.values->GetPointer(0);
     for (vtkIdType i = 0; i < n; ++i) {
-        p.points->SetPoint(i, particles.x[i], particles.y[i], 0.0);
-        p.values->SetValue(i, field_value(particles, static_cast<std::size_t>(i), style_.field));
+        const auto k = static_cast<std::size_t>(i);
+        xyz[3 * k] = static_cast<float>(particles.x[k]);
+        xyz[3 * k + 1] = static_cast<float>(particles.y[k]);
+        xyz[3 * k + 2] = 0.0f;
+        value[k] = field_value(particles, k, style_.field);
     }
     if (p.vertices->GetNumberOfCells() != n) {
         p.vertices->Reset();

@@ -2,6 +2,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -9,6 +10,7 @@
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -19,31 +21,45 @@
 namespace sph::render {
 
 void write_vtp(const Particles& particles, const std::filesystem::path& file) {
-    const auto n = static_cast<vtkIdType>(particles.size());
-    vtkNew<vtkPoints> points;
-    points->SetDataTypeToDouble();
-    points->SetNumberOfPoints(n);
-    vtkNew<vtkCellArray> vertices;
-    vtkNew<vtkDoubleArray> velocity, speed, density, pressure;
+    const std::size_t n = particles.size();
+    const auto count = static_cast<vtkIdType>(n);
+    // Filled through their pointers: per-value calls (virtual in VTK's arrays) were a quarter of
+    // the file's time at 102,400 particles.
+    vtkNew<vtkDoubleArray> coordinates, velocity, speed, density, pressure;
     vtkNew<vtkTypeInt64Array> id;
-    velocity->SetName("velocity");
+    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    coordinates->SetNumberOfComponents(3);
     velocity->SetNumberOfComponents(3);
-    velocity->SetNumberOfTuples(n);
-    for (auto* array : {speed.Get(), density.Get(), pressure.Get()}) array->SetNumberOfTuples(n);
+    double* xyz = coordinates->WritePointer(0, 3 * count);
+    double* v = velocity->WritePointer(0, 3 * count);
+    double* s = speed->WritePointer(0, count);
+    vtkIdType* ends = offsets->WritePointer(0, count + 1);
+    vtkIdType* point_of_cell = connectivity->WritePointer(0, count);
+    ends[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        xyz[3 * i] = particles.x[i];
+        xyz[3 * i + 1] = particles.y[i];
+        xyz[3 * i + 2] = 0.0;
+        v[3 * i] = particles.vx[i];
+        v[3 * i + 1] = particles.vy[i];
+        v[3 * i + 2] = 0.0;
+        s[i] = std::hypot(particles.vx[i], particles.vy[i]);
+        point_of_cell[i] = static_cast<vtkIdType>(i);  // one vertex cell per particle
+        ends[i + 1] = static_cast<vtkIdType>(i + 1);
+    }
+    std::copy(particles.rho.begin(), particles.rho.end(), density->WritePointer(0, count));
+    std::copy(particles.p.begin(), particles.p.end(), pressure->WritePointer(0, count));
+    std::copy(particles.id.begin(), particles.id.end(), id->WritePointer(0, count));
+    velocity->SetName("velocity");
     speed->SetName("speed");
     density->SetName("density");
     pressure->SetName("pressure");
     id->SetName("id");
-    id->SetNumberOfTuples(n);
-    for (vtkIdType i = 0; i < n; ++i) {
-        points->SetPoint(i, particles.x[i], particles.y[i], 0.0);
-        vertices->InsertNextCell(1, &i);
-        velocity->SetTuple3(i, particles.vx[i], particles.vy[i], 0.0);
-        speed->SetValue(i, std::hypot(particles.vx[i], particles.vy[i]));
-        density->SetValue(i, particles.rho[i]);
-        pressure->SetValue(i, particles.p[i]);
-        id->SetValue(i, particles.id[i]);
-    }
+
+    vtkNew<vtkPoints> points;
+    points->SetData(coordinates);
+    vtkNew<vtkCellArray> vertices;
+    vertices->SetData(offsets, connectivity);
     vtkNew<vtkPolyData> cloud;
     cloud->SetPoints(points);
     cloud->SetVerts(vertices);
@@ -55,7 +71,7 @@ void write_vtp(const Particles& particles, const std::filesystem::path& file) {
     cloud->GetPointData()->SetActiveScalars("speed");
     cloud->GetPointData()->SetActiveVectors("velocity");
 
-    vtkNew<vtkXMLPolyDataWriter> writer;
+    vtkNew<StreamedWriter<vtkXMLPolyDataWriter>> writer;
     writer->SetInputData(cloud);
     writer->SetDataModeToAppended();
     writer->EncodeAppendedDataOff();   // raw binary, not base64

@@ -188,6 +188,38 @@ TEST(Render, ParticlesHaveTheirColourMapColourAndWallsAndBackgroundAreInPlace) {
     EXPECT_LE(distance(image.at(outside_column, outside_row), background), 3) << "outside the box";
 }
 
+TEST(Render, ParticlesSmallerThanAPixelAreDrawnAPixelOrTwoAcross) {
+    // h = 0.001 on a 400 x 400 frame of the unit box: a disc of radius h / 2 would be a sixth of
+    // a pixel. Each particle must still be seen in its colour, at its place, and be no larger
+    // than the one-pixel radius of the floor.
+    FrameStyle style = four_style;
+    style.h = 0.001;
+    FrameRenderer renderer(style);
+    renderer.render(four_particles(), 0.0);
+    const fs::path file = scratch("tiny.png");
+    write_frame(renderer, file);
+    const Image image = read_png(file);
+    const Particles p = four_particles();
+    const auto background = to_bytes(FrameRenderer::background.data());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        double rgb[3];
+        renderer.lookup_table()->GetColor(field_value(p, i, ColorField::speed), rgb);
+        const auto [column, row] = renderer.pixel_of(p.x[i], p.y[i]);
+        int coloured = 0, other = 0;
+        for (int dr = -3; dr <= 3; ++dr) {
+            for (int dc = -3; dc <= 3; ++dc) {
+                const auto pixel = image.at(column + dc, row + dr);
+                if (distance(pixel, to_bytes(rgb)) <= 3) ++coloured;
+                else if (distance(pixel, background) > 3) ++other;
+            }
+        }
+        EXPECT_LE(distance(image.at(column, row), to_bytes(rgb)), 3) << "particle " << i;
+        EXPECT_GE(coloured, 1) << "particle " << i;
+        EXPECT_LE(coloured, 9) << "particle " << i;  // at most 3 x 3 pixels: two across, a row or column of slack
+        EXPECT_EQ(other, 0) << "particle " << i;
+    }
+}
+
 TEST(Render, AWideBoxIsFramedWholeWithItsWalls) {
     // [-1, 3] x [0, 1]: four times as wide as high, on a frame of the same aspect. The walls are
     // where the box is, particles inside it keep their colours, and the frame's edge is not the box.

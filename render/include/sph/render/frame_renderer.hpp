@@ -1,8 +1,8 @@
 #pragma once
 // One offscreen VTK pipeline for the frames of a run: built once, fed new arrays every frame.
-// Fixed camera on the whole box (any aspect), the walls drawn, particles as filled discs of radius h/2 (at
-// least a pixel), coloured by one field over a range fixed for the run, a colour bar with its
-// title and units, the simulated time written on the frame.
+// Fixed camera on the whole box (any aspect), the walls drawn, particles as filled discs of radius
+// h/2 (at least a pixel; points two pixels across below that), coloured by one field over a range
+// fixed for the run, a colour bar with its title and units, the simulated time written on the frame.
 
 #include <array>
 #include <filesystem>

@@ -4,6 +4,9 @@
 // disk) is one line from sph-vis that names the file, not VTK's multi-line log.
 
 #include <filesystem>
+#include <ios>
+#include <ostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -31,22 +34,46 @@ public:
 /// What a VTK error code means for a user ("the disk is full"), for the one-line message.
 std::string describe_vtk_write_error(unsigned long code);
 
+/// A VTK XML writer that writes into a stream of the caller's: VTK keeps the stream it writes to
+/// in a protected member and has no setter for it, and its own string output copies the text
+/// twice (into its string, then out to the caller) into fresh memory every time.
+template <typename Writer>
+class StreamedWriter : public Writer {
+public:
+    static StreamedWriter* New() {
+        auto* writer = new StreamedWriter;
+        writer->InitializeObjectBase();
+        return writer;
+    }
+    /// Write() into `out`; VTK's return code.
+    int write_into(std::ostream& out) {
+        this->Stream = &out;
+        const int result = this->Write();
+        this->Stream = nullptr;
+        return result;
+    }
+};
+
 /// Runs `writer` (an XML writer, its input already set) into memory, then writes `file` in one
 /// write through its partial path: to a file of its own, VTK's writer makes some 180 small writes
 /// and 190 seeks (it goes back to fill in the offsets of the appended data), a system call each,
-/// 1.0 of the 2.0 ms of CPU a frame's .vtp took at 651 particles. Throws std::runtime_error naming
-/// the file.
+/// 1.0 of the 2.0 ms of CPU a frame's .vtp took at 651 particles. The memory is this thread's
+/// and kept from one file to the next, so that a large file is neither grown by copies nor
+/// faulted into fresh pages each time. Throws std::runtime_error naming the file.
 template <typename Writer>
-void write_whole(Writer& writer, const std::filesystem::path& file) {
-    writer.WriteToOutputStringOn();
+void write_whole(StreamedWriter<Writer>& writer, const std::filesystem::path& file) {
+    thread_local std::string text;
+    text.clear();  // keeps the capacity, which the stream below writes into
+    std::ostringstream out(std::move(text), std::ios::out | std::ios::binary);
     vtkNew<VtkMessageCatcher> quiet;
     quiet->watch(writer);
     quiet->watch(*writer.GetExecutive());  // which reports the writer's failure again
-    const bool written = writer.Write() == 1;
+    const bool written = writer.write_into(out) == 1;
     const unsigned long code = writer.GetErrorCode();
+    text = std::move(out).str();
     if (!written || code != 0)
         throw std::runtime_error(file.string() + ": write failed" + describe_vtk_write_error(code));
-    write_atomically(file, writer.GetOutputString());
+    write_atomically(file, text);
 }
 
 }  // namespace sph::render
