@@ -122,10 +122,7 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
     try {
         // Built before rendering is prepared or anything is written: an initial state that cannot
         // be run is bad input, said in one line.
-        const bool snapshots =
-            config.scene.visuals.snapshots() && (config.scene.outputs.has(sph::Output::frames) ||
-                                                 config.scene.outputs.has(sph::Output::vtp) || config.movie);
-        const unsigned threads = config.threads > 0 ? config.threads : sph::default_threads(ranks_here, snapshots);
+        const unsigned threads = config.threads > 0 ? config.threads : sph::default_threads(ranks_here);
         sph::Simulation simulation(config.scene, comm, {.threads = threads});
         std::filesystem::path restart_file;
         std::optional<sph::Checkpoint> restart;
@@ -134,6 +131,13 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
             return exit_bad_input;
         }
         const auto visuals = sph::prepare_visual_outputs(config, comm);
+        // Frames and .vtp files are made beside the solver, on the cores it leaves. A run that
+        // makes them seldom (a large scene) leaves the output idle most of the time: the solver
+        // keeps every core. Once the output falls behind (frames often, a small scene) it gets a
+        // core of its own for the rest of the run.
+        if (config.threads == 0 && threads > 1) {
+            visuals->when_output_falls_behind([&simulation, threads] { simulation.set_threads(threads - 1); });
+        }
         // The folder, and a lock on it before anything in it is cleared or written: one run per
         // folder. A folder another run holds is bad input, refused on every rank.
         std::unique_ptr<sph::OutputLock> lock;

@@ -24,13 +24,15 @@ void OutputWorker::stop() {
     for (std::thread& thread : threads_) thread.join();
 }
 
-void OutputWorker::submit(Job job) {
+bool OutputWorker::submit(Job job) {
     std::unique_lock lock(mutex_);
+    const bool full = in_flight_ >= capacity_;
     changed_.wait(lock, [this] { return in_flight_ < capacity_ || failure_; });
     if (failure_) std::rethrow_exception(failure_);
     queue_.push_back(std::move(job));
     ++in_flight_;
     changed_.notify_all();
+    return full;
 }
 
 void OutputWorker::finish() {

@@ -115,11 +115,16 @@ public:
         observers.push_back(std::make_unique<LastGoodState>(config_.output_dir / "last_good_state.vtp"));
         const bool snapshots = wanted_.frames || wanted_.vtp || wanted_.stream;
         if (!snapshots && !wanted_.plot) return;
-        if (writes_files_) pipeline_ = std::make_shared<VisualPipeline>(config_, wanted_);
+        if (writes_files_) {
+            pipeline_ = std::make_shared<VisualPipeline>(config_, wanted_);
+            pipeline_->when_falling_behind(std::move(falling_behind_));
+        }
         // The plot's sample of a moment is recorded before that moment's snapshot, which may redraw it.
         if (wanted_.plot) observers.push_back(std::make_unique<EnergyPlot>(pipeline_));
         if (snapshots) observers.push_back(std::make_unique<SnapshotSeries>(config_, wanted_, pipeline_));
     }
+
+    void when_output_falls_behind(std::function<void()> act) override { falling_behind_ = std::move(act); }
 
     std::string render_mode() const override {
         if (!wanted_.renders()) return wanted_.plot ? "cpu (the energy plot alone)" : "none (nothing to render)";
@@ -148,6 +153,7 @@ private:
     Wanted wanted_;
     bool writes_files_;
     std::unique_ptr<render::HeadlessDisplay> display_;
+    std::function<void()> falling_behind_;
     std::shared_ptr<VisualPipeline> pipeline_;  // after the display: goes first
 };
 

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <regex>
+#include <utility>
 
 #include "sph/io/byte_codec.hpp"
 #include "sph/io/files.hpp"
@@ -222,8 +223,9 @@ void VisualPipeline::clear_series_from(long first) {
 
 void VisualPipeline::submit(render::OutputWorker::Job job) {
     const auto start = Clock::now();
-    worker_->submit(std::move(job));
+    const bool waited = worker_->submit(std::move(job));
     count([&](Statistics& s) { s.waiting_seconds += seconds_since(start); });
+    if (waited && falling_behind_) std::exchange(falling_behind_, nullptr)();
 }
 
 void VisualPipeline::write(const std::shared_ptr<const Particles>& all, double time, long frame) {

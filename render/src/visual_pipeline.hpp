@@ -1,6 +1,7 @@
 #pragma once
 // The VTK outputs' machinery on rank 0, behind the observers of visual_outputs.cpp.
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -60,6 +61,9 @@ public:
 
     void submit_plot();
 
+    // `act` runs once, the first time a snapshot has to wait for the render thread.
+    void when_falling_behind(std::function<void()> act) { falling_behind_ = std::move(act); }
+
     // What the series needs to continue after a restart: the next frame's number, the colour
     // range (from the initial state unless the scene gives one) and the .pvd's entries.
     std::string saved_series();
@@ -112,6 +116,7 @@ private:
     std::vector<render::EnergySample> samples_;
     long frame_ = 0;
     bool series_cleared_ = false;
+    std::function<void()> falling_behind_;
     std::unique_ptr<render::MovieStream> movie_;  // fed by the render thread
     std::mutex spare_mutex_;
     std::vector<render::RgbImage> spare_images_;

@@ -136,13 +136,13 @@ std::size_t shares_for(std::size_t n, const Threading& threading) {
                                    std::max<std::size_t>(threading.threads, 1));
 }
 
-unsigned default_threads(int ranks_on_this_machine, bool keep_one_for_outputs) {
+unsigned default_threads(int ranks_on_this_machine) {
     cpu_set_t allowed;
     const int mine = sched_getaffinity(0, sizeof allowed, &allowed) == 0 ? CPU_COUNT(&allowed) : 1;
     const int machine = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     // Ranks that were not bound apart all see the whole machine: they share it.
     const int cores = mine >= machine ? mine / std::max(1, ranks_on_this_machine) : mine;
-    return static_cast<unsigned>(std::max(1, cores - (keep_one_for_outputs ? 1 : 0)));
+    return static_cast<unsigned>(std::max(1, cores));
 }
 
 EvenShares::EvenShares(std::size_t n, const Threading& threading) : n(n), count(shares_for(n, threading)) {}

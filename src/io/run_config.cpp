@@ -26,7 +26,7 @@ OptionTable run_options() {
                        {"threads", OptionSpec::value, "N",
                         "threads of each rank's step; the results are the same bits with any number (default: "
                         "the cores the rank may run on, shared with the other ranks on this machine that are not "
-                        "bound to cores of their own, less one for a run that writes frames or .vtp files)"},
+                        "bound to cores of their own; one fewer once frames or .vtp files fall behind)"},
                        {"restart", OptionSpec::value, "DIR",
                         "continue the run whose checkpoint is in DIR (its output folder), in that folder; the "
                         "scene must be the same but T may be longer"}}};

@@ -272,6 +272,28 @@ TEST_F(RenderCli, FramesAreTheSameBytesWithAnyNumberOfEncodersAndThePlotNeedsNoD
     EXPECT_TRUE(read_file(plot / "energy.png") == read_file(outs[0] / "energy.png")) << "the same plot either way";
 }
 
+TEST_F(RenderCli, TheSolverGivesTheOutputACoreOfItsOwnOnceFramesFallBehind) {
+    // A run with no snapshots shows the default; a frame at every step cannot keep up with 651
+    // particles, so that run ends one thread short of it, with the same files as one that had
+    // that many from the start.
+    const std::vector<std::string> scene = {"--case", "block-drop", "--T", "0.02", "--frame-size", "200x150", "--quiet"};
+    const auto threads_of = [&](const std::string& name, std::vector<std::string> extra) {
+        std::vector<std::string> args = scene;
+        extra.insert(extra.end(), {"--output", (dir_ / name).string()});
+        args.insert(args.end(), extra.begin(), extra.end());
+        const Result result = run(SPH_VIS_EXECUTABLE, args);
+        EXPECT_EQ(result.exit_code, 0) << result.err;
+        return nlohmann::json::parse(read_file(dir_ / name / "run.json"))["threads_per_rank"].get<int>();
+    };
+    const int cores = threads_of("default", {"--frame-every", "0"});
+    if (cores < 2) GTEST_SKIP() << "one core: no thread to give";
+    EXPECT_EQ(threads_of("behind", {"--frame-every", "1"}), cores - 1);
+    threads_of("fewer", {"--frame-every", "1", "--threads", std::to_string(cores - 1)});
+    for (const char* file : {"energy.txt", "output.txt", "frames/frame_000100.png", "vtp/particles_000100.vtp"}) {
+        EXPECT_TRUE(read_file(dir_ / "behind" / file) == read_file(dir_ / "fewer" / file)) << file << " differs";
+    }
+}
+
 TEST_F(RenderCli, NoWayToRenderIsRefusedBeforeTheFirstStep) {
     if (sph::render::HeadlessDisplay::prepare(64, 64)->mode() == "osmesa") GTEST_SKIP() << "OSMesa needs no display";
     // No DISPLAY and no Xvfb on the PATH.

@@ -38,6 +38,8 @@ public:
     void split(const CellGrid& grid);
 
     const Threading& threading() const { return threading_; }
+    /// From the next split on; the results do not depend on it (above).
+    void set_threads(std::size_t threads) { threading_.threads = threads; }
 
     std::size_t size() const { return count_; }
     RowBand& operator[](std::size_t b) { return bands_[b]; }

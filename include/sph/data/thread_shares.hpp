@@ -37,10 +37,8 @@ struct EvenShares {
 };
 
 /// The threads a rank's step runs on when --threads is not given: the cores it may run on, shared
-/// with the other ranks on the machine when they are not bound to cores of their own; one fewer
-/// (at least 1) when `keep_one_for_outputs`, for a run whose frames and .vtp files are rendered
-/// and written beside the solver.
-unsigned default_threads(int ranks_on_this_machine, bool keep_one_for_outputs);
+/// with the other ranks on the machine when they are not bound to cores of their own.
+unsigned default_threads(int ranks_on_this_machine);
 
 /// Runs body(begin, end) on the even shares of [0, n), each on its own thread.
 void for_shares_of(std::size_t n, const Threading& threading,

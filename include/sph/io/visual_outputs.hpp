@@ -3,6 +3,7 @@
 // library). The core only declares how main asks for them; a build without VTK links
 // src/no_visual_outputs.cpp instead, which refuses what it cannot do.
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -30,6 +31,9 @@ public:
     virtual std::string render_mode() const = 0;
     /// Figures for run.json, read after the run (seconds, counts), in a stable order.
     virtual std::vector<std::pair<std::string, double>> statistics() const = 0;
+    /// `act` runs once, on the solver's thread between steps, the first time a snapshot has to
+    /// wait for the output of earlier ones. Before add_observers.
+    virtual void when_output_falls_behind(std::function<void()> act) { (void)act; }
 };
 
 /// Checks that this build and machine can give what `config` asks for and prepares headless

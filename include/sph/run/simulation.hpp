@@ -143,6 +143,9 @@ public:
     const ExchangeTraffic& exchange_traffic() const { return halo_.traffic(); }
     const StageTimers& timers() const { return timers_; }
     const Threading& threading() const { return bands_.threading(); }
+    /// The threads of this rank's steps from the next step on: between steps, on any rank alone,
+    /// as the results do not depend on them.
+    void set_threads(std::size_t threads) { bands_.set_threads(threads); }
 
 private:
     void refuse_crowded_cells(const std::vector<Point>& positions) const;

@@ -24,9 +24,9 @@ public:
     OutputWorker(const OutputWorker&) = delete;
     OutputWorker& operator=(const OutputWorker&) = delete;
 
-    /// Queues `job`, waiting while `capacity` jobs are in flight. Rethrows a failure of an earlier
-    /// job, after which no more jobs run.
-    void submit(Job job);
+    /// Queues `job`, waiting while `capacity` jobs are in flight; returns whether it had to wait.
+    /// Rethrows a failure of an earlier job, after which no more jobs run.
+    bool submit(Job job);
     /// Waits until every queued job has run; rethrows the first failure.
     void finish();
     /// Waits until no job is queued or running (after a failure the rest are skipped); no rethrow.
