@@ -52,7 +52,7 @@ if(SPH_BUILD_BENCHMARKS)
   # `cmake --build --preset release --target benchmarks` regenerates docs/benchmarks.md.
   add_custom_target(benchmarks
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/benchmarks.sh
-    DEPENDS sph-bench sph-vis
+    DEPENDS sph-bench $<TARGET_NAME_IF_EXISTS:sph-bench-output> sph-vis
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     USES_TERMINAL)
 endif()

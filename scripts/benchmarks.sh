@@ -13,6 +13,9 @@ trap 'rm -rf "$work"' EXIT
 
 "$build/sph-bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_format=json >"$work/bench.json" 2>/dev/null
+# One snapshot's outputs: its .vtp file, and its frame rendered and read back (on a private Xvfb).
+"$build/sph-bench-output" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  --benchmark_format=json >"$work/bench-output.json" 2>/dev/null
 
 hyperfine --warmup 1 --runs 5 --export-json "$work/runs.json" \
   -n "block-drop, T = 2 (651 particles, 20,000 steps)" \
@@ -121,6 +124,17 @@ for b in bench["benchmarks"]:
         continue
     lines.append(f"| {b['run_name']} | {b['real_time']:.4g} {b['time_unit']} | {b.get('items_per_second', 0):.3g} |")
 lines += ["", "items are particles for one pass (grid build, density, forces), particle-steps for a step or a run.", "",
+          "## One snapshot's outputs (Google Benchmark, `build/release/sph-bench-output`)", "",
+          "The block drop (651 particles) and the refined dam break (102,400), each after 100 steps: the `.vtp` file",
+          "(LZ4, written into a temporary folder), and the frame at 1024 x 1024 rendered and read back. Wall and CPU",
+          "time of the calling thread.", "",
+          "| benchmark | median time | CPU time | file size |", "| --- | --- | --- | --- |"]
+for b in json.load(open(f"{work}/bench-output.json"))["benchmarks"]:
+    if b.get("aggregate_name") != "median":
+        continue
+    size = f"{b['bytes'] / 1e6:.3g} MB" if "bytes" in b else "-"
+    lines.append(f"| {b['run_name']} | {b['real_time']:.3g} {b['time_unit']} | {b['cpu_time']:.3g} {b['time_unit']} | {size} |")
+lines += ["",
           "## Whole runs (hyperfine, `sph-vis` with its output files and its default threads)", "",
           "| run | median wall time (range) | particle-steps per second |", "| --- | --- | --- |"]
 for r, particle_steps in zip(runs["results"], [651 * 20000, 102400 * 200]):
