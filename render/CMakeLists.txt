@@ -3,6 +3,24 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel IOXML IOImage ImagingCore FiltersSources
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingContextOpenGL2
   ChartsCore ViewsContext2D InteractionStyle)
+# The OSMesa preset must not fall back silently to a VTK that renders through X only (Debian's):
+# find_package takes another VTK when VTK_DIR holds none.
+option(SPH_REQUIRE_OSMESA "Stop at configure unless the VTK found renders with OSMesa" OFF)
+get_target_property(vtk_gl_includes VTK::RenderingOpenGL2 INTERFACE_INCLUDE_DIRECTORIES)
+find_file(vtk_gl_configure vtkRenderingOpenGLConfigure.h PATHS ${vtk_gl_includes} NO_DEFAULT_PATH NO_CACHE)
+set(vtk_gl_configuration "")
+if(vtk_gl_configure)
+  file(READ "${vtk_gl_configure}" vtk_gl_configuration)
+endif()
+set(SPH_VTK_HAS_OSMESA OFF)
+if(vtk_gl_configuration MATCHES "\n#define VTK_OPENGL_HAS_OSMESA")
+  set(SPH_VTK_HAS_OSMESA ON)
+endif()
+set(SPH_VTK_HAS_OSMESA ${SPH_VTK_HAS_OSMESA} PARENT_SCOPE)  # for the test of this check
+if(SPH_REQUIRE_OSMESA AND NOT SPH_VTK_HAS_OSMESA)
+  message(FATAL_ERROR "SPH_REQUIRE_OSMESA: the VTK found (${VTK_DIR}) does not render with OSMesa; "
+    "build one with scripts/build-osmesa-vtk.sh, or use the release preset")
+endif()
 find_package(X11)
 # ISA-L's igzip compresses the frames' PNG data (Debian: libisal-dev), seven times faster than
 # zlib at the settings chosen in src/png_file.cpp.

@@ -23,6 +23,12 @@ fi
 
 as_root=()
 [ "$(id -u)" -eq 0 ] || as_root=(sudo)
-echo "setup: installing ${missing[*]}" >&2
+echo "setup: ${#missing[@]} packages to install: ${missing[*]}" >&2
+echo "setup: updating the package lists (apt-get update)" >&2
 "${as_root[@]}" apt-get update -qq
-DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+# With their dependencies these are a few hundred packages and take minutes: apt's own line for
+# each package it sets up is the progress, one short line each.
+echo "setup: downloading and installing (apt-get install); each package is listed as it is set up" >&2
+DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}" |
+  sed -n 's/^Setting up \([^ ]*\).*/setup:   \1/p' >&2
+echo "setup: done" >&2

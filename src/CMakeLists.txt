@@ -51,7 +51,8 @@ target_include_directories(sph_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(sph_core PRIVATE Boost::program_options nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(sph_core PRIVATE
   SPH_SOURCE_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
-  SPH_INSTALLED_CASES_DIR="${CMAKE_INSTALL_FULLDATADIR}/sph-vis/cases"
+  SPH_INSTALLED_CASES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/sph-vis/cases"
+  SPH_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}"
   SPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 # The world communicator: MPI in its own library, so that the core and its tests never need MPI;
@@ -64,8 +65,18 @@ else()
   target_link_libraries(sph_world PUBLIC sph_core)
 endif()
 
+# The commit --version names, looked up at every build (the header changes only with the commit).
+set(commit_header ${PROJECT_BINARY_DIR}/generated/sph_commit.hpp)
+add_custom_target(sph_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${commit_header}
+          -P ${PROJECT_SOURCE_DIR}/scripts/commit-header.cmake
+  BYPRODUCTS ${commit_header})
+
 add_executable(sph-vis main.cpp)
 target_link_libraries(sph-vis PRIVATE sph_core sph_world)
+add_dependencies(sph-vis sph_commit)
+target_include_directories(sph-vis PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_compile_definitions(sph-vis PRIVATE SPH_VERSION="${PROJECT_VERSION}" SPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 if(SPH_WITH_VTK)
   target_link_libraries(sph-vis PRIVATE sph_render)
 else()
@@ -84,6 +95,10 @@ target_compile_definitions(sph_study PRIVATE SPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}
 if(SPH_WITH_VTK)
   add_executable(sph-study study/main.cpp study/stability_map.cpp study/accuracy.cpp)
   target_link_libraries(sph-study PRIVATE sph_study sph_render)
-  target_compile_definitions(sph-study PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(sph-study PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SPH_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}")
   set_target_properties(sph-study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  install(TARGETS sph-study)
+  install(FILES ${PROJECT_SOURCE_DIR}/tests/data/martin_moyce_1952_surge_front.csv
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/sph-vis/data)
 endif()

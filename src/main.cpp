@@ -22,6 +22,7 @@
 #include "sph/io/stop_signals.hpp"
 #include "sph/io/text.hpp"
 #include "sph/io/visual_outputs.hpp"
+#include "sph_commit.hpp"
 
 namespace {
 
@@ -106,6 +107,13 @@ bool read_on_every_rank(sph::Comm& comm, Read&& read) {
 int run(sph::Comm& comm, const std::vector<std::string>& args) {
     sph::RunConfig config;
     if (!read_on_every_rank(comm, [&] { config = sph::load_run_config(args); })) return exit_bad_input;
+    if (config.version) {
+        if (comm.rank() == 0) {
+            std::printf("sph-vis %s (commit %s, %s build)\n%s\n%s\n", SPH_VERSION, SPH_COMMIT, SPH_BUILD_TYPE,
+                        sph::visual_outputs_build().c_str(), sph::mpi_library().c_str());
+        }
+        return 0;
+    }
     if (config.help) {
         if (comm.rank() == 0) std::fputs(config.help_text.c_str(), stdout);
         return 0;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -319,6 +320,47 @@ TEST_F(Cli, ABuildWithoutMpiRefusesToRunAsSeveralProcesses) {
                   {"--case", "one-particle", "--T", "0.01", "--output", out.string(), "--quiet"})
                   .exit_code,
               0);
+}
+
+// --version says what was built from what, -h is --help, and neither needs a scene.
+TEST_F(Cli, VersionNamesTheCommitAndWhatTheBuildRunsWithAndDashHIsHelp) {
+    const Result version = run({"--version"});
+    ASSERT_EQ(version.exit_code, 0) << version.err;
+    EXPECT_TRUE(version.err.empty()) << version.err;
+    EXPECT_TRUE(std::regex_search(version.out, std::regex(R"(^sph-vis \d+\.\d+\.\d+ \(commit ([0-9a-f]{12}(\+changes)?|unknown), \w+ build\)\n)")))
+        << version.out;
+    EXPECT_NE(version.out.find(SPH_BUILT_WITH_VTK ? "VTK 9." : "no VTK"), std::string::npos) << version.out;
+    EXPECT_NE(version.out.find(SPH_BUILT_WITH_MPI ? "(MPI 3." : "no MPI"), std::string::npos) << version.out;
+    const Result help = run({"-h"});
+    ASSERT_EQ(help.exit_code, 0) << help.err;
+    EXPECT_EQ(help.out, run({"--help"}).out);
+    EXPECT_EQ(help.out.rfind("Usage: sph-vis", 0), 0u) << help.out;
+}
+
+// An installed tree, moved to another prefix and run from another folder: sph-vis finds the cases
+// installed beside it, not the source tree's, and sph-study comes with the data it reads.
+TEST_F(Cli, AnInstalledTreeFindsItsOwnCasesWhereverItIsAndRunsFromAnyFolder) {
+    const fs::path prefix = dir_ / "prefix", moved = dir_ / "moved", elsewhere = dir_ / "elsewhere";
+    const Result installed = CommandTest::run(SPH_CMAKE_COMMAND, {"--install", SPH_BUILD_DIR, "--prefix", prefix.string()});
+    ASSERT_EQ(installed.exit_code, 0) << installed.err;
+    fs::rename(prefix, moved);
+    fs::create_directories(elsewhere);
+    const std::string from_elsewhere = "cd " + sph::shell_quoted(elsewhere.string()) + " && ";
+    const Result result = CommandTest::run(from_elsewhere + sph::shell_quoted((moved / "bin" / "sph-vis").string()),
+                                           {"--case", "four-particles", "--T", "0.01", "--quiet", "--outputs", "energy"});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    const auto report = nlohmann::json::parse(read_file(elsewhere / "output" / "four-particles" / "run.json"));
+    EXPECT_EQ(fs::path(report["case_file"].get<std::string>()), moved / "share" / "sph-vis" / "cases" / "four-particles.ini");
+    const Result unknown = CommandTest::run(from_elsewhere + sph::shell_quoted((moved / "bin" / "sph-vis").string()),
+                                            {"--case", "nowhere"});
+    EXPECT_EQ(unknown.exit_code, 2);
+    EXPECT_NE(unknown.err.find((moved / "share" / "sph-vis" / "cases").string()), std::string::npos) << unknown.err;
+    if (SPH_BUILT_WITH_VTK) {
+        EXPECT_TRUE(fs::is_regular_file(moved / "share" / "sph-vis" / "data" / "martin_moyce_1952_surge_front.csv"));
+        EXPECT_EQ(CommandTest::run(from_elsewhere + sph::shell_quoted((moved / "bin" / "sph-study").string()), {"--help"})
+                      .exit_code,
+                  0);
+    }
 }
 
 }  // namespace

@@ -147,7 +147,8 @@ TEST(Config, WordsThatAreNoOptionAndKeysGivenTwiceAreRefused) {
     // Neither may be dropped or replaced silently.
     EXPECT_EQ(error_of({"--case", "dam-break", "--T", "0.01", "0.5"}),
               "command line: unexpected word '0.5' (options are written --key value)");
-    EXPECT_NE(error_of({"--case", "dam-break", "-h", "0.02"}).find("unexpected word '-h'"), std::string::npos);
+    // -h is help, never the smoothing length: "-h 0.02" is refused, not run with h = 0.02.
+    EXPECT_NE(error_of({"--case", "dam-break", "-h", "0.02"}).find("unexpected word '0.02'"), std::string::npos);
     EXPECT_EQ(error_of({"--case", "dam-break", "--T", "1", "--T", "2"}), "command line: --T: key 'T' given more than once");
     CaseFile twice("point = 0.5 0.5\nk = 1\nk = 2\n");
     EXPECT_EQ(error_of({"--case", twice.path()}), twice.path() + ":3: key 'k' given more than once");

@@ -6,6 +6,9 @@
 
 #include <cstdio>
 
+#include <vtkRenderingOpenGLConfigure.h>
+#include <vtkVersion.h>
+
 #include "sph/render/headless_display.hpp"
 #include "sph/render/movie.hpp"
 #include "visual_pipeline.hpp"
@@ -191,6 +194,15 @@ std::unique_ptr<VisualOutputs> prepare_visual_outputs(const RunConfig& config, C
     // Every rank learns whether rank 0 can render, before anything is written.
     if (comm.size() == 1 ? !failure.empty() : comm.any(!failure.empty())) throw CannotRender(failure);
     return std::make_unique<VtkVisualOutputs>(config, wanted, std::move(display), comm.rank() == 0);
+}
+
+std::string visual_outputs_build() {
+#ifdef VTK_OPENGL_HAS_OSMESA
+    const char* how = "rendering with OSMesa, no display needed";
+#else
+    const char* how = "rendering through X (a private Xvfb when there is no display)";
+#endif
+    return std::string("VTK ") + vtkVersion::GetVTKVersion() + ", " + how;
 }
 
 bool display_lost_during_run() {

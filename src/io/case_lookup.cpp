@@ -1,5 +1,8 @@
 #include "sph/io/case_lookup.hpp"
 
+#include <algorithm>
+#include <system_error>
+
 #include "sph/io/config_error.hpp"
 
 namespace sph {
@@ -12,7 +15,14 @@ const std::vector<std::string>& coursework_cases() {
 }
 
 std::vector<std::filesystem::path> case_search_path() {
-    return {SPH_SOURCE_CASES_DIR, SPH_INSTALLED_CASES_DIR};
+    std::vector<std::filesystem::path> dirs;
+    std::error_code unreadable;
+    const auto executable = std::filesystem::read_symlink("/proc/self/exe", unreadable);
+    if (!unreadable) dirs.push_back(executable.parent_path().parent_path() / SPH_INSTALL_DATADIR / "sph-vis" / "cases");
+    for (const std::filesystem::path dir : {SPH_SOURCE_CASES_DIR, SPH_INSTALLED_CASES_DIR}) {
+        if (std::find(dirs.begin(), dirs.end(), dir) == dirs.end()) dirs.push_back(dir);
+    }
+    return dirs;
 }
 
 std::filesystem::path find_case(const std::string& name) {
@@ -24,10 +34,12 @@ std::filesystem::path find_case(const std::string& name) {
     if (name.find('/') != std::string::npos && std::filesystem::is_regular_file(given)) return given;
     std::string looked;
     for (const auto& dir : case_search_path()) {
+        if (!std::filesystem::is_directory(dir)) continue;  // the folders that exist are the ones worth naming
         const auto candidate = dir / (name + ".ini");
         if (std::filesystem::is_regular_file(candidate)) return candidate;
         looked += (looked.empty() ? "" : ", ") + dir.string();
     }
+    if (looked.empty()) looked = "no cases folder exists: neither beside this program nor in its source tree";
     throw ConfigError("--case " + name + ": no scene of that name (looked in " + looked + ")");
 }
 

@@ -31,6 +31,10 @@ std::unique_ptr<VisualOutputs> prepare_visual_outputs(const RunConfig& config, C
     return std::make_unique<WithoutVtk>();
 }
 
+std::string visual_outputs_build() {
+    return "no VTK (built without it: no frames, .vtp files or plot)";
+}
+
 bool display_lost_during_run() {
     return false;
 }

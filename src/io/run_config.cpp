@@ -1,5 +1,6 @@
 #include "sph/io/run_config.hpp"
 
+#include <algorithm>
 #include <charconv>
 
 #include "sph/io/case_lookup.hpp"
@@ -13,7 +14,9 @@ namespace {
 
 OptionTable run_options() {
     OptionTable table{"Run options (command line only)",
-                      {{"help", OptionSpec::flag, "", "print this help and exit"},
+                      {{"help", OptionSpec::flag, "", "print this help and exit (also -h)"},
+                       {"version", OptionSpec::flag, "",
+                        "print the version, the commit and what the build renders and runs with, and exit"},
                        {"case", OptionSpec::value, "NAME|PATH", "scene: a name from cases/ or a path to an .ini file"},
                        {"output", OptionSpec::value, "DIR", "output folder (default: output/<scene name>)"},
                        {"quiet", OptionSpec::flag, "", "no progress line and no summary"},
@@ -62,10 +65,17 @@ unsigned thread_count(const Settings& command_line, const std::string& option) {
 
 }  // namespace
 
-RunConfig load_run_config(const std::vector<std::string>& args) {
+RunConfig load_run_config(const std::vector<std::string>& given) {
+    // -h, the one short option: what a user tries first.
+    std::vector<std::string> args = given;
+    std::replace(args.begin(), args.end(), std::string("-h"), std::string("--help"));
     const OptionTable run_table = run_options();
     const Settings command_line = parse_command_line(args, {run_table, scene_keys()});
     RunConfig config;
+    if (command_line.count("version")) {
+        config.version = true;
+        return config;
+    }
     if (command_line.count("help")) {
         config.help = true;
         config.help_text = "Usage: sph-vis --case NAME|PATH [options]\n"

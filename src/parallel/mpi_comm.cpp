@@ -145,6 +145,15 @@ private:
 
 }  // namespace
 
+std::string mpi_library() {
+    char version[MPI_MAX_LIBRARY_VERSION_STRING];
+    int length = 0;
+    MPI_Get_library_version(version, &length);
+    std::string text(version, static_cast<std::size_t>(length));
+    text = text.substr(0, text.find_first_of("\n,"));  // its first words: the name and the version
+    return text + " (MPI " + std::to_string(MPI_VERSION) + "." + std::to_string(MPI_SUBVERSION) + ")";
+}
+
 std::unique_ptr<Comm> make_world_comm(int& argc, char**& argv) {
     if (!started_by_launcher()) return std::make_unique<SerialComm>();
     // hwloc, which MPI_Init loads, would open the X displays :0 to :9 to look for GPUs (its GL

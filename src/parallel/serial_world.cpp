@@ -7,6 +7,10 @@
 
 namespace sph {
 
+std::string mpi_library() {
+    return "no MPI (built without it: one process)";
+}
+
 std::unique_ptr<Comm> make_world_comm(int&, char**&) {
     if (started_by_launcher() && launcher_world_size() > 1) {
         throw std::runtime_error("this build has no MPI (cmake -DSPH_WITH_MPI=ON builds it with MPI): it runs as " +

@@ -15,13 +15,30 @@ int accuracy_study(const std::filesystem::path& docs, const std::filesystem::pat
 
 namespace {
 
+namespace fs = std::filesystem;
+
+// The source tree's docs/, the tracked reports that --docs rewrites.
+const fs::path source_docs = fs::path(SPH_SOURCE_DIR) / "docs";
+
+// The measured data: installed beside the executable (<prefix>/share/sph-vis/data for
+// <prefix>/bin/sph-study), else the source tree's tests/data.
+fs::path default_data_dir() {
+    std::error_code unreadable;
+    const fs::path executable = fs::read_symlink("/proc/self/exe", unreadable);
+    if (!unreadable) {
+        const fs::path installed = executable.parent_path().parent_path() / SPH_INSTALL_DATADIR / "sph-vis" / "data";
+        if (fs::is_directory(installed)) return installed;
+    }
+    return fs::path(SPH_SOURCE_DIR) / "tests" / "data";
+}
+
 // What sph-study is asked to do: which study, and where its files come from and go.
 struct StudyConfig {
     std::string study;                    ///< "stability-map" or "accuracy"; empty when none was given
     std::string case_name = "dam-break";  ///< stability map: the scene
     double T = 0.25;                      ///< stability map: simulated time per run [s]
-    std::filesystem::path docs = std::filesystem::path(SPH_SOURCE_DIR) / "docs";  ///< reports
-    std::filesystem::path data = std::filesystem::path(SPH_SOURCE_DIR) / "tests" / "data";  ///< measured data
+    std::filesystem::path reports = "output/study";  ///< where the pages, tables and plots go
+    std::filesystem::path data = default_data_dir();   ///< measured data
     bool help = false;
 };
 
@@ -31,18 +48,22 @@ const sph::OptionTable study_options{
      {"study", sph::OptionSpec::value, "NAME", "stability-map or accuracy"},
      {"case", sph::OptionSpec::value, "NAME", "stability map: the scene (dam-break)"},
      {"T", sph::OptionSpec::value, "SECONDS", "stability map: simulated time per run (0.25)"},
-     {"docs", sph::OptionSpec::value, "DIR", "where the reports go (the source tree's docs/)"},
+     {"output", sph::OptionSpec::value, "DIR", "where the reports go (output/study)"},
+     {"docs", sph::OptionSpec::flag, "", "rewrite the tracked reports in the source tree's docs/ instead"},
      {"data", sph::OptionSpec::value, "DIR",
-      "accuracy: the folder with martin_moyce_1952_surge_front.csv (the source tree's tests/data/)"}}};
+      "accuracy: the folder with martin_moyce_1952_surge_front.csv (the installed one, else the source tree's "
+      "tests/data/)"}}};
 
 StudyConfig load_study_config(const std::vector<std::string>& args) {
     const sph::Settings settings = sph::parse_command_line(args, {study_options}, "study");
     StudyConfig config;
+    const auto given = [&](const char* key) { return settings.count(key) > 0; };
+    // A flag has no words: only whether it was given.
     const auto word = [&](const char* key) -> const sph::Token* {
         const auto it = settings.find(key);
-        return it == settings.end() ? nullptr : &it->second.front();
+        return it == settings.end() || it->second.empty() ? nullptr : &it->second.front();
     };
-    config.help = word("help") != nullptr;
+    config.help = given("help");
     if (const auto* study = word("study")) config.study = study->text;
     if (!config.study.empty() && config.study != "stability-map" && config.study != "accuracy") {
         throw sph::ConfigError("'" + config.study + "' is not a study (expected stability-map or accuracy)");
@@ -59,7 +80,14 @@ StudyConfig load_study_config(const std::vector<std::string>& args) {
             throw sph::ConfigError(T->origin + ": '" + T->text + "' is not a time > 0 [s]");
         }
     }
-    if (const auto* docs = word("docs")) config.docs = docs->text;
+    if (const auto* output = word("output")) config.reports = output->text;
+    if (given("docs")) {
+        if (given("output")) throw sph::ConfigError("--docs and --output: give one of them");
+        if (!fs::is_directory(source_docs)) {
+            throw sph::ConfigError("--docs: " + source_docs.string() + " (the source tree this was built from) is not here");
+        }
+        config.reports = source_docs;
+    }
     if (const auto* data = word("data")) config.data = data->text;
     return config;
 }
@@ -79,8 +107,9 @@ int main(int argc, char** argv) {
         return config.help ? 0 : 2;
     }
     try {
-        if (config.study == "stability-map") return sph::study::stability_map(config.case_name, config.T, config.docs);
-        return sph::study::accuracy_study(config.docs, config.data);
+        fs::create_directories(config.reports);
+        if (config.study == "stability-map") return sph::study::stability_map(config.case_name, config.T, config.reports);
+        return sph::study::accuracy_study(config.reports, config.data);
     } catch (const std::exception& error) {
         std::fprintf(stderr, "sph-study: %s\n", error.what());
         return 1;

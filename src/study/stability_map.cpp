@@ -128,7 +128,7 @@ std::vector<Row> csv_rows(const std::vector<MapRun>& runs, const Scene& scene) {
                         std::to_string(r.steps), number(r.record.largest_number(0), 4),
                         number(r.record.largest_number(1), 4), number(r.record.largest_number(2), 4),
                         number(r.proxies.max_speed, 4), number(r.proxies.max_density / params.rho0, 4),
-                        number(r.max_energy_growth, 3), number(r.wall_seconds, 3), r.failure});
+                        number(r.max_energy_growth, 3), r.failure});
     }
     return rows;
 }
@@ -175,7 +175,7 @@ int stability_map(const std::string& case_name, double T, const fs::path& docs) 
         const auto runs = run_sweep(sweep, case_name, T);
         write_csv(docs / "stability" / (sweep.name + ".csv"),
                   {sweep.parameter, "dt", "outcome", "steps", "acoustic_number", "viscous_number", "force_number",
-                   "max_speed", "max_density_over_rho0", "max_energy_growth", "wall_s", "failure"},
+                   "max_speed", "max_density_over_rho0", "max_energy_growth", "failure"},
                   csv_rows(runs, scene));
         draw_map(scene, sweep, runs, docs / "stability" / (sweep.name + ".png"));
         page += "### " + sweep.title + "\n\n" + summary_table(scene, sweep, runs) + "\n![" + sweep.title +

@@ -10,7 +10,9 @@ namespace sph {
 /// The coursework's scenes, which also have selectors of their own: --ic-<name> is --case <name>.
 const std::vector<std::string>& coursework_cases();
 
-/// Where a case name is looked up: the source tree's cases/ and the installed share folder.
+/// Where a case name is looked up, in order: the share folder beside this executable's (an
+/// installed <prefix>/bin/sph-vis finds <prefix>/share/sph-vis/cases wherever the prefix is), the
+/// source tree's cases/ and the share folder of the prefix the build was configured for.
 std::vector<std::filesystem::path> case_search_path();
 
 /// The case file of `name`: a path with an extension as given; otherwise cases/<name>.ini in the

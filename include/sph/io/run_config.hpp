@@ -22,6 +22,7 @@ struct RunConfig {
     unsigned threads = 0;
     /// --restart: the checkpoint (file, checkpoint/ folder or output folder) to continue from.
     std::filesystem::path restart;
+    bool version = false;  ///< --version was given: nothing else is read
     bool help = false;   ///< --help was given; help_text holds what to print
     std::string help_text;
 };

@@ -42,6 +42,10 @@ public:
 /// lacks what was asked (no VTK), CannotRender when there is no way to render.
 std::unique_ptr<VisualOutputs> prepare_visual_outputs(const RunConfig& config, Comm& comm);
 
+/// What this build renders with, in a few words ("VTK 9.1.0, rendering through X ..."), or that it
+/// has no VTK.
+std::string visual_outputs_build();
+
 /// Whether the X server of the frames went away during the run. The process must then end with
 /// _exit once its files are closed: the GL library's exit handlers would wait for the server
 /// forever.

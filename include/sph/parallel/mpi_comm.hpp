@@ -3,6 +3,7 @@
 // MPI (-DSPH_WITH_MPI=OFF) links src/parallel/serial_world.cpp instead.
 
 #include <memory>
+#include <string>
 
 #include "sph/parallel/comm.hpp"
 
@@ -13,6 +14,10 @@ namespace sph {
 /// MPI is finalised when the returned object is destroyed. A build without MPI refuses to run as
 /// one of several processes (std::runtime_error): each would write the same files.
 std::unique_ptr<Comm> make_world_comm(int& argc, char**& argv);
+
+/// The MPI library this build runs with, in a few words ("Open MPI v4.1.4, ..."), or that it has
+/// none. Needs no MPI_Init.
+std::string mpi_library();
 
 /// Whether an MPI launcher started this process: launchers set variables in every process they
 /// start (Open MPI, PMIx, MPICH/Hydra, Slurm).

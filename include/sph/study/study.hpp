@@ -56,7 +56,7 @@ std::string number(double value, int digits = 4);
 /// (creating the page or appending the markers when absent), leaving the hand-written rest alone.
 void replace_generated(const std::filesystem::path& page, const std::string& name, const std::string& content);
 
-/// Build type, processor and date, for the note under a generated table.
+/// Build type and processor, for the note under a generated table.
 std::string machine_note();
 
 }  // namespace sph::study
