@@ -69,7 +69,9 @@ sph::Observers make_observers(const sph::RunConfig& config, sph::VisualOutputs& 
     observers.push_back(std::make_unique<sph::RunReport>(dir / "run.json", visuals, restarted_from));
     observers.push_back(std::make_unique<sph::LimitWarning>());
     observers.push_back(std::make_unique<sph::LongRunNote>());
-    if (!config.quiet) observers.push_back(std::make_unique<sph::Progress>(isatty(STDERR_FILENO), dir.string()));
+    if (!config.quiet) {
+        observers.push_back(std::make_unique<sph::Progress>(isatty(STDERR_FILENO), config.progress_every, dir.string()));
+    }
     return observers;
 }
 

@@ -9,6 +9,7 @@
 #include <vtkRenderingOpenGLConfigure.h>
 #include <vtkVersion.h>
 
+#include "sph/io/progress.hpp"
 #include "sph/render/headless_display.hpp"
 #include "sph/render/movie.hpp"
 #include "visual_pipeline.hpp"
@@ -75,7 +76,10 @@ public:
         if (wanted_.stream) pipeline_->finish_movie();
         if (!wanted_.frames) return;
         // The command the user is shown is the one --movie runs.
-        if (!config_.quiet) std::fprintf(stderr, "frames: %s\n", render::movie_command(config_.output_dir).c_str());
+        if (!config_.quiet) {
+            end_progress_line();
+            std::fprintf(stderr, "frames: %s\n", render::movie_command(config_.output_dir).c_str());
+        }
         if (config_.movie) render::make_movie(config_.output_dir);
     }
 

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
+#include <exception>
+#include <string>
 
 #include "sph/io/case_lookup.hpp"
 #include "sph/io/checkpoint_file.hpp"
@@ -20,6 +23,9 @@ OptionTable run_options() {
                        {"case", OptionSpec::value, "NAME|PATH", "scene: a name from cases/ or a path to an .ini file"},
                        {"output", OptionSpec::value, "DIR", "output folder (default: output/<scene name>)"},
                        {"quiet", OptionSpec::flag, "", "no progress line and no summary"},
+                       {"progress-every", OptionSpec::value, "SECONDS",
+                        "when stderr is no terminal (batch jobs, mpirun): a progress line every SECONDS of wall "
+                        "time (default 10)"},
                        {"movie", OptionSpec::flag, "",
                         "assemble the frames into movie.mp4 with ffmpeg at the end (without frames in outputs: "
                         "stream them into ffmpeg as they are rendered)"},
@@ -108,6 +114,18 @@ RunConfig load_run_config(const std::vector<std::string>& given) {
         }
     }
     config.quiet = command_line.count("quiet") > 0;
+    if (const auto every = command_line.find("progress-every"); every != command_line.end()) {
+        const std::string& text = every->second.front().text;
+        std::size_t used = 0;
+        try {
+            config.progress_every = std::stod(text, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        if (used == 0 || used != text.size() || !(config.progress_every > 0) || !std::isfinite(config.progress_every)) {
+            throw ConfigError("--progress-every: expected a number of seconds > 0, got '" + text + "'");
+        }
+    }
     config.movie = command_line.count("movie") > 0;
     config.encoders = thread_count(command_line, "encoders");
     config.threads = thread_count(command_line, "threads");

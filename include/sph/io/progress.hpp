@@ -7,11 +7,17 @@
 
 namespace sph {
 
-/// The progress line on stderr (only when stderr is a terminal) and the summary at the end: what
-/// the run cost and the proxies of its accuracy. The run's clock starts at construction.
+/// Ends the progress line on the terminal, if one is showing, so that a message written next
+/// starts a line of its own. Every message written while a run goes calls it first.
+void end_progress_line();
+
+/// Progress on stderr and the summary at the end: what the run cost and the proxies of its
+/// accuracy. On a terminal a line rewritten in place four times a second, cut to the terminal's
+/// width; elsewhere (a batch job, mpirun, a file) a line of its own every `plain_every` seconds.
+/// The run's clock starts at construction.
 class Progress final : public Observer {
 public:
-    Progress(bool live_line, std::string output_dir);
+    Progress(bool live_line, double plain_every, std::string output_dir);
     void observe(const RunView& run) override;
     void finish(const RunView& run) override;
     void resume(const RunView& run, const std::string&) override { steps_before_ = run.clock().steps; }
@@ -20,6 +26,7 @@ private:
     using Clock = std::chrono::steady_clock;
     long steps_before_ = 0;  // of a restarted run, taken before this process started
     bool live_line_;
+    double plain_every_;
     std::string output_dir_;
     Clock::time_point started_, last_line_;
 };

@@ -15,6 +15,7 @@ struct RunConfig {
     Scene scene;
     std::filesystem::path output_dir;
     bool quiet = false;
+    double progress_every = 10.0;  ///< --progress-every: seconds between progress lines off a terminal
     bool movie = false;  ///< --movie: run ffmpeg on the frames at the end
     /// --encoders: threads that encode and write frames; 0: the cores this process may use, less one.
     unsigned encoders = 0;
