@@ -16,6 +16,9 @@ option(SPH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SPH_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
 
 include(GNUInstallDirs)
+# An installed binary keeps the paths of libraries outside the system's folders (a VTK built
+# with OSMesa in .cache/): without them it could not start.
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)

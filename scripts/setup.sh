@@ -29,6 +29,7 @@ echo "setup: updating the package lists (apt-get update)" >&2
 # With their dependencies these are a few hundred packages and take minutes: apt's own line for
 # each package it sets up is the progress, one short line each.
 echo "setup: downloading and installing (apt-get install); each package is listed as it is set up" >&2
-DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}" |
+# env after sudo: sudo would drop a variable set before it, and debconf would ask questions.
+"${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends "${missing[@]}" |
   sed -n 's/^Setting up \([^ ]*\).*/setup:   \1/p' >&2
 echo "setup: done" >&2

@@ -48,11 +48,12 @@ add_library(sph_core
   io/text.cpp
 )
 target_include_directories(sph_core PUBLIC ${PROJECT_SOURCE_DIR}/include)
+file(RELATIVE_PATH datadir_from_bindir ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR})
 target_link_libraries(sph_core PRIVATE Boost::program_options nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(sph_core PRIVATE
   SPH_SOURCE_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
   SPH_INSTALLED_CASES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/sph-vis/cases"
-  SPH_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}"
+  SPH_DATADIR_FROM_BINDIR="${datadir_from_bindir}"
   SPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 # The world communicator: MPI in its own library, so that the core and its tests never need MPI;
@@ -95,8 +96,7 @@ target_compile_definitions(sph_study PRIVATE SPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}
 if(SPH_WITH_VTK)
   add_executable(sph-study study/main.cpp study/stability_map.cpp study/accuracy.cpp)
   target_link_libraries(sph-study PRIVATE sph_study sph_render)
-  target_compile_definitions(sph-study PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    SPH_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}")
+  target_compile_definitions(sph-study PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(sph-study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   install(TARGETS sph-study)
   install(FILES ${PROJECT_SOURCE_DIR}/tests/data/martin_moyce_1952_surge_front.csv

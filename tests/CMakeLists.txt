@@ -36,7 +36,7 @@ if(SPH_WITH_VTK AND NOT SPH_VTK_HAS_OSMESA)
   add_test(NAME osmesa_preset_refuses_a_vtk_without_osmesa
            COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DVTK_DIR=${VTK_DIR}
                    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/osmesa-refusal -P ${CMAKE_CURRENT_SOURCE_DIR}/check_osmesa_refusal.cmake)
-  set_tests_properties(osmesa_preset_refuses_a_vtk_without_osmesa PROPERTIES LABELS unit)
+  set_tests_properties(osmesa_preset_refuses_a_vtk_without_osmesa PROPERTIES LABELS cli)
 endif()
 
 # Writes tests/data/oracle_energies.txt from the all-pairs oracle run (about 15 s); built with
@@ -45,12 +45,15 @@ add_executable(sph-oracle-references make_oracle_references.cpp)
 target_link_libraries(sph-oracle-references PRIVATE sph_core)
 
 # End-to-end tests: they run the sph-vis executable as a user would.
-add_executable(sph_cli_tests test_cli.cpp test_restart_cli.cpp)
+add_executable(sph_cli_tests test_cli.cpp test_restart_cli.cpp test_user_cli.cpp)
 target_link_libraries(sph_cli_tests PRIVATE sph_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sph_cli_tests PRIVATE SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>"
   SPH_BUILT_WITH_VTK=$<BOOL:${SPH_WITH_VTK}> SPH_BUILT_WITH_MPI=$<BOOL:${SPH_WITH_MPI}>
   SPH_CMAKE_COMMAND="${CMAKE_COMMAND}" SPH_BUILD_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(sph_cli_tests sph-vis)
+if(SPH_WITH_VTK)
+  add_dependencies(sph_cli_tests sph-study)  # installed and run by the install test
+endif()
 gtest_discover_tests(sph_cli_tests PROPERTIES LABELS cli)
 
 # The stiff and extreme scenes of cases/, each in adaptive and in fixed mode.

@@ -108,4 +108,13 @@ protected:
     std::filesystem::path dir_;
 };
 
+#ifdef SPH_VIS_EXECUTABLE
+/// A CommandTest whose run(args) runs sph-vis.
+class VisCommandTest : public CommandTest {
+protected:
+    using CommandTest::run;
+    Result run(const std::vector<std::string>& args) const { return CommandTest::run(SPH_VIS_EXECUTABLE, args); }
+};
+#endif
+
 }  // namespace sph::testing

@@ -69,7 +69,7 @@ std::array<double, 2> default_range(const Scene& scene, const Particles& initial
 VisualPipeline::VisualPipeline(const RunConfig& config, Wanted wanted)
     : config_(config), wanted_(wanted), pvd_(config.output_dir / "particles.pvd") {
     // VTK's own threads (TBB) left out, unless the user chose otherwise: the encoders already
-    // share the cores the solver leaves, and a .vtp's range computations over a few thousand
+    // share the cores with the solver, and a .vtp's range computations over a few thousand
     // values cost more to hand out than to do (a TBB thread spun beside every run with .vtp
     // files). Read by VTK when it first runs a parallel loop, which is after this.
     setenv("VTK_SMP_BACKEND_IN_USE", "Sequential", 0);
@@ -118,11 +118,15 @@ void VisualPipeline::snapshot(Particles all, double time) {
     }
     auto samples =
         config_.scene.visuals.refresh_energy_plot && wanted_.plot ? samples_ : std::vector<render::EnergySample>{};
-    submit([this, all = std::make_shared<const Particles>(std::move(all)), time, frame = frame_++,
-            samples = std::move(samples)] {
+    const bool waited = submit([this, all = std::make_shared<const Particles>(std::move(all)), time,
+                                frame = frame_++, samples = std::move(samples)] {
         write(all, time, frame);
         if (!samples.empty()) plot(samples);
+        first_snapshot_out_.store(true);
     });
+    // A wait while the first snapshot was still being made is the render thread setting up (its
+    // window, context and shaders: a few hundred ms on llvmpipe), not a pace it cannot keep.
+    if (waited && first_snapshot_out_.load() && falling_behind_) std::exchange(falling_behind_, nullptr)();
 }
 
 void VisualPipeline::submit_plot() {
@@ -221,11 +225,11 @@ void VisualPipeline::clear_series_from(long first) {
     series_cleared_ = true;
 }
 
-void VisualPipeline::submit(render::OutputWorker::Job job) {
+bool VisualPipeline::submit(render::OutputWorker::Job job) {
     const auto start = Clock::now();
     const bool waited = worker_->submit(std::move(job));
     count([&](Statistics& s) { s.waiting_seconds += seconds_since(start); });
-    if (waited && falling_behind_) std::exchange(falling_behind_, nullptr)();
+    return waited;
 }
 
 void VisualPipeline::write(const std::shared_ptr<const Particles>& all, double time, long frame) {

@@ -1,6 +1,7 @@
 #pragma once
 // The VTK outputs' machinery on rank 0, behind the observers of visual_outputs.cpp.
 
+#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -61,7 +62,8 @@ public:
 
     void submit_plot();
 
-    // `act` runs once, the first time a snapshot has to wait for the render thread.
+    // `act` runs once, the first time a snapshot has to wait for the render thread after the
+    // first snapshot is out.
     void when_falling_behind(std::function<void()> act) { falling_behind_ = std::move(act); }
 
     // What the series needs to continue after a restart: the next frame's number, the colour
@@ -87,7 +89,8 @@ private:
     // checkpoint a run continues from): they would join this run's series.
     void clear_series_from(long first);
 
-    void submit(render::OutputWorker::Job job);
+    // Returns whether it had to wait for the render thread.
+    bool submit(render::OutputWorker::Job job);
 
     // On the worker thread: the only thread that touches VTK. The frame's pixels go to an
     // encoder, so that the next frame renders while this one is encoded and written.
@@ -117,6 +120,7 @@ private:
     long frame_ = 0;
     bool series_cleared_ = false;
     std::function<void()> falling_behind_;
+    std::atomic<bool> first_snapshot_out_{false};  // set on the render thread
     std::unique_ptr<render::MovieStream> movie_;  // fed by the render thread
     std::mutex spare_mutex_;
     std::vector<render::RgbImage> spare_images_;

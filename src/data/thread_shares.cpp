@@ -66,11 +66,15 @@ public:
 
 private:
     void work(std::size_t share, std::uint32_t seen) {
+        bool had_a_share = true;
         for (;;) {
-            wait_while(generation_, seen);
+            // A worker the last call did not need (the solver gave a core to the output) sleeps at
+            // once instead of spinning beside the threads that have work.
+            wait_while(generation_, seen, had_a_share);
             ++seen;  // the next generation: a call waits for every worker before the one after it
             if (stopping_.load(std::memory_order_relaxed)) return;
-            if (share < shares_.load(std::memory_order_relaxed)) run_share(share);
+            had_a_share = share < shares_.load(std::memory_order_relaxed);
+            if (had_a_share) run_share(share);
             if (remaining_.fetch_sub(1, std::memory_order_acq_rel) == 1) remaining_.notify_one();
         }
     }
@@ -89,15 +93,15 @@ private:
     // the core 300 times (0.3 ms when nothing else wants it), then sleeps. The yields matter on a
     // machine with more threads than cores (ranks beside each other, other jobs): a thread that
     // only spun would hold the core that the thread it waits for needs, and a step of small
-    // shares then took milliseconds.
-    static void wait_while(const std::atomic<std::uint32_t>& value, std::uint32_t old) {
-        for (int spin = 0; spin < 1000; ++spin) {
+    // shares then took milliseconds. Not `eager`: sleeps at once.
+    static void wait_while(const std::atomic<std::uint32_t>& value, std::uint32_t old, bool eager = true) {
+        for (int spin = 0; eager && spin < 1000; ++spin) {
             if (value.load(std::memory_order_acquire) != old) return;
 #if defined(__x86_64__) || defined(__i386__)
             __builtin_ia32_pause();
 #endif
         }
-        for (int turn = 0; turn < 300; ++turn) {
+        for (int turn = 0; eager && turn < 300; ++turn) {
             if (value.load(std::memory_order_acquire) != old) return;
             std::this_thread::yield();
         }

@@ -14,11 +14,17 @@ const std::vector<std::string>& coursework_cases() {
     return names;
 }
 
-std::vector<std::filesystem::path> case_search_path() {
-    std::vector<std::filesystem::path> dirs;
+std::filesystem::path installed_share(const std::string& what) {
     std::error_code unreadable;
     const auto executable = std::filesystem::read_symlink("/proc/self/exe", unreadable);
-    if (!unreadable) dirs.push_back(executable.parent_path().parent_path() / SPH_INSTALL_DATADIR / "sph-vis" / "cases");
+    if (unreadable) return {};
+    // SPH_DATADIR_FROM_BINDIR: the share folder seen from the bin folder ("../share").
+    return (executable.parent_path() / SPH_DATADIR_FROM_BINDIR / "sph-vis" / what).lexically_normal();
+}
+
+std::vector<std::filesystem::path> case_search_path() {
+    std::vector<std::filesystem::path> dirs;
+    if (auto beside = installed_share("cases"); !beside.empty()) dirs.push_back(std::move(beside));
     for (const std::filesystem::path dir : {SPH_SOURCE_CASES_DIR, SPH_INSTALLED_CASES_DIR}) {
         if (std::find(dirs.begin(), dirs.end(), dir) == dirs.end()) dirs.push_back(dir);
     }

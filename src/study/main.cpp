@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sph/io/case_lookup.hpp"
 #include "sph/io/options.hpp"
 
 namespace sph::study {
@@ -23,11 +24,8 @@ const fs::path source_docs = fs::path(SPH_SOURCE_DIR) / "docs";
 // The measured data: installed beside the executable (<prefix>/share/sph-vis/data for
 // <prefix>/bin/sph-study), else the source tree's tests/data.
 fs::path default_data_dir() {
-    std::error_code unreadable;
-    const fs::path executable = fs::read_symlink("/proc/self/exe", unreadable);
-    if (!unreadable) {
-        const fs::path installed = executable.parent_path().parent_path() / SPH_INSTALL_DATADIR / "sph-vis" / "data";
-        if (fs::is_directory(installed)) return installed;
+    if (const fs::path installed = sph::installed_share("data"); !installed.empty() && fs::is_directory(installed)) {
+        return installed;
     }
     return fs::path(SPH_SOURCE_DIR) / "tests" / "data";
 }

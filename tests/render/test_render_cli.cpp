@@ -273,10 +273,11 @@ TEST_F(RenderCli, FramesAreTheSameBytesWithAnyNumberOfEncodersAndThePlotNeedsNoD
 }
 
 TEST_F(RenderCli, TheSolverGivesTheOutputACoreOfItsOwnOnceFramesFallBehind) {
-    // A run with no snapshots shows the default; a frame at every step cannot keep up with 651
-    // particles, so that run ends one thread short of it, with the same files as one that had
-    // that many from the start.
-    const std::vector<std::string> scene = {"--case", "block-drop", "--T", "0.02", "--frame-size", "200x150", "--quiet"};
+    // A run with no snapshots shows the default; a frame at every step cannot keep up with 10,000
+    // particles (enough for two threads' shares), so that run ends one thread short of it, with
+    // the same files as one that had that many from the start.
+    const std::vector<std::string> scene = {"--case", "dam-break", "--h",           "0.002",   "--dt",   "2e-5",
+                                            "--T",    "0.002",     "--frame-size", "200x150", "--quiet"};
     const auto threads_of = [&](const std::string& name, std::vector<std::string> extra) {
         std::vector<std::string> args = scene;
         extra.insert(extra.end(), {"--output", (dir_ / name).string()});

@@ -38,7 +38,8 @@ public:
     void split(const CellGrid& grid);
 
     const Threading& threading() const { return threading_; }
-    /// From the next split on; the results do not depend on it (above).
+    /// For every stage from now on (the next split makes the bands); the results do not depend
+    /// on it (above).
     void set_threads(std::size_t threads) { threading_.threads = threads; }
 
     std::size_t size() const { return count_; }

@@ -32,7 +32,8 @@ public:
     /// Figures for run.json, read after the run (seconds, counts), in a stable order.
     virtual std::vector<std::pair<std::string, double>> statistics() const = 0;
     /// `act` runs once, on the solver's thread between steps, the first time a snapshot has to
-    /// wait for the output of earlier ones. Before add_observers.
+    /// wait for the output of earlier ones (once the first is out: before, the render thread is
+    /// still setting up). Before add_observers.
     virtual void when_output_falls_behind(std::function<void()> act) { (void)act; }
 };
 

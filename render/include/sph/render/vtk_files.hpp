@@ -45,12 +45,17 @@ public:
         writer->InitializeObjectBase();
         return writer;
     }
-    /// Write() into `out`; VTK's return code.
+    /// Write() into `out`; VTK's return code. The writer keeps no pointer to `out` after.
     int write_into(std::ostream& out) {
         this->Stream = &out;
-        const int result = this->Write();
-        this->Stream = nullptr;
-        return result;
+        try {
+            const int result = this->Write();
+            this->Stream = nullptr;
+            return result;
+        } catch (...) {
+            this->Stream = nullptr;
+            throw;
+        }
     }
 };
 
@@ -68,7 +73,13 @@ void write_whole(StreamedWriter<Writer>& writer, const std::filesystem::path& fi
     vtkNew<VtkMessageCatcher> quiet;
     quiet->watch(writer);
     quiet->watch(*writer.GetExecutive());  // which reports the writer's failure again
-    const bool written = writer.write_into(out) == 1;
+    bool written = false;
+    try {
+        written = writer.write_into(out) == 1;
+    } catch (...) {
+        text = std::move(out).str();  // the buffer back, for the next file
+        throw;
+    }
     const unsigned long code = writer.GetErrorCode();
     text = std::move(out).str();
     if (!written || code != 0)
