@@ -53,8 +53,7 @@ target_link_libraries(sph_core PRIVATE Boost::program_options nlohmann_json::nlo
 target_compile_definitions(sph_core PRIVATE
   SPH_SOURCE_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
   SPH_INSTALLED_CASES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/sph-vis/cases"
-  SPH_DATADIR_FROM_BINDIR="${datadir_from_bindir}"
-  SPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+  SPH_DATADIR_FROM_BINDIR="${datadir_from_bindir}")
 
 # The world communicator: MPI in its own library, so that the core and its tests never need MPI;
 # a build without MPI runs on one rank.

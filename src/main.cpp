@@ -57,8 +57,13 @@ void report(const sph::Comm& comm, const char* message) {
     }
 }
 
+// What this program is, for --version and run.json.
+sph::Provenance provenance(const std::vector<std::string>& args) {
+    return {SPH_VERSION, SPH_COMMIT, SPH_BUILD_TYPE, sph::visual_outputs_build(), sph::mpi_library(), args};
+}
+
 sph::Observers make_observers(const sph::RunConfig& config, sph::VisualOutputs& visuals,
-                              const std::filesystem::path& restarted_from) {
+                              const std::filesystem::path& restarted_from, const std::vector<std::string>& args) {
     sph::Observers observers;
     const auto& dir = config.output_dir;
     if (config.scene.outputs.has(sph::Output::energy)) observers.push_back(std::make_unique<sph::EnergyLog>(dir / "energy.txt"));
@@ -66,7 +71,7 @@ sph::Observers make_observers(const sph::RunConfig& config, sph::VisualOutputs& 
     if (config.scene.exclude) observers.push_back(std::make_unique<sph::ExclusionLog>(dir / "excluded.txt"));
     visuals.add_observers(observers);
     // After the others: it reports what they did.
-    observers.push_back(std::make_unique<sph::RunReport>(dir / "run.json", visuals, restarted_from));
+    observers.push_back(std::make_unique<sph::RunReport>(dir / "run.json", visuals, provenance(args), restarted_from));
     observers.push_back(std::make_unique<sph::LimitWarning>());
     observers.push_back(std::make_unique<sph::LongRunNote>());
     if (!config.quiet) {
@@ -111,8 +116,9 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
     if (!read_on_every_rank(comm, [&] { config = sph::load_run_config(args); })) return exit_bad_input;
     if (config.version) {
         if (comm.rank() == 0) {
-            std::printf("sph-vis %s (commit %s, %s build)\n%s\n%s\n", SPH_VERSION, SPH_COMMIT, SPH_BUILD_TYPE,
-                        sph::visual_outputs_build().c_str(), sph::mpi_library().c_str());
+            const sph::Provenance program = provenance({});
+            std::printf("sph-vis %s (commit %s, %s build)\n%s\n%s\n", program.version.c_str(), program.commit.c_str(),
+                        program.build_type.c_str(), program.rendering.c_str(), program.mpi.c_str());
         }
         return 0;
     }
@@ -163,7 +169,7 @@ int run(sph::Comm& comm, const std::vector<std::string>& args) {
         });
         if (comm.size() == 1 ? !busy.empty() : comm.any(!busy.empty())) throw sph::ConfigError(busy);
         if (restart) simulation.resume(restart->state);
-        auto observers = make_observers(config, *visuals, restart_file);
+        auto observers = make_observers(config, *visuals, restart_file, args);
         sph::RunControl control;
         control.checkpoint_every = config.scene.checkpoint_every;
         control.write_checkpoint = [&](const sph::Simulation& state, const sph::NamedValues& observer_states) {

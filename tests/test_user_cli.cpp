@@ -2,6 +2,8 @@
 // installed tree run from elsewhere.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <regex>
 #include <sstream>
 
@@ -88,6 +90,27 @@ TEST_F(UserCli, VersionNamesTheCommitAndWhatTheBuildRunsWithAndDashHIsHelp) {
     ASSERT_EQ(help.exit_code, 0) << help.err;
     EXPECT_EQ(help.out, run({"--help"}).out);
     EXPECT_EQ(help.out.rfind("Usage: sph-vis", 0), 0u) << help.out;
+}
+
+// run.json says what made the run: the program as --version names it, the command line, the host
+// and the box.
+TEST_F(UserCli, RunJsonNamesTheProgramTheCommandLineTheHostAndTheBox) {
+    const std::vector<std::string> args = {"--case", "four-particles", "--T", "0.01", "--quiet", "--outputs", "energy",
+                                           "--output", (dir_ / "out").string()};
+    ASSERT_EQ(run(args).exit_code, 0);
+    const auto report = nlohmann::json::parse(read_file(dir_ / "out" / "run.json"));
+    const std::string version = run({"--version"}).out;
+    const auto& program = report["program"];
+    EXPECT_EQ(version.substr(0, version.find('\n')), "sph-vis " + program["version"].get<std::string>() + " (commit " +
+                                                         program["commit"].get<std::string>() + ", " +
+                                                         program["build_type"].get<std::string>() + " build)");
+    EXPECT_NE(version.find(program["rendering"].get<std::string>()), std::string::npos) << version;
+    EXPECT_NE(version.find(program["mpi"].get<std::string>()), std::string::npos) << version;
+    EXPECT_EQ(report["command_line"].get<std::vector<std::string>>(), args);
+    char host[256] = "";
+    ASSERT_EQ(gethostname(host, sizeof host - 1), 0);
+    EXPECT_EQ(report["host"].get<std::string>(), host);
+    EXPECT_EQ(report["box"], nlohmann::json({{"x0", 0.0}, {"x1", 1.0}, {"y0", 0.0}, {"y1", 1.0}}));
 }
 
 // An installed tree, moved to another prefix and run from another folder: sph-vis finds the cases

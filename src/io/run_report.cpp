@@ -1,5 +1,7 @@
 #include "sph/io/run_report.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -47,8 +49,16 @@ void RunReport::write(const RunView& run, const char* outcome) {
     const double particle_steps = static_cast<double>(run.particle_count()) * (run.clock().steps - restart_steps_);
 
     nlohmann::ordered_json report;
+    report["program"] = {{"version", provenance_.version},     {"commit", provenance_.commit},
+                         {"build_type", provenance_.build_type}, {"rendering", provenance_.rendering},
+                         {"mpi", provenance_.mpi}};
+    report["command_line"] = provenance_.command_line;
+    char host[256] = "";
+    if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+    report["host"] = std::string(host);
     report["scene"] = scene.name;
     report["case_file"] = scene.source_file;
+    report["box"] = {{"x0", scene.box.x0}, {"x1", scene.box.x1}, {"y0", scene.box.y0}, {"y1", scene.box.y1}};
     report["parameters"] = {{"k", p.k}, {"rho0", p.rho0}, {"mu", p.mu}, {"g", p.g},
                             {"h", p.h}, {"e", p.e},       {"dt", p.dt}, {"T", p.T}};
     report["walls"] = std::string(to_string(scene.walls));
@@ -142,7 +152,6 @@ void RunReport::write(const RunView& run, const char* outcome) {
     rendering["mode"] = visuals_.render_mode();
     for (const auto& [name, value] : visuals_.statistics()) rendering[name] = value;
     report["rendering"] = rendering;
-    report["build_type"] = SPH_BUILD_TYPE;
 
     // Names and paths come from the user and need not be UTF-8: such bytes become U+FFFD (as
     // valid_utf8 does) rather than end a finished run with a JSON error.
