@@ -59,7 +59,9 @@ void report(const sph::Comm& comm, const char* message) {
 
 // What this program is, for --version and run.json.
 sph::Provenance provenance(const std::vector<std::string>& args) {
-    return {SPH_VERSION, SPH_COMMIT, SPH_BUILD_TYPE, sph::visual_outputs_build(), sph::mpi_library(), args};
+    char host[256] = "";
+    if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+    return {SPH_VERSION, SPH_COMMIT, SPH_BUILD_TYPE, sph::visual_outputs_build(), sph::mpi_library(), args, host};
 }
 
 sph::Observers make_observers(const sph::RunConfig& config, sph::VisualOutputs& visuals,

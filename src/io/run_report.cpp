@@ -1,7 +1,5 @@
 #include "sph/io/run_report.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -53,9 +51,7 @@ void RunReport::write(const RunView& run, const char* outcome) {
                          {"build_type", provenance_.build_type}, {"rendering", provenance_.rendering},
                          {"mpi", provenance_.mpi}};
     report["command_line"] = provenance_.command_line;
-    char host[256] = "";
-    if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
-    report["host"] = std::string(host);
+    report["host"] = provenance_.host;
     report["scene"] = scene.name;
     report["case_file"] = scene.source_file;
     report["box"] = {{"x0", scene.box.x0}, {"x1", scene.box.x1}, {"y0", scene.box.y0}, {"y1", scene.box.y1}};

@@ -16,6 +16,7 @@ struct Provenance {
     std::string rendering;  ///< visual_outputs_build()
     std::string mpi;        ///< mpi_library()
     std::vector<std::string> command_line;  ///< the arguments after the program's name
+    std::string host;                       ///< the machine rank 0 runs on
 };
 
 /// run.json: the resolved parameters, the size and cost of the run and the time of every stage.
