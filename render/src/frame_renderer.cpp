@@ -137,9 +137,9 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     camera->SetClippingRange(1.0, 20.0);
 
     // Radius h / 2, so that particles at rest spacing h touch; never below one pixel. Discs at
-    // that floor are drawn as points two pixels wide: the same pixels to the eye, and a third
-    // of the frame's time at 102,400 particles (llvmpipe rasterises a point for less than a
-    // splat's triangle).
+    // that floor are drawn as points two pixels wide: the same to the eye, and half the frame's
+    // time at 102,400 particles (25 against 52 ms rendered and read back, sph-bench-output):
+    // llvmpipe rasterises a point for less than a splat's triangle.
     const double radius = std::max(0.5 * style.h, world_per_pixel);
     vtkPolyDataMapper* particle_mapper = p.discs;
     if (0.5 * style.h < world_per_pixel) {
