@@ -29,10 +29,15 @@ pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 
 add_library(sph_render
   src/chart.cpp
+  src/colour_bar.cpp
+  src/colour_map.cpp
+  src/colour_map_tables.cpp
   src/energy_plot.cpp
+  src/fonts.cpp
   src/frame_renderer.cpp
   src/headless_display.cpp
   src/movie.cpp
+  src/nice_scale.cpp
   src/output_worker.cpp
   src/pixel_rows.cpp
   src/png_file.cpp
@@ -47,4 +52,13 @@ if(X11_FOUND)
   target_link_libraries(sph_render PRIVATE X11::X11 X11::Xau)
 endif()
 vtk_module_autoinit(TARGETS sph_render MODULES ${VTK_LIBRARIES})
+# The typeface of frames and charts (Debian: fonts-dejavu-core): VTK's own Arial has no square
+# brackets, which the units are written in.
+find_file(SPH_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu PATH_SUFFIXES dejavu)
+if(SPH_FONT_FILE)
+  target_compile_definitions(sph_render PRIVATE SPH_FONT_FILE="${SPH_FONT_FILE}")
+else()
+  message(WARNING "DejaVuSans.ttf not found (Debian: fonts-dejavu-core): frames and charts fall back to "
+    "VTK's Arial, which draws square brackets as round ones")
+endif()
 

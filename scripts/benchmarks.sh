@@ -60,7 +60,7 @@ for trial in 1 2 3 4 5; do
   "$build/sph-vis" --case dam-break --h 0.000625 --dt 6.25e-6 --T 0.0025 --quiet \
     --outputs energy positions --output "$work/insitu-off-$trial"
   "$build/sph-vis" --case dam-break --h 0.000625 --dt 6.25e-6 --T 0.0025 --quiet \
-    --frame-every 50 --output "$work/insitu-on-$trial"
+    --frame-every 50 --frame-size 1024x1024 --output "$work/insitu-on-$trial"
 done
 
 # Frames at the solver's pace: the block drop with 401 frames at 1024 x 1024, with only
@@ -71,7 +71,7 @@ for trial in 1 2 3; do
     case $kind in
       plain) extra=(--outputs energy positions) ;;
       plot) extra=() ;;
-      frames) extra=(--frame-every 50) ;;
+      frames) extra=(--frame-every 50 --frame-size 1024x1024) ;;
     esac
     { time "$build/sph-vis" --case block-drop "${extra[@]}" --quiet --output "$work/pace-$kind-$trial" ; } \
       2>"$work/pace-$kind-$trial.seconds"

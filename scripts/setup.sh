@@ -9,6 +9,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   openmpi-bin libopenmpi-dev
   libvtk9-dev libisal-dev xvfb ffmpeg
+  fonts-dejavu-core  # the typeface of frames and charts
   procps  # pgrep and pkill, for the tests that signal runs and their children
   hyperfine
 )

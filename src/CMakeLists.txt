@@ -33,6 +33,7 @@ add_library(sph_core
   io/energy_log.cpp
   io/exclusion_log.cpp
   io/files.cpp
+  io/frame_layout.cpp
   io/line_file.cpp
   io/number_format.cpp
   io/options.cpp

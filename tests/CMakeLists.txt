@@ -9,6 +9,7 @@ add_executable(sph_unit_tests
   test_decomposition.cpp
   test_domain.cpp
   test_exact_sum.cpp
+  test_frame_layout.cpp
   test_initial_conditions.cpp
   test_kernels.cpp
   test_accuracy.cpp
@@ -86,7 +87,7 @@ endif()
 
 # Headless render checks (build with VTK only).
 if(SPH_WITH_VTK)
-  add_executable(sph_render_tests render/test_render.cpp)
+  add_executable(sph_render_tests render/test_render.cpp render/test_frames.cpp)
   target_link_libraries(sph_render_tests PRIVATE sph_render GTest::gtest)
   find_package(X11)
   if(X11_FOUND)

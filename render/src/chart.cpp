@@ -13,6 +13,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "sph/render/nice_scale.hpp"
+#include "fonts.hpp"
 #include "sph/render/png_file.hpp"
 
 // Charts are drawn on the CPU: the text by VTK's FreeType renderer, the strokes as coverage
@@ -119,7 +121,7 @@ Text render_text(const std::string& text, int size, bool bold = false, bool vert
     Text rendered;
     if (text.empty()) return rendered;
     vtkNew<vtkTextProperty> style;
-    style->SetFontFamilyToArial();
+    use_text_font(style);
     style->SetFontSize(size);
     style->SetBold(bold);
     style->SetColor(ink[0] / 255.0, ink[1] / 255.0, ink[2] / 255.0);
@@ -158,16 +160,6 @@ struct Axis {
     std::vector<std::string> labels;
 };
 
-std::string tick_label(double value, int decimals) {
-    char text[32];
-    if (value != 0 && (std::abs(value) >= 1e5 || std::abs(value) < 1e-4)) {
-        std::snprintf(text, sizeof text, "%.3g", value);
-    } else {
-        std::snprintf(text, sizeof text, "%.*f", decimals, value);
-    }
-    return text;
-}
-
 // Ticks at 1, 2 or 5 times a power of ten (decades on a log axis), the range widened to them.
 Axis make_axis(double lo, double hi, bool log) {
     Axis axis;
@@ -186,21 +178,11 @@ Axis make_axis(double lo, double hi, bool log) {
         }
         return axis;
     }
-    if (hi - lo < 1e-12 * std::max(std::abs(lo), std::abs(hi)) || hi == lo) {
-        const double spread = lo != 0 ? 0.1 * std::abs(lo) : 1.0;
-        lo -= spread;
-        hi += spread;
-    }
-    const double raw = (hi - lo) / 6, magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-    const double fraction = raw / magnitude;
-    const double step = (fraction < 1.5 ? 1 : fraction < 3 ? 2 : fraction < 7 ? 5 : 10) * magnitude;
-    axis.lo = std::floor(lo / step) * step;
-    axis.hi = std::ceil(hi / step) * step;
-    const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step))));
-    for (double k = std::round(axis.lo / step); k <= std::round(axis.hi / step); ++k) {
-        axis.ticks.push_back(k * step);
-        axis.labels.push_back(tick_label(k * step == 0 ? 0.0 : k * step, decimals));
-    }
+    const NiceScale scale = nice_scale(lo, hi, 6, true);
+    axis.lo = scale.lo;
+    axis.hi = scale.hi;
+    axis.ticks = scale.ticks;
+    axis.labels = scale.labels;
     return axis;
 }
 
@@ -236,8 +218,11 @@ std::vector<std::array<double, 2>> line_pixels(const std::vector<std::array<doub
 RgbImage draw_chart(const Chart& spec) {
     if (spec.width < 8 || spec.height < 8) throw std::runtime_error("chart: at least 8 x 8 pixels");
     Canvas canvas(spec.width, spec.height);
-    const int label_size = std::max(9, spec.height / 60), title_size = std::max(12, spec.height / 40);
-    const int axis_title_size = std::max(10, spec.height / 50), pad = std::max(6, spec.height / 90);
+    // Text sized to the canvas, but by its width on a wide one, so that a 16:9 plot's legend and
+    // labels read at 100 % (15 pixels at 1024 x 576).
+    const double base = std::min(1.0 * spec.width, 1.5 * spec.height);
+    const int label_size = std::max(10, static_cast<int>(base / 55)), title_size = std::max(12, static_cast<int>(base / 40));
+    const int axis_title_size = std::max(10, static_cast<int>(base / 48)), pad = std::max(6, static_cast<int>(base / 90));
 
     // Ranges over the finite values (positive ones on a log axis).
     const auto range_of = [&](std::vector<double> Series::*values, bool log) {

@@ -3,7 +3,11 @@
 #include "sph/data/names.hpp"
 #include "sph/io/files.hpp"
 #include "sph/render/headless_display.hpp"
+#include "sph/io/frame_layout.hpp"
+#include "sph/render/nice_scale.hpp"
 #include "sph/render/vtk_files.hpp"
+#include "colour_bar.hpp"
+#include "fonts.hpp"
 #include "pixel_rows.hpp"
 
 #include <vtkActor.h>
@@ -12,7 +16,6 @@
 #include <vtkDoubleArray.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
-#include <vtkOutlineSource.h>
 #include <vtkPointData.h>
 #include <vtkPointGaussianMapper.h>
 #include <vtkPoints.h>
@@ -21,7 +24,6 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
@@ -29,47 +31,41 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace sph::render {
 namespace {
-
-// Viridis at five points (van der Walt and Smith, matplotlib's default colour map): perceptually
-// uniform and readable in grey, so that a speed field looks like what it is.
-constexpr double viridis[5][3] = {
-    {0.267, 0.005, 0.329}, {0.229, 0.322, 0.546}, {0.128, 0.567, 0.551}, {0.369, 0.789, 0.383}, {0.993, 0.906, 0.144},
-};
 
 // A flat disc of radius 1 (in units of the splat's scale): everything outside is discarded.
 constexpr const char* disc_shader =
     "//VTK::Color::Impl\n"
     "if (dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy) > 1.0) { discard; }\n";
 
-// A margin of this fraction of the box's larger side keeps the walls off the frame's edge.
-constexpr double margin_fraction = 0.03;
-// Fractions of the frame: the box on the left, the colour bar on the right, text on top.
-constexpr double box_width_fraction = 0.80, box_height_fraction = 0.90;
+// The walls as a band round the box: its inner edge where the discs of particles resting against
+// a wall end (a clamped particle stops at h from the box's edge; its disc reaches to h/2), its
+// outer edge at least `thickness` further out [m].
+void make_wall_band(const Domain& box, double h, double thickness, vtkPolyData* band) {
+    const double in = 0.5 * h, out = std::max(0.0, thickness - in);
+    vtkNew<vtkPoints> corners;
+    // Outer corners 0-3 and inner corners 4-7, counter-clockwise from the lower left; d is how
+    // far out of the box a ring of corners lies.
+    for (const double d : {out, -in}) {
+        corners->InsertNextPoint(box.x0 - d, box.y0 - d, -0.01);
+        corners->InsertNextPoint(box.x1 + d, box.y0 - d, -0.01);
+        corners->InsertNextPoint(box.x1 + d, box.y1 + d, -0.01);
+        corners->InsertNextPoint(box.x0 - d, box.y1 + d, -0.01);
+    }
+    vtkNew<vtkCellArray> sides;
+    for (vtkIdType side = 0; side < 4; ++side) {
+        const vtkIdType next = (side + 1) % 4, quad[4] = {side, next, 4 + next, 4 + side};
+        sides->InsertNextCell(4, quad);
+    }
+    band->SetPoints(corners);
+    band->SetPolys(sides);
+}
 
 }  // namespace
-
-vtkLookupTable* make_lookup_table(const std::array<double, 2>& range) {
-    auto* table = vtkLookupTable::New();
-    const int entries = 256;
-    table->SetNumberOfTableValues(entries);
-    for (int i = 0; i < entries; ++i) {
-        const double at = 4.0 * i / (entries - 1);
-        const int k = std::min(static_cast<int>(at), 3);
-        const double f = at - k;
-        double rgb[3];
-        for (int c = 0; c < 3; ++c) rgb[c] = viridis[k][c] + f * (viridis[k + 1][c] - viridis[k][c]);
-        table->SetTableValue(i, rgb[0], rgb[1], rgb[2], 1.0);
-    }
-    table->SetRange(range[0], range[1] > range[0] ? range[1] : range[0] + 1e-12);
-    table->SetNanColor(1.0, 0.0, 1.0, 1.0);
-    table->UseBelowRangeColorOff();
-    table->UseAboveRangeColorOff();
-    return table;
-}
 
 double field_value(const Particles& particles, std::size_t i, ColorField field) {
     switch (field) {
@@ -91,11 +87,10 @@ struct FrameRenderer::Pipeline {
     vtkNew<vtkPointGaussianMapper> discs;
     vtkNew<vtkPolyDataMapper> dots;  // for discs a pixel across: see the constructor
     vtkNew<vtkActor> particles;
-    vtkNew<vtkOutlineSource> outline;
-    vtkNew<vtkPolyDataMapper> outline_mapper;
+    vtkNew<vtkPolyData> wall_band;
+    vtkNew<vtkPolyDataMapper> wall_mapper;
     vtkNew<vtkActor> walls;
-    vtkNew<vtkScalarBarActor> colour_bar;
-    vtkNew<vtkTextActor> title, clock;
+    vtkNew<vtkTextActor> title, clock, bar_title;
     vtkNew<vtkUnsignedCharArray> read_back;
     vtkNew<vtkRenderer> renderer;
     vtkNew<vtkRenderWindow> window;
@@ -107,30 +102,23 @@ struct FrameRenderer::Pipeline {
 
 FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_unique<Pipeline>()), style_(style) {
     Pipeline& p = *pipeline_;
-    p.table = make_lookup_table(style.range);
+    p.table = make_lookup_table(style.map, style.range);
 
     p.cloud->SetPoints(p.points);
     p.cloud->SetVerts(p.vertices);
     p.values->SetName(std::string(to_string(style.field)).c_str());
     p.cloud->GetPointData()->SetScalars(p.values);
 
-    // Camera: parallel projection fitting the box and a margin around it into the box's part of
-    // the frame.
+    // Camera: parallel projection, the box where the layout puts it.
     const Domain& box = style.box;
-    const double margin = margin_fraction * std::max(box.width(), box.height());
-    const double aspect = static_cast<double>(style.width) / style.height;
-    const double extent_x = box.width() + 2 * margin, extent_y = box.height() + 2 * margin;
-    const double half_height =
-        std::max(extent_y / (2 * box_height_fraction), extent_x / (2 * box_width_fraction * aspect));
-    const double world_per_pixel = 2 * half_height / style.height;
+    layout_ = lay_out_frame(style.width, style.height, box);
+    const FrameLayout& layout = layout_;
+    const double world_per_pixel = 1.0 / layout.pixels_per_metre;
     vtkCamera* camera = p.renderer->GetActiveCamera();
     camera->ParallelProjectionOn();
-    camera->SetParallelScale(half_height);
-    // The box's left edge a little inside the frame's, and its middle at 45 % of the frame's
-    // height, leaving the top tenth for the title and the time.
-    const double visible_width = 2 * half_height * aspect, visible_height = 2 * half_height;
-    const double centre_x = box.x0 - margin - 0.02 * visible_width + 0.5 * visible_width;
-    const double centre_y = 0.5 * (box.y0 + box.y1) + 0.05 * visible_height;
+    camera->SetParallelScale(0.5 * style.height * world_per_pixel);
+    const double centre_x = box.x0 + (0.5 * style.width - layout.box.left) * world_per_pixel;
+    const double centre_y = box.y0 + (0.5 * style.height - layout.box.bottom) * world_per_pixel;
     camera->SetFocalPoint(centre_x, centre_y, 0.0);
     camera->SetPosition(centre_x, centre_y, 10.0);
     camera->SetViewUp(0.0, 1.0, 0.0);
@@ -162,53 +150,23 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     p.particles->GetProperty()->SetDiffuse(0.0);
     p.particles->GetProperty()->SetSpecular(0.0);
 
-    p.outline->SetBounds(box.x0, box.x1, box.y0, box.y1, 0.0, 0.0);
-    p.outline_mapper->SetInputConnection(p.outline->GetOutputPort());
-    p.walls->SetMapper(p.outline_mapper);
+    make_wall_band(box, style.h, layout.wall_pixels * world_per_pixel, p.wall_band);
+    p.wall_mapper->SetInputData(p.wall_band);
+    p.walls->SetMapper(p.wall_mapper);
     p.walls->GetProperty()->SetColor(wall_colour[0], wall_colour[1], wall_colour[2]);
-    p.walls->GetProperty()->SetLineWidth(std::max(2.0, style.height / 400.0));
     p.walls->GetProperty()->LightingOff();
 
-    p.colour_bar->SetLookupTable(p.table);
-    p.colour_bar->SetTitle(
-        (std::string(to_string(style.field)) + " [" + std::string(unit_of(style.field)) + "]").c_str());
-    p.colour_bar->SetNumberOfLabels(5);
-    p.colour_bar->SetLabelFormat("%-#6.3g");
-    p.colour_bar->SetPosition(0.84, 0.08);
-    p.colour_bar->SetWidth(0.14);
-    p.colour_bar->SetHeight(0.72);
-    p.colour_bar->SetVerticalTitleSeparation(std::max(4, style.height / 80));
-    p.colour_bar->UnconstrainedFontSizeOn();
-    for (vtkTextProperty* text : {p.colour_bar->GetTitleTextProperty(), p.colour_bar->GetLabelTextProperty()}) {
-        text->SetColor(0.1, 0.1, 0.1);
-        text->SetFontSize(std::max(10, style.height / 48));
-        text->BoldOff();
-        text->ItalicOff();
-        text->ShadowOff();
-    }
-
-    // The title over the simulated time, each its own text: VTK renders a text again whenever it
-    // changes, and the title's glyphs were half of a frame's text (5.6M instructions a frame of
-    // the block drop with both on one line).
-    const int font_size = std::max(10, style.height / 36);
-    const int left = std::max(4, style.width / 60), title_bottom = style.height - std::max(16, style.height / 22);
-    for (vtkTextActor* text : {p.title.Get(), p.clock.Get()}) {
-        text->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
-        text->GetTextProperty()->SetFontSize(font_size);
-    }
-    p.title->SetInput(style.title.c_str());
-    p.title->SetPosition(left, title_bottom);
-    p.clock->SetPosition(left, title_bottom - (5 * font_size + 3) / 4);
-
     p.renderer->SetBackground(background[0], background[1], background[2]);
+    // FXAA, a pass over the finished image, costs less than multisampling on llvmpipe, which
+    // shades every pixel four times; both cost more than the frame without (README).
+    p.renderer->SetUseFXAA(style.antialias);
+
     p.renderer->AddActor(p.walls);
     p.renderer->AddActor(p.particles);
-    p.renderer->AddViewProp(p.colour_bar);
-    p.renderer->AddViewProp(p.title);
-    p.renderer->AddViewProp(p.clock);
+    if (layout.decorated) add_decorations(layout);
 
     p.window->SetOffScreenRendering(1);
-    p.window->SetMultiSamples(0);  // exact colours: the render tests read them back
+    p.window->SetMultiSamples(0);
     // Frames are read back, never shown: presenting each one to the X server cost more than
     // drawing it (59M instructions of a frame's 110M, 1024 x 1024, callgrind).
     p.window->SwapBuffersOff();
@@ -216,9 +174,40 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     p.window->AddRenderer(p.renderer);
 }
 
+void FrameRenderer::add_decorations(const FrameLayout& layout) {
+    Pipeline& p = *pipeline_;
+    const int u = layout.text_size;
+    const auto style_text = [](vtkTextProperty* text, int size) {
+        use_text_font(text);
+        text->SetColor(0.1, 0.1, 0.1);
+        text->SetFontSize(size);
+        text->BoldOff();
+        text->ItalicOff();
+        text->ShadowOff();
+    };
+
+    add_colour_bar(p.renderer, {layout, p.table, style_.range, has_below_swatch(), style_text});
+
+    // The title over the simulated time, each its own text: VTK renders a text again whenever it
+    // changes, and the title's glyphs were half of a frame's text (5.6M instructions a frame of
+    // the block drop with both on one line).
+    for (vtkTextActor* text : {p.title.Get(), p.clock.Get(), p.bar_title.Get()}) style_text(text->GetTextProperty(), u);
+    p.title->SetInput(style_.title.c_str());
+    p.title->SetPosition(layout.caption_left, layout.title_bottom);
+    p.clock->SetPosition(layout.caption_left, layout.clock_bottom);
+    p.bar_title->SetInput(
+        (std::string(to_string(style_.field)) + " [" + std::string(unit_of(style_.field)) + "]").c_str());
+    p.bar_title->GetTextProperty()->SetJustificationToRight();
+    p.bar_title->SetPosition(layout.bar_title_right, layout.clock_bottom);
+
+    p.renderer->AddViewProp(p.title);
+    p.renderer->AddViewProp(p.clock);
+    p.renderer->AddViewProp(p.bar_title);
+}
+
 FrameRenderer::~FrameRenderer() = default;
 
-void FrameRenderer::render(const Particles& particles, double time) {
+FrameValues FrameRenderer::render(const Particles& particles, double time) {
     throw_if_display_lost();
     Pipeline& p = *pipeline_;
     const auto n = static_cast<vtkIdType>(particles.size());
@@ -228,12 +217,20 @@ void FrameRenderer::render(const Particles& particles, double time) {
     // particles. The points are VTK's default floats, as SetPoint would have made them.
     auto* xyz = static_cast<float*>(p.points->GetVoidPointer(0));
     double* value = p.values->GetPointer(0);
+    FrameValues seen;
+    seen.lowest = std::numeric_limits<double>::infinity();
+    seen.highest = -seen.lowest;
+    const auto [lo, hi] = style_.range;
     for (vtkIdType i = 0; i < n; ++i) {
         const auto k = static_cast<std::size_t>(i);
         xyz[3 * k] = static_cast<float>(particles.x[k]);
         xyz[3 * k + 1] = static_cast<float>(particles.y[k]);
         xyz[3 * k + 2] = 0.0f;
-        value[k] = field_value(particles, k, style_.field);
+        const double v = field_value(particles, k, style_.field);
+        value[k] = v;
+        seen.below += v < lo;
+        seen.above += v > hi;
+        if (std::isfinite(v)) seen.lowest = std::min(seen.lowest, v), seen.highest = std::max(seen.highest, v);
     }
     if (p.vertices->GetNumberOfCells() != n) {
         p.vertices->Reset();
@@ -253,6 +250,7 @@ void FrameRenderer::render(const Particles& particles, double time) {
     }
     check_display(p.window->GetGenericDisplayId());
     throw_if_display_lost();
+    return seen;
 }
 
 void FrameRenderer::read_pixels(RgbImage& image) {
@@ -279,8 +277,18 @@ std::array<int, 2> FrameRenderer::pixel_of(double x, double y) const {
     renderer->WorldToDisplay();
     double display[3];
     renderer->GetDisplayPoint(display);
-    // Display coordinates count rows from the bottom; images from the top.
-    return {static_cast<int>(std::lround(display[0])), style_.height - 1 - static_cast<int>(std::lround(display[1]))};
+    // The pixel that holds the point: pixel k spans display coordinates [k, k + 1). Display
+    // coordinates count rows from the bottom; images from the top.
+    return {static_cast<int>(std::floor(display[0])), style_.height - 1 - static_cast<int>(std::floor(display[1]))};
+}
+
+// Speeds cannot fall below a range from 0: no swatch for them.
+bool FrameRenderer::has_below_swatch() const {
+    return style_.range[0] != 0.0 || style_.field != ColorField::speed;
+}
+
+PixelBox FrameRenderer::colour_strip() const {
+    return render::colour_strip(layout_, has_below_swatch());
 }
 
 vtkLookupTable* FrameRenderer::lookup_table() const {

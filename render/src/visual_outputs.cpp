@@ -4,6 +4,7 @@
 
 #include "sph/io/visual_outputs.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include <vtkRenderingOpenGLConfigure.h>
@@ -79,6 +80,9 @@ public:
         if (!config_.quiet) {
             end_progress_line();
             std::fprintf(stderr, "frames: %s\n", render::movie_command(config_.output_dir).c_str());
+            if (const std::string note = pipeline_->out_of_range_note(); !note.empty()) {
+                std::fprintf(stderr, "frames: %s\n", note.c_str());
+            }
         }
         if (config_.movie) render::make_movie(config_.output_dir);
     }
@@ -152,6 +156,13 @@ public:
                 {"seconds_per_vtp", per(s.vtp_seconds, s.vtp_files)},
                 {"seconds_per_energy_plot", per(s.plot_seconds, s.plots)},
                 {"seconds_waiting_for_output", s.waiting_seconds},
+                {"colour_range_low", s.colour_range[0]},
+                {"colour_range_high", s.colour_range[1]},
+                {"frames_out_of_colour_range", static_cast<double>(s.frames_out_of_range)},
+                {"most_particles_below_colour_range", static_cast<double>(s.values_seen.below)},
+                {"most_particles_above_colour_range", static_cast<double>(s.values_seen.above)},
+                {"lowest_colour_value", std::isfinite(s.values_seen.lowest) ? s.values_seen.lowest : 0.0},
+                {"highest_colour_value", std::isfinite(s.values_seen.highest) ? s.values_seen.highest : 0.0},
                 {"xvfb_pid", display_ ? static_cast<double>(display_->server()) : 0.0}};
     }
 

@@ -11,11 +11,13 @@
 #include <regex>
 #include <utility>
 
+#include "sph/data/names.hpp"
 #include "sph/io/byte_codec.hpp"
 #include "sph/io/files.hpp"
 #include "sph/io/text.hpp"
 #include "sph/model/integrator.hpp"
 #include "sph/render/headless_display.hpp"
+#include "sph/render/nice_scale.hpp"
 #include "sph/render/png_file.hpp"
 
 namespace sph::visuals {
@@ -42,7 +44,9 @@ std::string numbered(const char* stem, long number, const char* extension) {
 }
 
 // The colour range of the run when the scene gives none, from its scales: the speed of a free
-// fall from the highest particle, and the compression that speed causes at sound speed sqrt(k).
+// fall from the highest particle, a quarter more for the splashes that outrun it (the fastest
+// particle of the frames was 1.19 to 1.46 times the fall's speed in the dam break, block drop,
+// droplet and wave tank), and the compression the fall causes at sound speed sqrt(k).
 std::array<double, 2> default_range(const Scene& scene, const Particles& initial) {
     const ModelParams& p = scene.params;
     const double g = scene.terms.has(Term::gravity) ? p.g : 0.0;
@@ -51,17 +55,22 @@ std::array<double, 2> default_range(const Scene& scene, const Particles& initial
         fall = std::max(fall, fall_height(scene.box, p.h, g, initial.y[i]));
         fastest = std::max(fastest, std::hypot(initial.vx[i], initial.vy[i]));
     }
-    const double speed = std::sqrt(2 * std::abs(g) * fall) + fastest;
+    const double speed = 1.25 * std::sqrt(2 * std::abs(g) * fall) + fastest;
     const double compression = p.k > 0 ? std::clamp(speed / std::sqrt(p.k), 0.01, 0.5) : 0.05;
-    switch (scene.visuals.color_by) {
-        case ColorField::speed:
-            return {0.0, speed > 0 ? speed : 1.0};
-        case ColorField::density:
-            return {p.rho0 * (1 - compression), p.rho0 * (1 + 2 * compression)};
-        case ColorField::pressure:
-            return {-p.k * p.rho0 * compression, 2 * p.k * p.rho0 * compression};
+    std::array<double, 2> range = {0.0, speed > 0 ? speed : 1.0};
+    if (scene.visuals.color_by == ColorField::density) {
+        range = {p.rho0 * (1 - compression), p.rho0 * (1 + 2 * compression)};
+    } else if (scene.visuals.color_by == ColorField::pressure) {
+        range = {-p.k * p.rho0 * compression, 2 * p.k * p.rho0 * compression};
     }
-    return {0.0, 1.0};
+    // Widened to round ends, which the colour bar's ticks then include.
+    const render::NiceScale round = render::nice_scale(range[0], range[1], 5, true);
+    return {round.lo, round.hi};
+}
+
+render::FrameStyle frame_style(const Scene& scene, const std::array<double, 2>& range) {
+    return {scene.visuals.color_by, range,          scene.visuals.width, scene.visuals.height, scene.params.h,
+            valid_utf8(scene.name), scene.box,      scene.visuals.colormap, scene.visuals.antialias};
 }
 
 }  // namespace
@@ -107,14 +116,9 @@ void VisualPipeline::snapshot(Particles all, double time) {
     if (!series_cleared_) clear_series_from(frame_);
     if (frame_ == 0) {
         const Scene& scene = config_.scene;
-        style_ = {scene.visuals.color_by,
-                  scene.visuals.color_range,
-                  scene.visuals.width,
-                  scene.visuals.height,
-                  scene.params.h,
-                  valid_utf8(scene.name),
-                  scene.box};
-        if (style_.range[0] == style_.range[1]) style_.range = default_range(scene, all);
+        const auto& given = scene.visuals.color_range;
+        style_ = frame_style(scene, given[0] != given[1] ? given : default_range(scene, all));
+        count([&](Statistics& s) { s.colour_range = style_.range; });
     }
     auto samples =
         config_.scene.visuals.refresh_energy_plot && wanted_.plot ? samples_ : std::vector<render::EnergySample>{};
@@ -131,6 +135,23 @@ void VisualPipeline::snapshot(Particles all, double time) {
 
 void VisualPipeline::submit_plot() {
     submit([this, samples = samples_] { plot(samples); });
+}
+
+std::string VisualPipeline::out_of_range_note() const {
+    const Statistics s = statistics();
+    if (s.frames_out_of_range == 0) return "";
+    const std::string unit(unit_of(style_.field));
+    const render::NiceScale covering = render::nice_scale(std::min(s.colour_range[0], s.values_seen.lowest),
+                                                          std::max(s.colour_range[1], s.values_seen.highest), 5, true);
+    char note[512];
+    std::snprintf(note, sizeof note,
+                  "%ld of %ld frames show particles beyond the colour range [%.4g, %.4g] %s in its end colours "
+                  "(at most %ld below and %ld above it in a frame; values from %.4g to %.4g %s): "
+                  "--color-range %.4g %.4g covers them",
+                  s.frames_out_of_range, s.frames, s.colour_range[0], s.colour_range[1], unit.c_str(),
+                  s.values_seen.below, s.values_seen.above, s.values_seen.lowest, s.values_seen.highest,
+                  unit.c_str(), covering.lo, covering.hi);
+    return note;
 }
 
 std::string VisualPipeline::saved_series() {
@@ -151,14 +172,8 @@ void VisualPipeline::resume_series(const std::string& saved) {
     count([&](Statistics& s) {
         s.whole.continue_at(frame_);
     });
-    const Scene& scene = config_.scene;
-    style_ = {scene.visuals.color_by,
-              {in.f64(), in.f64()},
-              scene.visuals.width,
-              scene.visuals.height,
-              scene.params.h,
-              valid_utf8(scene.name),
-              scene.box};
+    style_ = frame_style(config_.scene, {in.f64(), in.f64()});
+    count([&](Statistics& s) { s.colour_range = style_.range; });
     render::PvdCollection::Entries entries(in.u64());
     for (auto& [time, file] : entries) {
         time = in.f64();
@@ -249,8 +264,15 @@ void VisualPipeline::write(const std::shared_ptr<const Particles>& all, double t
     if (!wanted_.renders()) return;
     if (!renderer_) renderer_ = std::make_unique<render::FrameRenderer>(style_);
     auto start = Clock::now();
-    renderer_->render(*all, time);
-    count([&](Statistics& s) { s.render_seconds += seconds_since(start); });
+    const render::FrameValues values = renderer_->render(*all, time);
+    count([&](Statistics& s) {
+        s.render_seconds += seconds_since(start);
+        s.values_seen.lowest = std::min(s.values_seen.lowest, values.lowest);
+        s.values_seen.highest = std::max(s.values_seen.highest, values.highest);
+        s.values_seen.below = std::max(s.values_seen.below, values.below);
+        s.values_seen.above = std::max(s.values_seen.above, values.above);
+        s.frames_out_of_range += values.below + values.above > 0;
+    });
     start = Clock::now();
     render::RgbImage image = spare_image();
     renderer_->read_pixels(image);
@@ -312,8 +334,9 @@ void VisualPipeline::part_written(Statistics& s, long frame) const {
 void VisualPipeline::plot(const std::vector<render::EnergySample>& samples) {
     if (samples.size() < 2) return;  // a curve needs two points (a run of T = 0 has one)
     const auto start = Clock::now();
-    render::draw_energy_plot(samples, valid_utf8(config_.scene.name), config_.scene.visuals.width,
-                             config_.scene.visuals.height, config_.output_dir / "energy.png");
+    const int width = config_.scene.visuals.width;
+    render::draw_energy_plot(samples, valid_utf8(config_.scene.name), width, render::energy_plot_height(width),
+                             config_.output_dir / "energy.png");
     count([&](Statistics& s) {
         s.plot_seconds += seconds_since(start);
         ++s.plots;

@@ -1,8 +1,10 @@
 #pragma once
 // The VTK outputs' machinery on rank 0, behind the observers of visual_outputs.cpp.
 
+#include <array>
 #include <atomic>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -29,6 +31,12 @@ struct Statistics {
     double render_seconds = 0, readback_seconds = 0, encode_seconds = 0, png_write_seconds = 0;
     double vtp_seconds = 0, plot_seconds = 0;
     double waiting_seconds = 0;         ///< the solver's wait for the workers (on the ranks' side)
+    /// Over the frames: the extremes of the colouring field, and the most particles of one frame
+    /// below and above the colour range.
+    render::FrameValues values_seen{0, 0, std::numeric_limits<double>::infinity(),
+                                    -std::numeric_limits<double>::infinity()};
+    long frames_out_of_range = 0;  ///< frames with a particle outside the colour range
+    std::array<double, 2> colour_range = {0, 0};
     InFrameOrder<std::monostate> whole;  ///< snapshots written whole; whole.next(): all below it are
     std::map<long, int> parts_written;   ///< of the snapshots not yet whole: files written (.vtp, PNG)
     std::size_t encoders = 0;
@@ -61,6 +69,9 @@ public:
     void snapshot(Particles all, double time);
 
     void submit_plot();
+
+    // After the frames: what the colour range left out and a range that would cover it, or "".
+    std::string out_of_range_note() const;
 
     // `act` runs once, the first time a snapshot has to wait for the render thread after the
     // first snapshot is out.

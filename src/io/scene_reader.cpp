@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sph/data/names.hpp"
+#include "sph/io/frame_layout.hpp"
 
 namespace sph {
 namespace {
@@ -82,8 +83,13 @@ OptionTable make_scene_keys() {
                     "frame colours: " + word_list<ColorField>() + default_word(defaults.visuals.color_by)});
     keys.push_back({"color-range", OptionSpec::words, "LO HI",
                     "colour range in the field's units (default: from the scene)"});
-    keys.push_back({"frame-size", OptionSpec::value, "WxH", "frame size in pixels (1024x1024)"});
+    keys.push_back({"colormap", OptionSpec::value, "MAP",
+                    "frame colours: " + word_list<ColorMap>() + default_word(defaults.visuals.colormap)});
+    keys.push_back({"frame-size", OptionSpec::value, "W[xH]",
+                    "frame size in pixels; without H as tall as the box needs (1024 wide)"});
     keys.push_back({"refresh-energy-plot", OptionSpec::value, "BOOL", "redraw energy.png at every frame (false)"});
+    keys.push_back({"antialias", OptionSpec::value, "BOOL",
+                    "smooth the frames' edges with FXAA; 16 times a frame's time on llvmpipe (false)"});
     keys.push_back({"exclude", OptionSpec::value, "BOOL",
                     "remove the particles that leave the box and go on (listed in excluded.txt) (false)"});
     return table;
@@ -204,17 +210,21 @@ void read_visuals(const Settings& settings, Visuals& visuals) {
     if (const auto range = one_tuple_of(settings, "color-range", 2, 0.0); !range.empty()) {
         visuals.color_range = {range[0], range[1]};
     }
+    read_word(settings, "colormap", visuals.colormap);
+    visuals.height = 0;  // fitted to the box below, unless given
     if (const Token* token = single(settings, "frame-size")) {
         int width = 0, height = 0;
         char separator = 0, extra = 0;
         std::istringstream in(token->text);
-        if (!(in >> width >> separator >> height) || separator != 'x' || (in >> extra)) {
-            refuse(*token, "frame-size", "WIDTHxHEIGHT (like 1024x1024)");
+        const bool width_only = (in >> width) && in.eof();
+        if (!width_only && (!(in >> separator >> height) || separator != 'x' || (in >> extra))) {
+            refuse(*token, "frame-size", "WIDTH or WIDTHxHEIGHT (like 1024 or 1024x768)");
         }
         visuals.width = width;
         visuals.height = height;
     }
     read_flag(settings, "refresh-energy-plot", visuals.refresh_energy_plot);
+    read_flag(settings, "antialias", visuals.antialias);
 }
 
 }  // namespace
@@ -247,6 +257,10 @@ Scene read_scene(const Settings& settings, const std::filesystem::path& file) {
     read_flag(settings, "exclude", scene.exclude);
 
     if (const auto box = one_tuple_of(settings, "box", 4, 0.0); !box.empty()) scene.box = {box[0], box[1], box[2], box[3]};
+    // Validation refuses a bad width or box later, with the key's name.
+    if (scene.visuals.height == 0 && scene.box.width() > 0 && scene.box.height() > 0 && scene.visuals.width >= 16) {
+        scene.visuals.height = fitted_frame_height(scene.visuals.width, scene.box);
+    }
     const double h = scene.params.h;
     ParticleSources& particles = scene.particles;
     if (const Token* token = single(settings, "seed")) particles.seed = whole_number_of(*token, "seed");

@@ -67,14 +67,15 @@ sph::render::HeadlessDisplay* display() {
     return made.get();
 }
 
-void frame_benchmark(benchmark::State& state, const Snapshot& snapshot) {
+void frame_benchmark(benchmark::State& state, const Snapshot& snapshot, bool antialias = false) {
     if (display() == nullptr) {
         state.SkipWithError("no display to render on");
         return;
     }
     const sph::Scene& scene = snapshot.scene;
     sph::render::FrameRenderer renderer(
-        {scene.visuals.color_by, {0.0, 3.0}, 1024, 1024, scene.params.h, scene.name, scene.box});
+        {scene.visuals.color_by, {0.0, 3.0}, 1024, 1024, scene.params.h, scene.name, scene.box,
+         scene.visuals.colormap, antialias});
     sph::render::RgbImage image;
     for (auto _ : state) {
         renderer.render(snapshot.particles, 0.5);
@@ -87,11 +88,13 @@ void BM_WriteVtpBlockDrop(benchmark::State& state) { write_vtp_benchmark(state, 
 void BM_WriteVtpRefinedDamBreak(benchmark::State& state) { write_vtp_benchmark(state, refined_dam_break().particles); }
 void BM_FrameBlockDrop(benchmark::State& state) { frame_benchmark(state, block_drop()); }
 void BM_FrameRefinedDamBreak(benchmark::State& state) { frame_benchmark(state, refined_dam_break()); }
+void BM_FrameBlockDropAntialiased(benchmark::State& state) { frame_benchmark(state, block_drop(), true); }
 
 BENCHMARK(BM_WriteVtpBlockDrop)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WriteVtpRefinedDamBreak)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FrameBlockDrop)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FrameRefinedDamBreak)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FrameBlockDropAntialiased)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,11 +1,9 @@
-// Headless render checks: the frame against a baseline image and against its own colour map, the
-// energy plot's curves, the .vtp series read back through VTK.
+// Headless render checks: PNG files, the energy plot's curves, the .vtp series read back through
+// VTK, the private X server (the frames' checks are in test_frames.cpp, the same executable).
 #include <gtest/gtest.h>
 
 #include <vtkDataArray.h>
 #include <vtkImageData.h>
-#include <vtkImageDifference.h>
-#include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkRenderingOpenGLConfigure.h>
 #include <vtkPNGReader.h>
@@ -27,6 +25,7 @@
 #include "sph/render/headless_display.hpp"
 #include "sph/render/png_file.hpp"
 #include "sph/render/vtp_series.hpp"
+#include "frame_checks.hpp"
 
 #ifndef VTK_OPENGL_HAS_OSMESA
 #include <sys/wait.h>
@@ -37,88 +36,8 @@
 namespace sph::render {
 namespace {
 
-namespace fs = std::filesystem;
-
 // How this process renders (HeadlessDisplay::mode), set by main.
 std::string rendering_mode;
-
-fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("sph-render-" + std::to_string(::getpid()));
-    fs::create_directories(dir);
-    return dir / name;
-}
-
-// A PNG as RGB rows from the top.
-struct Image {
-    int width = 0, height = 0;
-    std::vector<unsigned char> rgb;
-    std::array<int, 3> at(int column, int row) const {
-        const auto* p = &rgb[3 * (static_cast<std::size_t>(row) * width + column)];
-        return {p[0], p[1], p[2]};
-    }
-};
-
-Image read_png(const fs::path& file) {
-    vtkNew<vtkPNGReader> reader;
-    reader->SetFileName(file.c_str());
-    reader->Update();
-    vtkImageData* data = reader->GetOutput();
-    int dims[3];
-    data->GetDimensions(dims);
-    Image image{dims[0], dims[1], {}};
-    const int components = data->GetNumberOfScalarComponents();
-    image.rgb.resize(3 * static_cast<std::size_t>(dims[0]) * dims[1]);
-    for (int row = 0; row < dims[1]; ++row) {
-        for (int column = 0; column < dims[0]; ++column) {
-            // VTK images count rows from the bottom.
-            const auto* p = static_cast<unsigned char*>(data->GetScalarPointer(column, dims[1] - 1 - row, 0));
-            for (int c = 0; c < 3; ++c) image.rgb[3 * (static_cast<std::size_t>(row) * dims[0] + column) + c] = p[c];
-        }
-    }
-    EXPECT_GE(components, 3);
-    return image;
-}
-
-std::array<int, 3> to_bytes(const double rgb[3]) {
-    return {static_cast<int>(std::lround(255 * rgb[0])), static_cast<int>(std::lround(255 * rgb[1])),
-            static_cast<int>(std::lround(255 * rgb[2]))};
-}
-
-int distance(const std::array<int, 3>& a, const std::array<int, 3>& b) {
-    return std::max({std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2])});
-}
-
-// Four particles at speeds 0, 1, 2 and 3 m/s over a fixed range [0, 3], h = 0.05.
-Particles four_particles() {
-    Particles p;
-    p.resize(4);
-    const double x[] = {0.25, 0.5, 0.75, 0.4}, y[] = {0.3, 0.55, 0.2, 0.85}, speed[] = {0.0, 1.0, 2.0, 3.0};
-    for (std::size_t i = 0; i < 4; ++i) {
-        p.x[i] = x[i];
-        p.y[i] = y[i];
-        p.vx[i] = speed[i];
-        p.vy[i] = 0.0;
-        p.rho[i] = 1000.0;
-        p.id[i] = static_cast<std::int64_t>(i);
-    }
-    return p;
-}
-
-const FrameStyle four_style{ColorField::speed, {0.0, 3.0}, 400, 400, 0.05, "four particles", Domain{}};
-
-// The frame as the run writes it: read back, encoded, written.
-void write_frame(FrameRenderer& renderer, const fs::path& file) {
-    RgbImage image;
-    renderer.read_pixels(image);
-    write_png(encode_png(image), file);
-}
-
-fs::path render_four(FrameRenderer& renderer) {
-    renderer.render(four_particles(), 0.25);
-    const fs::path file = scratch("four.png");
-    write_frame(renderer, file);
-    return file;
-}
 
 TEST(Render, PngFilesDecodeToTheirPixelsThroughAnotherDecoder) {
     // Noise and flat runs, at a size with odd rows, the noise too much for the encoder's first
@@ -139,119 +58,6 @@ TEST(Render, PngFilesDecodeToTheirPixelsThroughAnotherDecoder) {
     ASSERT_EQ(read.width, image.width());
     ASSERT_EQ(read.height, image.height());
     EXPECT_TRUE(read.rgb == pixels);
-}
-
-TEST(Render, FrameMatchesItsBaseline) {
-    // The baseline, inspected by eye: a white frame, "four particles" over "t = 0.2500 s" top
-    // left, a dark square outline (the walls) filling most of the left, four filled discs of
-    // radius 0.025 m: dark purple at (0.25, 0.3), blue-teal at (0.5, 0.55), green at (0.75, 0.2),
-    // yellow at (0.4, 0.85), and on the right a viridis colour bar titled "speed [m/s]" from 0 to 3.
-    FrameRenderer renderer(four_style);
-    const fs::path file = render_four(renderer);
-    const fs::path baseline = fs::path(SPH_TEST_DATA_DIR) / "frame_four_particles.png";
-    if (std::getenv("SPH_UPDATE_BASELINES") != nullptr) fs::copy_file(file, baseline, fs::copy_options::overwrite_existing);
-    ASSERT_TRUE(fs::exists(baseline)) << "no baseline; SPH_UPDATE_BASELINES=1 writes one from " << file;
-    vtkNew<vtkPNGReader> test_image, valid_image;
-    test_image->SetFileName(file.c_str());
-    valid_image->SetFileName(baseline.c_str());
-    vtkNew<vtkImageDifference> difference;
-    difference->SetInputConnection(test_image->GetOutputPort());
-    difference->SetImageConnection(valid_image->GetOutputPort());
-    difference->Update();
-    // VTK's own regression tests accept a thresholded error up to 10 (vtkTesting's default).
-    EXPECT_LE(difference->GetThresholdedError(), 10.0) << "compare " << file << " with " << baseline;
-}
-
-TEST(Render, ParticlesHaveTheirColourMapColourAndWallsAndBackgroundAreInPlace) {
-    FrameRenderer renderer(four_style);
-    const Image image = read_png(render_four(renderer));
-    ASSERT_EQ(image.width, 400);
-    ASSERT_EQ(image.height, 400);
-    const Particles p = four_particles();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        double rgb[3];
-        renderer.lookup_table()->GetColor(field_value(p, i, ColorField::speed), rgb);
-        const auto [column, row] = renderer.pixel_of(p.x[i], p.y[i]);
-        EXPECT_LE(distance(image.at(column, row), to_bytes(rgb)), 3) << "particle " << i;
-    }
-    const auto background = to_bytes(FrameRenderer::background.data());
-    const auto wall = to_bytes(FrameRenderer::wall_colour.data());
-    for (const auto& [x, y] : {std::pair{0.5, 0.05}, {0.9, 0.9}, {0.1, 0.6}}) {
-        const auto [column, row] = renderer.pixel_of(x, y);
-        EXPECT_LE(distance(image.at(column, row), background), 3) << "empty box at " << x << ", " << y;
-    }
-    for (const auto& [x, y] : {std::pair{0.0, 0.5}, {1.0, 0.5}, {0.5, 0.0}, {0.5, 1.0}}) {
-        const auto [column, row] = renderer.pixel_of(x, y);
-        EXPECT_LE(distance(image.at(column, row), wall), 40) << "wall at " << x << ", " << y;
-    }
-    const auto [outside_column, outside_row] = renderer.pixel_of(-0.02, 0.5);
-    EXPECT_LE(distance(image.at(outside_column, outside_row), background), 3) << "outside the box";
-}
-
-TEST(Render, ParticlesSmallerThanAPixelAreDrawnAPixelOrTwoAcross) {
-    // h = 0.001 on a 400 x 400 frame of the unit box: a disc of radius h / 2 would be a sixth of
-    // a pixel. Each particle must still be seen in its colour, at its place, and be no larger
-    // than the one-pixel radius of the floor.
-    FrameStyle style = four_style;
-    style.h = 0.001;
-    FrameRenderer renderer(style);
-    renderer.render(four_particles(), 0.0);
-    const fs::path file = scratch("tiny.png");
-    write_frame(renderer, file);
-    const Image image = read_png(file);
-    const Particles p = four_particles();
-    const auto background = to_bytes(FrameRenderer::background.data());
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        double rgb[3];
-        renderer.lookup_table()->GetColor(field_value(p, i, ColorField::speed), rgb);
-        const auto [column, row] = renderer.pixel_of(p.x[i], p.y[i]);
-        int coloured = 0, other = 0;
-        for (int dr = -3; dr <= 3; ++dr) {
-            for (int dc = -3; dc <= 3; ++dc) {
-                const auto pixel = image.at(column + dc, row + dr);
-                if (distance(pixel, to_bytes(rgb)) <= 3) ++coloured;
-                else if (distance(pixel, background) > 3) ++other;
-            }
-        }
-        EXPECT_LE(distance(image.at(column, row), to_bytes(rgb)), 3) << "particle " << i;
-        EXPECT_GE(coloured, 1) << "particle " << i;
-        EXPECT_LE(coloured, 9) << "particle " << i;  // at most 3 x 3 pixels: two across, a row or column of slack
-        EXPECT_EQ(other, 0) << "particle " << i;
-    }
-}
-
-TEST(Render, AWideBoxIsFramedWholeWithItsWalls) {
-    // [-1, 3] x [0, 1]: four times as wide as high, on a frame of the same aspect. The walls are
-    // where the box is, particles inside it keep their colours, and the frame's edge is not the box.
-    FrameStyle style = four_style;
-    style.width = 800;
-    style.height = 300;
-    style.box = {-1.0, 3.0, 0.0, 1.0};
-    FrameRenderer renderer(style);
-    Particles p = four_particles();
-    p.x = {-0.8, 0.5, 2.0, 2.9};
-    renderer.render(p, 0.0);
-    const fs::path file = scratch("wide.png");
-    write_frame(renderer, file);
-    const Image image = read_png(file);
-    ASSERT_EQ(image.width, 800);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        double rgb[3];
-        renderer.lookup_table()->GetColor(field_value(p, i, ColorField::speed), rgb);
-        const auto [column, row] = renderer.pixel_of(p.x[i], p.y[i]);
-        EXPECT_LE(distance(image.at(column, row), to_bytes(rgb)), 3) << "particle " << i;
-    }
-    const auto wall = to_bytes(FrameRenderer::wall_colour.data());
-    const auto background = to_bytes(FrameRenderer::background.data());
-    for (const auto& [x, y] : {std::pair{-1.0, 0.5}, {3.0, 0.5}, {1.0, 0.0}, {1.0, 1.0}, {-0.5, 1.0}, {2.5, 0.0}}) {
-        const auto [column, row] = renderer.pixel_of(x, y);
-        ASSERT_TRUE(column >= 0 && column < image.width && row >= 0 && row < image.height) << x << ", " << y;
-        EXPECT_LE(distance(image.at(column, row), wall), 40) << "wall at " << x << ", " << y;
-    }
-    for (const auto& [x, y] : {std::pair{1.0, 0.5}, {-1.05, 0.5}, {3.05, 0.5}}) {
-        const auto [column, row] = renderer.pixel_of(x, y);
-        EXPECT_LE(distance(image.at(column, row), background), 3) << "no wall at " << x << ", " << y;
-    }
 }
 
 TEST(Render, EnergyPlotHasItsSizeAndThreeCurves) {

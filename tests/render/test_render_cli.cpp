@@ -13,6 +13,12 @@
 #include <regex>
 #include <sstream>
 
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
 #include "../command.hpp"
 #include "run_files.hpp"
 #include "sph/io/text.hpp"
@@ -69,6 +75,50 @@ TEST_F(RenderCli, TwoRanksWriteFramesSeriesAndPlot) {
         ASSERT_GT(server, 0);
         EXPECT_FALSE(running(server)) << "the virtual X server " << server << " was left running";
     }
+}
+
+TEST_F(RenderCli, ParticlesBeyondTheColourRangeAreCountedAsTheVtpFilesHoldThem) {
+    // The block drop's splash with a range that ends at 2 m/s: run.json's counts against the
+    // speeds of the same snapshots in the .vtp files.
+    const fs::path out = dir_ / "range";
+    const Result result = run(SPH_VIS_EXECUTABLE, {"--case", "block-drop", "--T", "0.5", "--frame-every", "250",
+                                                   "--frame-size", "160", "--color-range", "0", "2", "--output",
+                                                   out.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    long frames_beyond = 0, most_above = 0;
+    double fastest = 0;
+    for (const auto& entry : fs::directory_iterator(out / "vtp")) {
+        vtkNew<vtkXMLPolyDataReader> reader;
+        reader->SetFileName(entry.path().c_str());
+        reader->Update();
+        vtkDataArray* speed = reader->GetOutput()->GetPointData()->GetArray("speed");
+        ASSERT_NE(speed, nullptr) << entry.path();
+        long above = 0;
+        for (vtkIdType i = 0; i < speed->GetNumberOfTuples(); ++i) {
+            above += speed->GetTuple1(i) > 2.0;
+            fastest = std::max(fastest, speed->GetTuple1(i));
+        }
+        frames_beyond += above > 0;
+        most_above = std::max(most_above, above);
+    }
+    ASSERT_GT(frames_beyond, 0) << "the splash is faster than 2 m/s";
+    const auto rendering = nlohmann::json::parse(read_file(out / "run.json"))["rendering"];
+    EXPECT_EQ(rendering["frames_out_of_colour_range"].get<long>(), frames_beyond);
+    EXPECT_EQ(rendering["most_particles_above_colour_range"].get<long>(), most_above);
+    EXPECT_EQ(rendering["most_particles_below_colour_range"].get<long>(), 0);
+    EXPECT_EQ(rendering["highest_colour_value"].get<double>(), fastest);
+    EXPECT_EQ(rendering["colour_range_high"].get<double>(), 2.0);
+    // The user is told, with a range that covers the run.
+    EXPECT_NE(result.err.find("beyond the colour range [0, 2] m/s"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("--color-range 0 "), std::string::npos) << result.err;
+
+    const fs::path wide = dir_ / "wide";
+    const Result covered = run(SPH_VIS_EXECUTABLE, {"--case", "block-drop", "--T", "0.5", "--frame-every", "250",
+                                                    "--frame-size", "160", "--color-range", "0", "100", "--output",
+                                                    wide.string()});
+    ASSERT_EQ(covered.exit_code, 0) << covered.err;
+    EXPECT_EQ(nlohmann::json::parse(read_file(wide / "run.json"))["rendering"]["frames_out_of_colour_range"], 0);
+    EXPECT_EQ(covered.err.find("beyond the colour range"), std::string::npos) << covered.err;
 }
 
 TEST_F(RenderCli, AdaptiveStepsGiveFramesAtTheRequestedTimes) {

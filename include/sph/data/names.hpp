@@ -42,6 +42,13 @@ struct Names<ColorField> {
         {{ColorField::speed, "speed"}, {ColorField::density, "density"}, {ColorField::pressure, "pressure"}}};
 };
 template <>
+struct Names<ColorMap> {
+    static constexpr std::array<Word<ColorMap>, 4> words{{{ColorMap::viridis, "viridis"},
+                                                           {ColorMap::inferno, "inferno"},
+                                                           {ColorMap::coolwarm, "coolwarm"},
+                                                           {ColorMap::grey, "grey"}}};
+};
+template <>
 struct Names<Term> {
     static constexpr std::array<Word<Term>, 3> words{
         {{Term::pressure, "pressure"}, {Term::viscosity, "viscosity"}, {Term::gravity, "gravity"}}};
@@ -104,13 +111,13 @@ constexpr EnumSet<Enum> all_of() {
     return set;
 }
 
-/// The unit of a colour field, for colour bars: "m/s", "kg/m^3", "Pa".
+/// The unit of a colour field, for colour bars (UTF-8): "m/s", "kg/m³", "Pa".
 constexpr std::string_view unit_of(ColorField field) {
     switch (field) {
         case ColorField::speed:
             return "m/s";
         case ColorField::density:
-            return "kg/m^3";
+            return "kg/m\u00b3";
         case ColorField::pressure:
             return "Pa";
     }

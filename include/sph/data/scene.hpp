@@ -95,15 +95,20 @@ struct Stepping {
 
 /// The field that colours the particles of the frames.
 enum class ColorField { speed, density, pressure };
+/// The colours of the frames: viridis and inferno (perceptually uniform, matplotlib's), Moreland's
+/// cool-to-warm diverging map (for pressure about zero), grey.
+enum class ColorMap { viridis, inferno, coolwarm, grey };
 
 /// How frames look and how often they come. Frames and .vtp files exist only when frame_every > 0.
 struct Visuals {
     long frame_every = 0;  ///< steps between snapshots (frames and .vtp); 0 means none
     ColorField color_by = ColorField::speed;
+    ColorMap colormap = ColorMap::viridis;
     /// Colour range [lo, hi] in the field's units, fixed for the run; lo == hi means "from the scene".
     std::array<double, 2> color_range = {0.0, 0.0};
-    int width = 1024, height = 1024;   ///< frame size [pixels]
+    int width = 1024, height = 1024;   ///< frame size [pixels]; a case's default height fits its box
     bool refresh_energy_plot = false;  ///< redraw energy.png at every frame, not only at the end
+    bool antialias = false;            ///< smooth the frames' edges (FXAA), at a cost per frame
 
     bool snapshots() const { return frame_every > 0; }
 };

@@ -14,6 +14,12 @@ struct EnergySample {
 /// The colours of the three curves, RGB 0-255: kinetic, potential, total.
 constexpr unsigned char energy_curve_colours[3][3] = {{214, 39, 40}, {31, 119, 180}, {20, 20, 20}};
 
+/// The plot's height for a width: a wide 16:9, as time runs along it (even, for video encoders).
+constexpr int energy_plot_height(int width) {
+    const int height = (width * 9 + 8) / 16;
+    return height + height % 2;
+}
+
 /// Draws `samples` with `title` above the chart into a width x height PNG.
 void draw_energy_plot(const std::vector<EnergySample>& samples, const std::string& title, int width, int height,
                       const std::filesystem::path& file);
