@@ -30,7 +30,7 @@ add_library(sph_core
   # io: options and case files, text outputs, the run report, progress
   io/case_lookup.cpp
   io/checkpoint_file.cpp
-  io/energy_log.cpp
+  io/line_log.cpp
   io/exclusion_log.cpp
   io/files.cpp
   io/frame_layout.cpp

@@ -10,7 +10,7 @@
 
 #include "sph/io/checkpoint_file.hpp"
 #include "sph/io/run_config.hpp"
-#include "sph/io/energy_log.hpp"
+#include "sph/io/line_log.hpp"
 #include "sph/io/exclusion_log.hpp"
 #include "sph/io/number_format.hpp"
 #include "sph/io/output_lock.hpp"
@@ -68,7 +68,8 @@ sph::Observers make_observers(const sph::RunConfig& config, sph::VisualOutputs& 
                               const std::filesystem::path& restarted_from, const std::vector<std::string>& args) {
     sph::Observers observers;
     const auto& dir = config.output_dir;
-    if (config.scene.outputs.has(sph::Output::energy)) observers.push_back(std::make_unique<sph::EnergyLog>(dir / "energy.txt"));
+    if (config.scene.outputs.has(sph::Output::energy)) observers.push_back(sph::energy_log(dir / "energy.txt"));
+    if (config.scene.outputs.has(sph::Output::diagnostics)) observers.push_back(sph::diagnostics_log(dir / "diagnostics.csv"));
     if (config.scene.outputs.has(sph::Output::positions)) observers.push_back(std::make_unique<sph::PositionsFile>(dir / "output.txt"));
     if (config.scene.exclude) observers.push_back(std::make_unique<sph::ExclusionLog>(dir / "excluded.txt"));
     visuals.add_observers(observers);

@@ -24,16 +24,17 @@ protected:
 
 class IdenticalOnAnyNumberOfRanks : public MpiCli, public ::testing::WithParamInterface<const char*> {};
 
-TEST_P(IdenticalOnAnyNumberOfRanks, EnergyAndPositionFiles) {
+TEST_P(IdenticalOnAnyNumberOfRanks, EnergyPositionAndDiagnosticsFiles) {
     const std::string scene = GetParam();
     const bool large = scene == "dam-break" || scene == "block-drop" || scene == "droplet";
     const std::string T = large ? "0.3" : "0.5";
     for (int ranks = 1; ranks <= 4; ++ranks) {
         const fs::path out = dir_ / std::to_string(ranks);
-        const Result result = run_on(ranks, {"--case", scene, "--T", T, "--output", out.string(), "--quiet"});
+        const Result result = run_on(ranks, {"--case", scene, "--T", T, "--outputs", "energy", "positions",
+                                             "diagnostics", "--output", out.string(), "--quiet"});
         ASSERT_EQ(result.exit_code, 0) << result.err;
     }
-    for (const char* file : {"energy.txt", "output.txt"}) {
+    for (const char* file : {"energy.txt", "output.txt", "diagnostics.csv"}) {
         const std::string one = read_file(dir_ / "1" / file);
         EXPECT_GT(one.size(), 0u);
         for (int ranks = 2; ranks <= 4; ++ranks) {

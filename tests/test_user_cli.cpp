@@ -4,6 +4,8 @@
 
 #include <unistd.h>
 
+#include <array>
+#include <cmath>
 #include <regex>
 #include <sstream>
 
@@ -137,6 +139,55 @@ TEST_F(UserCli, AnInstalledTreeFindsItsOwnCasesWhereverItIsAndRunsFromAnyFolder)
                       .exit_code,
                   0);
     }
+}
+
+// diagnostics.csv: a header, then a row per output time with the step that led to it, read
+// against energy.txt (the same times), the acoustic limit's formula (h / (sqrt(k) + the largest
+// speed at the start of the step, the row before's)) and run.json (the maxima over the run).
+TEST_F(UserCli, DiagnosticsFollowTheStepsAndAgreeWithEnergyTxtAndRunJson) {
+    const fs::path out = dir_ / "diagnostics";
+    const Result result = run({"--case", "dam-break", "--T", "0.05", "--outputs", "energy", "diagnostics", "--output",
+                               out.string(), "--quiet"});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    std::istringstream table(read_file(out / "diagnostics.csv"));
+    std::string header;
+    std::getline(table, header);
+    EXPECT_EQ(header,
+              "t,dt,dt_limit_acoustic,dt_limit_viscous,dt_limit_force,max_density_deviation,max_speed,wall_energy_removed");
+    std::vector<std::array<double, 8>> rows;
+    for (std::string line; std::getline(table, line);) {
+        std::array<double, 8> row{};
+        std::istringstream fields(line);
+        std::string field;
+        for (double& value : row) {
+            ASSERT_TRUE(std::getline(fields, field, ',')) << line;
+            value = std::stod(field);
+        }
+        rows.push_back(row);
+    }
+    std::istringstream energies(read_file(out / "energy.txt"));
+    std::vector<double> times;
+    for (std::string line; std::getline(energies, line);) times.push_back(std::stod(line));
+    ASSERT_EQ(rows.size(), 500u);
+    ASSERT_EQ(times.size(), rows.size() + 1);  // energy.txt has t = 0 too
+    const double h = 0.01, sound = std::sqrt(2000.0);
+    double fastest = 0, most_compressed = 0;
+    for (std::size_t n = 0; n < rows.size(); ++n) {
+        EXPECT_EQ(rows[n][0], times[n + 1]) << "row " << n;
+        EXPECT_EQ(rows[n][1], 1e-4);
+        EXPECT_EQ(rows[n][3], 1000 * h * h / 1.0);  // rho0 h^2 / mu
+        if (n > 0) {
+            EXPECT_DOUBLE_EQ(rows[n][2], h / (sound + rows[n - 1][6])) << "row " << n;
+            EXPECT_GE(rows[n][7], rows[n - 1][7]) << "the walls' energy only grows";
+        }
+        fastest = std::max(fastest, rows[n][6]);
+        most_compressed = std::max(most_compressed, rows[n][5]);
+    }
+    const auto proxies = nlohmann::json::parse(read_file(out / "run.json"))["error_proxies"];
+    EXPECT_EQ(fastest, proxies["max_speed"].get<double>());
+    EXPECT_EQ(most_compressed, proxies["max_density_deviation"].get<double>());
+    EXPECT_EQ(rows.back()[7], proxies["wall_energy_removed"].get<double>());
+    EXPECT_GT(rows.back()[7], 0.0) << "the dam break reaches the wall by t = 0.05 s";
 }
 
 }  // namespace

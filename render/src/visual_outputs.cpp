@@ -109,7 +109,7 @@ public:
     void finish(const RunView& run) override {
         if (!run.went_unstable()) return;
         const Particles all = run.gather();  // collective
-        if (run.writes_files()) render::write_vtp(all, file_);
+        if (run.writes_files()) render::write_vtp(all, run.clock().time, file_);
     }
 
 private:

@@ -252,7 +252,7 @@ void VisualPipeline::write(const std::shared_ptr<const Particles>& all, double t
         encoders_->submit([this, all, time, frame] {
             const auto start = Clock::now();
             const std::string name = numbered("particles", frame, "vtp");
-            render::write_vtp(*all, config_.output_dir / "vtp" / name);
+            render::write_vtp(*all, time, config_.output_dir / "vtp" / name);
             add_to_series(frame, time, "vtp/" + name);
             count([&](Statistics& s) {
                 s.vtp_seconds += seconds_since(start);

@@ -2,6 +2,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -20,7 +21,7 @@
 
 namespace sph::render {
 
-void write_vtp(const Particles& particles, const std::filesystem::path& file) {
+void write_vtp(const Particles& particles, double time, const std::filesystem::path& file) {
     const std::size_t n = particles.size();
     const auto count = static_cast<vtkIdType>(n);
     // Filled through their pointers: per-value calls (virtual in VTK's arrays) were a quarter of
@@ -68,6 +69,10 @@ void write_vtp(const Particles& particles, const std::filesystem::path& file) {
                                 static_cast<vtkDataArray*>(id.Get())}) {
         cloud->GetPointData()->AddArray(array);
     }
+    vtkNew<vtkDoubleArray> time_value;
+    time_value->SetName("TimeValue");
+    time_value->InsertNextValue(time);
+    cloud->GetFieldData()->AddArray(time_value);
     cloud->GetPointData()->SetActiveScalars("speed");
     cloud->GetPointData()->SetActiveVectors("velocity");
 

@@ -75,7 +75,7 @@ OptionTable make_scene_keys() {
     keys.push_back({"seed", OptionSpec::value, "N", "seed of the initial noise, a whole number >= 0 (0)"});
     keys.push_back({"velocity", OptionSpec::words, "VX VY", "initial velocity of every particle [m/s] (0 0)"});
     keys.push_back({"outputs", OptionSpec::words, "OUTPUT...",
-                    "files to write, any of: " + word_list<Output>(" ", " ") + " (all)"});
+                    "files to write, any of: " + word_list<Output>(" ", " ") + " (all but diagnostics)"});
     keys.push_back({"frame-every", OptionSpec::value, "K", "output times between frames and .vtp files; 0: none (0)"});
     keys.push_back({"checkpoint-every", OptionSpec::value, "K",
                     "output times between checkpoints, and one at the end; 0: only when stopped (0)"});

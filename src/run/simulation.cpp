@@ -136,6 +136,9 @@ void Simulation::step() {
     controller_.advance(*dt);
     if (scene_.exclude) exclude_escaped();
     measure_and_check();
+    last_step_.dt = *dt;
+    last_step_.limits = limits_;
+    last_step_.max_speed = motion_.max_speed;
 }
 
 void Simulation::prepare_neighbours(double mass, bool balance) {
@@ -199,6 +202,8 @@ void Simulation::survey_and_keep() {
     auto timer = timers_.time(stage_.survey);
     const ForceSurvey survey = survey_forces(particles_, halo_.owned_slots(), scene_.params.rho0, comm_, bands_.threading());
     tally_.add(survey, scene_.params.rho0);
+    const double rho0 = scene_.params.rho0;
+    last_step_.max_density_deviation = std::max(survey.max_density - rho0, rho0 - survey.min_density) / rho0;
     limits_ = step_limits(scene_.params, scene_.terms, motion_.max_speed, survey.max_acceleration);
     const auto problem = guard_.check_forces(survey, steps_done(), motion_.energies, [this] {
         return elastic_energy(particles_, halo_.owned_slots(), mass_, scene_, comm_);

@@ -48,7 +48,7 @@ void write_vtp_benchmark(benchmark::State& state, const sph::Particles& particle
         state.PauseTiming();
         std::filesystem::remove(file);
         state.ResumeTiming();
-        sph::render::write_vtp(particles, file);
+        sph::render::write_vtp(particles, 0.5, file);
     }
     state.SetItemsProcessed(state.iterations() * static_cast<long>(particles.size()));
     state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(file));

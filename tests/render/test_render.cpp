@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <vtkDataArray.h>
+#include <vtkFieldData.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkRenderingOpenGLConfigure.h>
@@ -137,7 +138,7 @@ TEST(Render, ChartsDrawUnbrokenLinesLogAxesAndMarkersWithoutADisplay) {
     EXPECT_GT(found[2], 20u) << "the crosses";
 }
 
-TEST(Render, VtpReadsBackWithEveryArray) {
+TEST(Render, VtpReadsBackWithEveryArrayAndItsTime) {
     std::mt19937_64 random(3);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     Particles p;
@@ -152,12 +153,17 @@ TEST(Render, VtpReadsBackWithEveryArray) {
         p.id[i] = static_cast<std::int64_t>(i * 3);
     }
     const fs::path file = scratch("particles.vtp");
-    write_vtp(p, file);
+    write_vtp(p, 0.30000000000000004, file);
     vtkNew<vtkXMLPolyDataReader> reader;
     reader->SetFileName(file.c_str());
     reader->Update();
     vtkPolyData* cloud = reader->GetOutput();
     ASSERT_EQ(cloud->GetNumberOfPoints(), 500);
+    // The file knows its time, to the bit.
+    vtkDataArray* time = cloud->GetFieldData()->GetArray("TimeValue");
+    ASSERT_NE(time, nullptr);
+    ASSERT_EQ(time->GetNumberOfTuples(), 1);
+    EXPECT_EQ(time->GetComponent(0, 0), 0.30000000000000004);
     vtkPointData* data = cloud->GetPointData();
     for (const char* name : {"velocity", "speed", "density", "pressure", "id"}) ASSERT_NE(data->GetArray(name), nullptr) << name;
     for (vtkIdType i = 0; i < 500; ++i) {

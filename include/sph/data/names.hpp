@@ -55,11 +55,12 @@ struct Names<Term> {
 };
 template <>
 struct Names<Output> {
-    static constexpr std::array<Word<Output>, 5> words{{{Output::energy, "energy"},
+    static constexpr std::array<Word<Output>, 6> words{{{Output::energy, "energy"},
                                                          {Output::positions, "positions"},
                                                          {Output::energy_plot, "energy-plot"},
                                                          {Output::vtp, "vtp"},
-                                                         {Output::frames, "frames"}}};
+                                                         {Output::frames, "frames"},
+                                                         {Output::diagnostics, "diagnostics"}}};
 };
 
 template <typename Enum>

@@ -66,6 +66,7 @@ enum class Output {
     energy_plot,  ///< energy.png at the end (needs VTK; skipped with a warning without)
     vtp,          ///< vtp/particles_NNNNNN.vtp and particles.pvd, every frame_every output times
     frames,       ///< frames/frame_NNNNNN.png, every frame_every output times
+    diagnostics,  ///< diagnostics.csv: the step, its limits, the largest density deviation and speed
 };
 using Outputs = EnumSet<Output>;
 

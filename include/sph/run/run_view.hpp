@@ -31,6 +31,7 @@ public:
     bool interrupted() const { return simulation_.stop_requested(); }
     const std::string& instability() const { return simulation_.instability(); }
     const StepRecord& step_record() const { return simulation_.step_record(); }
+    const LastStep& last_step() const { return simulation_.last_step(); }
     const LimitExcess& first_excess() const { return simulation_.first_excess(); }
     double initial_elastic_energy() const { return simulation_.initial_elastic_energy(); }
     double energy_scale() const { return simulation_.energy_scale(); }

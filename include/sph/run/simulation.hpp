@@ -50,6 +50,14 @@ public:
 /// The most particles one cell of h x h may hold in the initial state (a spacing of h / 32).
 constexpr std::uint32_t max_particles_per_cell = 1024;
 
+/// What the last step was: the dt taken, the limits it was chosen against, its largest
+/// |rho - rho0| / rho0 (of the densities it computed) and the largest speed after it.
+struct LastStep {
+    double dt = 0.0;
+    StepLimits limits;
+    double max_density_deviation = 0.0, max_speed = 0.0;
+};
+
 class Simulation {
 public:
     /// Places the particles, shares them among the ranks, rescales the mass (model.md, "Before
@@ -121,6 +129,8 @@ public:
     const StepRecord& step_record() const { return controller_.state().record; }
     /// Fixed mode: the first step whose dt exceeded a stability bound (step -1: none).
     const LimitExcess& first_excess() const { return controller_.state().first_excess; }
+    /// The last step's figures, the same on every rank (zero before the first step of this process).
+    const LastStep& last_step() const { return last_step_; }
     /// Energies after the last step (or of the initial state).
     const Energies& energies() const { return motion_.energies; }
     /// Collective.
@@ -189,6 +199,7 @@ private:
 
     MotionSurvey motion_;  // of the state after the last step
     StepLimits limits_;    // of the step under way
+    LastStep last_step_;
     RunTally tally_;
     Snapshot good_;
     bool stopped_ = false;

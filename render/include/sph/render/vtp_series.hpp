@@ -12,8 +12,9 @@
 
 namespace sph::render {
 
-/// Writes one snapshot as a .vtp file.
-void write_vtp(const Particles& particles, const std::filesystem::path& file);
+/// Writes one snapshot at simulated time `time` [s] as a .vtp file; the time is its field data
+/// TimeValue (VTK's name, which ParaView reads), so that a file alone knows its time.
+void write_vtp(const Particles& particles, double time, const std::filesystem::path& file);
 
 class PvdCollection {
 public:
