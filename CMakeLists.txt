@@ -61,3 +61,19 @@ if(SPH_BUILD_BENCHMARKS)
 endif()
 
 install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sph-vis/cases FILES_MATCHING PATTERN "*.ini")
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME copyright)
+
+# `cpack -G DEB` in a build folder packs the installed tree as a Debian package. The libraries it
+# links are found by dpkg-shlibdeps; the programs and files it runs or reads are named here.
+set(CPACK_PACKAGE_NAME sph-vis)
+set(CPACK_PACKAGE_CONTACT "sph-vis authors <sph-vis@users.noreply.github.com>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Parallel SPH fluid simulation that renders its own frames, plot and ParaView series")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# mpirun for several ranks, Xvfb for frames on a machine with no display, the frames' typeface.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "openmpi-bin, xvfb, fonts-dejavu-core")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")  # --movie
+include(CPack)

@@ -10,6 +10,7 @@ packages=(
   openmpi-bin libopenmpi-dev
   libvtk9-dev libisal-dev xvfb ffmpeg
   fonts-dejavu-core  # the typeface of frames and charts
+  dpkg-dev file  # cpack -G DEB: dpkg-shlibdeps finds the libraries the binaries need
   procps  # pgrep and pkill, for the tests that signal runs and their children
   hyperfine
 )

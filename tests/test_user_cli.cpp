@@ -141,6 +141,50 @@ TEST_F(UserCli, AnInstalledTreeFindsItsOwnCasesWhereverItIsAndRunsFromAnyFolder)
     }
 }
 
+// The Debian package: made by cpack from this build, it declares what it needs (each a package
+// of this machine's Debian) and, unpacked into a folder of its own, runs and finds its cases.
+TEST_F(UserCli, TheDebianPackageDeclaresItsDependenciesAndRunsUnpacked) {
+    const fs::path cpack = fs::path(SPH_CMAKE_COMMAND).parent_path() / "cpack";
+    if (!fs::exists(cpack) || !fs::exists("/usr/bin/dpkg-deb")) GTEST_SKIP() << "no cpack or dpkg-deb here";
+    const fs::path packages = dir_ / "packages", root = dir_ / "root";
+    const Result packed = CommandTest::run(cpack.string(), {"--config", (fs::path(SPH_BUILD_DIR) / "CPackConfig.cmake").string(),
+                                                            "-G", "DEB", "-B", packages.string()});
+    ASSERT_EQ(packed.exit_code, 0) << packed.out << packed.err;
+    fs::path deb;
+    for (const auto& entry : fs::directory_iterator(packages)) {
+        if (entry.path().extension() == ".deb") deb = entry.path();
+    }
+    ASSERT_FALSE(deb.empty()) << packed.out;
+    const Result fields = CommandTest::run("dpkg-deb", {"-f", deb.string(), "Depends"});
+    ASSERT_EQ(fields.exit_code, 0) << fields.err;
+    const std::string depends = fields.out;
+    for (const char* needed : {"openmpi-bin", "xvfb", "fonts-dejavu-core", "libc6", "libstdc++6"}) {
+        EXPECT_NE(depends.find(needed), std::string::npos) << needed << " missing from: " << depends;
+    }
+    if (SPH_BUILT_WITH_VTK) EXPECT_NE(depends.find("libvtk9"), std::string::npos) << depends;
+    // Every package named is one this Debian has installed (the tests' machine runs sph-vis).
+    std::istringstream list(depends);
+    for (std::string item; std::getline(list, item, ',');) {
+        std::istringstream words(item);
+        std::string name;
+        words >> name;
+        const Result known = CommandTest::run("dpkg-query", {"-W", "-f", "${Status}", name});
+        EXPECT_NE(known.out.find("install ok installed"), std::string::npos) << name << ": " << known.out << known.err;
+    }
+    ASSERT_EQ(CommandTest::run("dpkg-deb", {"-x", deb.string(), root.string()}).exit_code, 0);
+    const fs::path elsewhere = dir_ / "elsewhere";
+    fs::create_directories(elsewhere);
+    const Result result =
+        CommandTest::run("cd " + sph::shell_quoted(elsewhere.string()) + " && " +
+                             sph::shell_quoted((root / "usr" / "bin" / "sph-vis").string()),
+                         {"--case", "four-particles", "--T", "0.01", "--quiet", "--outputs", "energy"});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    const auto report = nlohmann::json::parse(read_file(elsewhere / "output" / "four-particles" / "run.json"));
+    EXPECT_EQ(fs::path(report["case_file"].get<std::string>()),
+              root / "usr" / "share" / "sph-vis" / "cases" / "four-particles.ini");
+    EXPECT_TRUE(fs::is_regular_file(root / "usr" / "share" / "doc" / "sph-vis" / "copyright"));
+}
+
 // diagnostics.csv: a header, then a row per output time with the step that led to it, read
 // against energy.txt (the same times), the acoustic limit's formula (h / (sqrt(k) + the largest
 // speed at the start of the step, the row before's)) and run.json (the maxima over the run).
