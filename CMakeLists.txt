@@ -61,7 +61,15 @@ if(SPH_BUILD_BENCHMARKS)
 endif()
 
 install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sph-vis/cases FILES_MATCHING PATTERN "*.ini")
-install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME copyright)
+# The license is the README's last section (the top folder holds no other document): its text,
+# indented there as a block, is installed as the copyright file.
+file(READ ${PROJECT_SOURCE_DIR}/README.md readme)
+string(FIND "${readme}" "\n## License\n" license_at)
+string(SUBSTRING "${readme}" ${license_at} -1 license)
+string(REGEX REPLACE "^\n## License\n\n[^\n]*\n[^\n]*\n\n" "" license "${license}")
+string(REGEX REPLACE "(^|\n)    " "\\1" license "${license}")
+file(WRITE ${PROJECT_BINARY_DIR}/copyright "${license}")
+install(FILES ${PROJECT_BINARY_DIR}/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # `cpack -G DEB` in a build folder packs the installed tree as a Debian package. The libraries it
 # links are found by dpkg-shlibdeps; the programs and files it runs or reads are named here.
@@ -69,7 +77,7 @@ set(CPACK_PACKAGE_NAME sph-vis)
 set(CPACK_PACKAGE_CONTACT "sph-vis authors <sph-vis@users.noreply.github.com>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Parallel SPH fluid simulation that renders its own frames, plot and ParaView series")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
-set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_BINARY_DIR}/copyright)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)

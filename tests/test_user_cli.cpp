@@ -182,7 +182,9 @@ TEST_F(UserCli, TheDebianPackageDeclaresItsDependenciesAndRunsUnpacked) {
     const auto report = nlohmann::json::parse(read_file(elsewhere / "output" / "four-particles" / "run.json"));
     EXPECT_EQ(fs::path(report["case_file"].get<std::string>()),
               root / "usr" / "share" / "sph-vis" / "cases" / "four-particles.ini");
-    EXPECT_TRUE(fs::is_regular_file(root / "usr" / "share" / "doc" / "sph-vis" / "copyright"));
+    const std::string copyright = read_file(root / "usr" / "share" / "doc" / "sph-vis" / "copyright");
+    EXPECT_EQ(copyright.rfind("Copyright (c) 2026, the sph-vis authors\n", 0), 0u) << copyright.substr(0, 200);
+    EXPECT_NE(copyright.find("Redistribution and use in source and binary forms"), std::string::npos);
 }
 
 // diagnostics.csv: a header, then a row per output time with the step that led to it, read
