@@ -47,6 +47,30 @@ TEST(StabilityGuard, SurveysMeasureWhatTheirFormulasSay) {
     EXPECT_EQ(forces.deviation_units, static_cast<std::int64_t>(0.2 * 0x1p30) + static_cast<std::int64_t>(0.1 * 0x1p30));
 }
 
+TEST(StabilityGuard, TheElasticEnergyIsTheWorkOfCompressionByTheEquationOfState) {
+    // The stored energy per unit mass of p = k (rho - rho0) is the integral of p / rho^2 from
+    // rho0 to rho, here by the midpoint rule in long double, owned slots only.
+    SerialComm comm;
+    const Particles p = three_particles();
+    Scene scene;
+    scene.params.k = 2000.0;
+    const double mass = 0.5;
+    long double expected = 0;
+    for (const double rho : {1000.0L, 1200.0L}) {
+        const int pieces = 200000;
+        const long double width = (rho - 1000.0L) / pieces;
+        for (int i = 0; i < pieces; ++i) {
+            const long double r = 1000.0L + (i + 0.5L) * width;
+            expected += 2000.0L * (r - 1000.0L) / (r * r) * width;
+        }
+    }
+    expected *= mass;
+    const std::vector<std::uint8_t> first_two = {1, 1, 0};
+    EXPECT_NEAR(elastic_energy(p, first_two, mass, scene, comm), static_cast<double>(expected), 1e-9 * static_cast<double>(expected));
+    scene.terms = {Term::gravity};
+    EXPECT_EQ(elastic_energy(p, first_two, mass, scene, comm), 0.0) << "no pressure, nothing stored";
+}
+
 TEST(RunTally, ProxiesAreTheExactMeansAndMaximaOfTheSurveys) {
     // Two surveys of three particles each: deviations 0.2, 0.1, 0 and 0.5, 0.25, 0.25 of rho0.
     SerialComm comm;

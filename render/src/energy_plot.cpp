@@ -2,6 +2,9 @@
 
 #include "sph/render/chart.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace sph::render {
 
 void draw_energy_plot(const std::vector<EnergySample>& samples, const std::string& title, int width, int height,
@@ -12,14 +15,15 @@ void draw_energy_plot(const std::vector<EnergySample>& samples, const std::strin
     chart.y_title = "energy [J/m]";
     chart.width = width;
     chart.height = height;
-    const char* names[] = {"kinetic", "potential", "total"};
-    for (int c = 0; c < 3; ++c) {
+    const char* names[] = {"kinetic", "potential", "total", "elastic (stored)"};
+    const bool elastic = std::any_of(samples.begin(), samples.end(), [](const EnergySample& s) { return std::isfinite(s.elastic); });
+    for (int c = 0; c < (elastic ? 4 : 3); ++c) {
         Series series;
         series.name = names[c];
         series.colour = {energy_curve_colours[c][0], energy_curve_colours[c][1], energy_curve_colours[c][2]};
         for (const EnergySample& s : samples) {
             series.x.push_back(s.time);
-            series.y.push_back(c == 0 ? s.kinetic : c == 1 ? s.potential : s.total);
+            series.y.push_back(c == 0 ? s.kinetic : c == 1 ? s.potential : c == 2 ? s.total : s.elastic);
         }
         chart.series.push_back(std::move(series));
     }

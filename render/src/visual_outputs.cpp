@@ -27,10 +27,11 @@ using visuals::Wanted;
 // at every frame by the snapshot series, which comes after this observer).
 class EnergyPlot final : public Observer {
 public:
-    explicit EnergyPlot(std::shared_ptr<VisualPipeline> pipeline)
-        : Observer({.at_start = true, .every_output = 1}), pipeline_(std::move(pipeline)) {}
+    EnergyPlot(std::shared_ptr<VisualPipeline> pipeline, bool elastic)
+        : Observer({.at_start = true, .every_output = 1}), pipeline_(std::move(pipeline)), elastic_(elastic) {}
     void observe(const RunView& run) override {
-        if (pipeline_) pipeline_->record(run.clock().time, run.energies());
+        const double elastic = elastic_ ? run.elastic_energy() : std::nan("");  // collective
+        if (pipeline_) pipeline_->record(run.clock().time, run.energies(), elastic);
     }
     void finish(const RunView&) override {
         if (!pipeline_) return;
@@ -45,6 +46,7 @@ public:
 
 private:
     std::shared_ptr<VisualPipeline> pipeline_;  // null on the ranks that do not write
+    bool elastic_;
 };
 
 // The .vtp series and the frames: at the start, every frame-every output times, and at the end of
@@ -131,7 +133,9 @@ public:
             pipeline_->when_falling_behind(std::move(falling_behind_));
         }
         // The plot's sample of a moment is recorded before that moment's snapshot, which may redraw it.
-        if (wanted_.plot) observers.push_back(std::make_unique<EnergyPlot>(pipeline_));
+        if (wanted_.plot) {
+            observers.push_back(std::make_unique<EnergyPlot>(pipeline_, config_.scene.visuals.plot_elastic_energy));
+        }
         if (snapshots) observers.push_back(std::make_unique<SnapshotSeries>(config_, wanted_, pipeline_));
     }
 

@@ -193,6 +193,9 @@ std::string VisualPipeline::saved_samples() const {
     for (const auto& s : samples_) {
         for (const double v : {s.time, s.kinetic, s.potential, s.total}) out.f64(v);
     }
+    if (config_.scene.visuals.plot_elastic_energy) {
+        for (const auto& s : samples_) out.f64(s.elastic);
+    }
     return out.take();
 }
 
@@ -201,6 +204,9 @@ void VisualPipeline::resume_samples(const std::string& saved) {
     ByteReader in(saved);
     samples_.resize(in.u64());
     for (auto& s : samples_) s = {in.f64(), in.f64(), in.f64(), in.f64()};
+    if (config_.scene.visuals.plot_elastic_energy) {
+        for (auto& s : samples_) s.elastic = in.f64();
+    }
 }
 
 void VisualPipeline::drain() {

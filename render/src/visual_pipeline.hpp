@@ -62,7 +62,10 @@ public:
     // Read while the worker runs (run.json is written at the start and at every checkpoint).
     Statistics statistics() const;
 
-    void record(double time, const Energies& e) { samples_.push_back({time, e.kinetic, e.potential, e.total}); }
+    /// `elastic`: NaN unless the scene plots it.
+    void record(double time, const Energies& e, double elastic) {
+        samples_.push_back({time, e.kinetic, e.potential, e.total, elastic});
+    }
 
     // A .vtp file and a frame of the gathered particles, and the energy plot so far when the scene
     // redraws it at every frame.

@@ -88,6 +88,8 @@ OptionTable make_scene_keys() {
     keys.push_back({"frame-size", OptionSpec::value, "W[xH]",
                     "frame size in pixels; without H as tall as the box needs (1024 wide)"});
     keys.push_back({"refresh-energy-plot", OptionSpec::value, "BOOL", "redraw energy.png at every frame (false)"});
+    keys.push_back({"plot-elastic-energy", OptionSpec::value, "BOOL",
+                    "energy.png also draws the elastic energy the fluid stores, m k sum(ln(rho/rho0) + rho0/rho - 1) (false)"});
     keys.push_back({"antialias", OptionSpec::value, "BOOL",
                     "smooth the frames' edges with FXAA; 16 times a frame's time on llvmpipe (false)"});
     keys.push_back({"exclude", OptionSpec::value, "BOOL",
@@ -225,6 +227,7 @@ void read_visuals(const Settings& settings, Visuals& visuals) {
     }
     read_flag(settings, "refresh-energy-plot", visuals.refresh_energy_plot);
     read_flag(settings, "antialias", visuals.antialias);
+    read_flag(settings, "plot-elastic-energy", visuals.plot_elastic_energy);
 }
 
 }  // namespace

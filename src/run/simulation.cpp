@@ -77,7 +77,7 @@ Simulation::Simulation(const Scene& scene, Comm& comm, const Threading& threadin
         if (halo_.owned(k)) drop.add(fall_height(scene_.box, scene_.params.h, g, particles_.y[k]));
     }
     sum_all(comm_, {&drop});
-    initial_elastic_ = elastic_energy(particles_, halo_.owned_slots(), mass_, scene_, comm_);
+    initial_elastic_ = elastic_energy();
     // At least what every particle falling one kernel radius frees: a fluid resting on the floor
     // has nothing to fall, yet its bounces on the wall line move energy at that scale, and a
     // scale of 0 would call any growth a blow-up.
@@ -196,6 +196,10 @@ void Simulation::compute_forces() {
     accelerations_.compute(particles_, bands_, volume_, predicted_vx_.data(), predicted_vy_.data());
 }
 
+double Simulation::elastic_energy() const {
+    return sph::elastic_energy(particles_, halo_.owned_slots(), mass_, scene_, comm_);
+}
+
 void Simulation::survey_and_keep() {
     // The state at the start of the step, once its densities and accelerations are known: what
     // the limits need and what tells a blow-up, in one reduction.
@@ -205,9 +209,7 @@ void Simulation::survey_and_keep() {
     const double rho0 = scene_.params.rho0;
     last_step_.max_density_deviation = std::max(survey.max_density - rho0, rho0 - survey.min_density) / rho0;
     limits_ = step_limits(scene_.params, scene_.terms, motion_.max_speed, survey.max_acceleration);
-    const auto problem = guard_.check_forces(survey, steps_done(), motion_.energies, [this] {
-        return elastic_energy(particles_, halo_.owned_slots(), mass_, scene_, comm_);
-    });
+    const auto problem = guard_.check_forces(survey, steps_done(), motion_.energies, [this] { return elastic_energy(); });
     if (problem) fail(*problem);
     keep_good_state();
 }

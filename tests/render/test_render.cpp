@@ -90,6 +90,27 @@ TEST(Render, EnergyPlotHasItsSizeAndThreeCurves) {
     for (int c = 0; c < 3; ++c) EXPECT_GT(curve_pixels[c], 300u) << "curve " << c << " missing";
 }
 
+TEST(Render, TheStoredElasticEnergyIsAFourthCurveWhenSampled) {
+    const auto elastic_pixels = [](bool sampled) {
+        std::vector<EnergySample> samples;
+        for (int i = 0; i <= 500; ++i) {
+            const double t = i * 0.002, kinetic = 50 * (1 - std::cos(6 * t));
+            samples.push_back({t, kinetic, 120 - kinetic, 120.0, sampled ? 30 + 20 * std::sin(9 * t) : std::nan("")});
+        }
+        const fs::path file = scratch("elastic.png");
+        draw_energy_plot(samples, "test scene", 640, 360, file);
+        const Image image = read_png(file);
+        const std::array<int, 3> green = {energy_curve_colours[3][0], energy_curve_colours[3][1], energy_curve_colours[3][2]};
+        std::size_t count = 0;
+        for (int row = 0; row < image.height; ++row) {
+            for (int column = 0; column < image.width; ++column) count += distance(image.at(column, row), green) <= 25;
+        }
+        return count;
+    };
+    EXPECT_GT(elastic_pixels(true), 300u);
+    EXPECT_EQ(elastic_pixels(false), 0u);
+}
+
 TEST(Render, ChartsDrawUnbrokenLinesLogAxesAndMarkersWithoutADisplay) {
     // A flat line of 20,001 samples (drawn dashed when every sub-pixel step was stroked) must
     // cover every pixel column of the plot; points with markers on log axes keep their colours.

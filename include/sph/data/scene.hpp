@@ -110,6 +110,7 @@ struct Visuals {
     int width = 1024, height = 1024;   ///< frame size [pixels]; a case's default height fits its box
     bool refresh_energy_plot = false;  ///< redraw energy.png at every frame, not only at the end
     bool antialias = false;            ///< smooth the frames' edges (FXAA), at a cost per frame
+    bool plot_elastic_energy = false;  ///< energy.png gets a fourth curve: the equation of state's stored energy
 
     bool snapshots() const { return frame_every > 0; }
 };

@@ -34,6 +34,8 @@ public:
     const LastStep& last_step() const { return simulation_.last_step(); }
     const LimitExcess& first_excess() const { return simulation_.first_excess(); }
     double initial_elastic_energy() const { return simulation_.initial_elastic_energy(); }
+    /// Collective.
+    double elastic_energy() const { return simulation_.elastic_energy(); }
     double energy_scale() const { return simulation_.energy_scale(); }
     const EnergyBaseline& energy_baseline() const { return simulation_.energy_baseline(); }
     const LoadBalance& load_balance() const { return simulation_.load_balance(); }

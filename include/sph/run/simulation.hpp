@@ -137,6 +137,8 @@ public:
     ErrorProxies error_proxies() const {
         return tally_.proxies(comm_, global_count_, step_record().steps(), mass_);
     }
+    /// The elastic energy the fluid stores now (see elastic_energy) [J per m of depth]. Collective.
+    double elastic_energy() const;
     /// The elastic energy of the initial state (see elastic_energy): a run may turn it into
     /// motion, so E_k + E_p may exceed their start by this much.
     double initial_elastic_energy() const { return initial_elastic_; }

@@ -2,6 +2,7 @@
 // energy.png: kinetic, potential and total energy against time, drawn with VTK's charts.
 
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -9,10 +10,11 @@ namespace sph::render {
 
 struct EnergySample {
     double time, kinetic, potential, total;  ///< [s], [J per m of depth]
+    double elastic = std::numeric_limits<double>::quiet_NaN();  ///< when asked for (NaN: not)
 };
 
-/// The colours of the three curves, RGB 0-255: kinetic, potential, total.
-constexpr unsigned char energy_curve_colours[3][3] = {{214, 39, 40}, {31, 119, 180}, {20, 20, 20}};
+/// The colours of the curves, RGB 0-255: kinetic, potential, total, elastic.
+constexpr unsigned char energy_curve_colours[4][3] = {{214, 39, 40}, {31, 119, 180}, {20, 20, 20}, {44, 160, 44}};
 
 /// The plot's height for a width: a wide 16:9, as time runs along it (even, for video encoders).
 constexpr int energy_plot_height(int width) {
