@@ -45,6 +45,13 @@ endif()
 add_executable(sph-oracle-references make_oracle_references.cpp)
 target_link_libraries(sph-oracle-references PRIVATE sph_core)
 
+# The documents' commands, as written (they name ./build/release: only that build runs them).
+if(SPH_WITH_VTK AND SPH_WITH_MPI AND PROJECT_BINARY_DIR STREQUAL "${PROJECT_SOURCE_DIR}/build/release")
+  add_test(NAME docs_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_commands.sh ${PROJECT_SOURCE_DIR}
+           ${PROJECT_BINARY_DIR})
+  set_tests_properties(docs_commands PROPERTIES LABELS cli TIMEOUT 900)
+endif()
+
 # End-to-end tests: they run the sph-vis executable as a user would.
 add_executable(sph_cli_tests test_cli.cpp test_restart_cli.cpp test_user_cli.cpp)
 target_link_libraries(sph_cli_tests PRIVATE sph_core GTest::gtest_main nlohmann_json::nlohmann_json)
