@@ -61,6 +61,7 @@ if(SPH_BUILD_BENCHMARKS)
 endif()
 
 install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sph-vis/cases FILES_MATCHING PATTERN "*.ini")
+install(FILES scripts/paraview/open-run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/sph-vis/paraview)
 # The license is the README's last section (the top folder holds no other document): its text,
 # indented there as a block, is installed as the copyright file.
 file(READ ${PROJECT_SOURCE_DIR}/README.md readme)

@@ -45,6 +45,13 @@ endif()
 add_executable(sph-oracle-references make_oracle_references.cpp)
 target_link_libraries(sph-oracle-references PRIVATE sph_core)
 
+# The ParaView script on a real run; skipped without pvpython.
+if(SPH_WITH_VTK)
+  add_test(NAME paraview_script COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview_script.sh ${PROJECT_SOURCE_DIR}
+           $<TARGET_FILE:sph-vis>)
+  set_tests_properties(paraview_script PROPERTIES LABELS render SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
+
 # The documents' commands, as written (they name ./build/release: only that build runs them).
 if(SPH_WITH_VTK AND SPH_WITH_MPI AND PROJECT_BINARY_DIR STREQUAL "${PROJECT_SOURCE_DIR}/build/release")
   add_test(NAME docs_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_commands.sh ${PROJECT_SOURCE_DIR}

@@ -12,7 +12,7 @@ fail() { echo "doc commands: $*" >&2; failures=$((failures + 1)); }
 
 # A command is a code block's line (four spaces in) or an inline code span that starts with a
 # program of the project or the tools it documents; a trailing "# comment" is not part of it.
-programs='(scripts/|\./build/|cmake |ctest |cpack |mpirun |sph-vis |sph-study )'
+programs='(scripts/|\./build/|cmake |ctest |cpack |mpirun |sph-vis |sph-study |pvpython |apt-get |sudo |LD_LIBRARY_PATH=|ldd )'
 shown=$( {
   grep -hE "^    $programs" "${docs[@]}" | sed -E 's/^    //'
   grep -ohE "\`$programs[^\`]*\`" "${docs[@]}" | sed -E 's/^`//; s/`$//'

@@ -27,32 +27,6 @@ void fill_cool_to_warm(vtkLookupTable* table) {
 
 }  // namespace
 
-std::array<double, 3> above_range_colour(ColorMap map) {
-    switch (map) {
-        case ColorMap::inferno:
-            return {0.25, 0.75, 0.95};  // sky blue: inferno has no blue
-        case ColorMap::coolwarm:
-            return {0.95, 0.85, 0.10};  // yellow beyond the red end
-        case ColorMap::viridis:
-        case ColorMap::grey:
-            break;
-    }
-    return {0.86, 0.08, 0.24};  // crimson: viridis and grey have no red
-}
-
-std::array<double, 3> below_range_colour(ColorMap map) {
-    switch (map) {
-        case ColorMap::coolwarm:
-            return {0.10, 0.75, 0.30};  // green beyond the blue end
-        case ColorMap::grey:
-            return {0.20, 0.40, 0.90};
-        case ColorMap::viridis:
-        case ColorMap::inferno:
-            break;
-    }
-    return {0.50, 0.50, 0.50};  // mid grey: 62 of 255 or more from every entry of either map
-}
-
 vtkLookupTable* make_lookup_table(ColorMap map, const std::array<double, 2>& range) {
     auto* table = vtkLookupTable::New();
     table->SetNumberOfTableValues(entries);

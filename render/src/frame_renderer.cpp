@@ -6,6 +6,7 @@
 #include "sph/io/frame_layout.hpp"
 #include "sph/render/nice_scale.hpp"
 #include "sph/render/vtk_files.hpp"
+#include "sph/render/vtp_series.hpp"
 #include "colour_bar.hpp"
 #include "fonts.hpp"
 #include "pixel_rows.hpp"
@@ -41,29 +42,6 @@ namespace {
 constexpr const char* disc_shader =
     "//VTK::Color::Impl\n"
     "if (dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy) > 1.0) { discard; }\n";
-
-// The walls as a band round the box: its inner edge where the discs of particles resting against
-// a wall end (a clamped particle stops at h from the box's edge; its disc reaches to h/2), its
-// outer edge at least `thickness` further out [m].
-void make_wall_band(const Domain& box, double h, double thickness, vtkPolyData* band) {
-    const double in = 0.5 * h, out = std::max(0.0, thickness - in);
-    vtkNew<vtkPoints> corners;
-    // Outer corners 0-3 and inner corners 4-7, counter-clockwise from the lower left; d is how
-    // far out of the box a ring of corners lies.
-    for (const double d : {out, -in}) {
-        corners->InsertNextPoint(box.x0 - d, box.y0 - d, -0.01);
-        corners->InsertNextPoint(box.x1 + d, box.y0 - d, -0.01);
-        corners->InsertNextPoint(box.x1 + d, box.y1 + d, -0.01);
-        corners->InsertNextPoint(box.x0 - d, box.y1 + d, -0.01);
-    }
-    vtkNew<vtkCellArray> sides;
-    for (vtkIdType side = 0; side < 4; ++side) {
-        const vtkIdType next = (side + 1) % 4, quad[4] = {side, next, 4 + next, 4 + side};
-        sides->InsertNextCell(4, quad);
-    }
-    band->SetPoints(corners);
-    band->SetPolys(sides);
-}
 
 }  // namespace
 
@@ -150,7 +128,7 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     p.particles->GetProperty()->SetDiffuse(0.0);
     p.particles->GetProperty()->SetSpecular(0.0);
 
-    make_wall_band(box, style.h, layout.wall_pixels * world_per_pixel, p.wall_band);
+    make_wall_band(box, style.h, layout.wall_pixels * world_per_pixel, -0.01, p.wall_band);  // behind the discs
     p.wall_mapper->SetInputData(p.wall_band);
     p.walls->SetMapper(p.wall_mapper);
     p.walls->GetProperty()->SetColor(wall_colour[0], wall_colour[1], wall_colour[2]);

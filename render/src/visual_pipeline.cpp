@@ -76,14 +76,17 @@ render::FrameStyle frame_style(const Scene& scene, const std::array<double, 2>& 
 }  // namespace
 
 VisualPipeline::VisualPipeline(const RunConfig& config, Wanted wanted)
-    : config_(config), wanted_(wanted), pvd_(config.output_dir / "particles.pvd") {
+    : config_(config), wanted_(wanted), pvd_(config.output_dir / "particles.pvd", wanted.vtp ? "box.vtp" : "") {
     // VTK's own threads (TBB) left out, unless the user chose otherwise: the encoders already
     // share the cores with the solver, and a .vtp's range computations over a few thousand
     // values cost more to hand out than to do (a TBB thread spun beside every run with .vtp
     // files). Read by VTK when it first runs a parallel loop, which is after this.
     setenv("VTK_SMP_BACKEND_IN_USE", "Sequential", 0);
     if (wanted_.frames) fs::create_directories(config_.output_dir / "frames");
-    if (wanted_.vtp) fs::create_directories(config_.output_dir / "vtp");
+    if (wanted_.vtp) {
+        fs::create_directories(config_.output_dir / "vtp");
+        render::write_box_vtp(config.scene.box, config.scene.params.h, config_.output_dir / "box.vtp");
+    }
     if (wanted_.stream) {
         movie_ = std::make_unique<render::MovieStream>(config_.output_dir, config.scene.visuals.width,
                                                        config.scene.visuals.height);

@@ -84,6 +84,35 @@ void write_vtp(const Particles& particles, double time, const std::filesystem::p
     write_whole(*writer, file);
 }
 
+void make_wall_band(const Domain& box, double h, double thickness, double z, vtkPolyData* band) {
+    const double in = 0.5 * h, out = std::max(0.0, thickness - in);
+    vtkNew<vtkPoints> corners;
+    // Outer corners 0-3 and inner corners 4-7, counter-clockwise from the lower left; d is how
+    // far out of the box a ring of corners lies.
+    for (const double d : {out, -in}) {
+        corners->InsertNextPoint(box.x0 - d, box.y0 - d, z);
+        corners->InsertNextPoint(box.x1 + d, box.y0 - d, z);
+        corners->InsertNextPoint(box.x1 + d, box.y1 + d, z);
+        corners->InsertNextPoint(box.x0 - d, box.y1 + d, z);
+    }
+    vtkNew<vtkCellArray> sides;
+    for (vtkIdType side = 0; side < 4; ++side) {
+        const vtkIdType next = (side + 1) % 4, quad[4] = {side, next, 4 + next, 4 + side};
+        sides->InsertNextCell(4, quad);
+    }
+    band->SetPoints(corners);
+    band->SetPolys(sides);
+}
+
+void write_box_vtp(const Domain& box, double h, const std::filesystem::path& file) {
+    vtkNew<vtkPolyData> band;
+    make_wall_band(box, h, 0.0, 0.0, band);
+    vtkNew<StreamedWriter<vtkXMLPolyDataWriter>> writer;
+    writer->SetInputData(band);
+    writer->SetDataModeToAscii();  // eight points: readable as it is
+    write_whole(*writer, file);
+}
+
 void PvdCollection::add(double time, const std::string& relative_path) {
     entries_.emplace_back(time, relative_path);
     try {
@@ -108,6 +137,11 @@ void PvdCollection::write() const {
         text += "    <DataSet timestep=\"";
         append_number(text, t);
         text += "\" group=\"\" part=\"0\" file=\"" + path + "\"/>\n";
+        if (!box_file_.empty()) {
+            text += "    <DataSet timestep=\"";
+            append_number(text, t);
+            text += "\" group=\"\" part=\"1\" file=\"" + box_file_ + "\"/>\n";
+        }
     }
     text += "  </Collection>\n</VTKFile>\n";
     write_atomically(file_, text);

@@ -8,6 +8,7 @@
 
 #include "sph/data/names.hpp"
 #include "sph/io/files.hpp"
+#include "sph/io/frame_colours.hpp"
 
 namespace sph {
 
@@ -58,6 +59,15 @@ void RunReport::write(const RunView& run, const char* outcome) {
     report["parameters"] = {{"k", p.k}, {"rho0", p.rho0}, {"mu", p.mu}, {"g", p.g},
                             {"h", p.h}, {"e", p.e},       {"dt", p.dt}, {"T", p.T}};
     report["walls"] = std::string(to_string(scene.walls));
+    // How the frames look, for whoever draws the series again (scripts/paraview/open-run.py).
+    report["frames"] = {{"color_by", std::string(to_string(scene.visuals.color_by))},
+                        {"unit", std::string(unit_of(scene.visuals.color_by))},
+                        {"colormap", std::string(to_string(scene.visuals.colormap))},
+                        {"width", scene.visuals.width},
+                        {"height", scene.visuals.height},
+                        {"h", scene.params.h},
+                        {"above_range_colour", above_range_colour(scene.visuals.colormap)},
+                        {"below_range_colour", below_range_colour(scene.visuals.colormap)}};
     report["dt_mode"] = std::string(to_string(scene.stepping.mode));
     report["dt_max"] = scene.stepping.dt_max;
     report["scheme"] = std::string(to_string(scene.stepping.scheme));

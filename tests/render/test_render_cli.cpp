@@ -35,7 +35,7 @@ using sph::testing::running;
 // The simulated times a .pvd collection lists, in order.
 std::vector<double> pvd_times(const fs::path& file) {
     const std::string pvd = read_file(file);
-    const std::regex dataset(R"rx(timestep="([^"]+)")rx");
+    const std::regex dataset(R"rx(timestep="([^"]+)" group="" part="0")rx");
     std::vector<double> times;
     for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), dataset); it != std::sregex_iterator(); ++it) {
         times.push_back(std::stod((*it)[1]));
@@ -59,6 +59,22 @@ TEST_F(RenderCli, TwoRanksWriteFramesSeriesAndPlot) {
     ASSERT_EQ(times.size(), 11u);
     for (std::size_t i = 1; i < times.size(); ++i) EXPECT_GT(times[i], times[i - 1]);
     EXPECT_NEAR(times.back(), 0.05, 1e-12);
+    // The walls are the series' part 1 at every time: the band from the box's sides to h/2 inside.
+    const std::string pvd = read_file(out / "particles.pvd");
+    const std::regex wall_entry(R"(part="1" file="box.vtp")");
+    EXPECT_EQ(std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), wall_entry), std::sregex_iterator()), 11);
+    vtkNew<vtkXMLPolyDataReader> walls;
+    walls->SetFileName((out / "box.vtp").c_str());
+    walls->Update();
+    ASSERT_EQ(walls->GetOutput()->GetNumberOfPolys(), 4);
+    double bounds[6];
+    walls->GetOutput()->GetBounds(bounds);
+    EXPECT_DOUBLE_EQ(bounds[0], 0.0);
+    EXPECT_DOUBLE_EQ(bounds[1], 1.0);
+    double inner[3];
+    walls->GetOutput()->GetPoint(4, inner);  // the inner ring's lower left corner
+    EXPECT_NEAR(inner[0], 0.005, 1e-7);      // h / 2 (float points)
+    EXPECT_NEAR(inner[1], 0.005, 1e-7);
     // The command to assemble the frames is printed, and ffmpeg accepts the pattern as it is.
     EXPECT_NE(result.err.find("ffmpeg -framerate 30 -i '" + (out / "frames" / "frame_%06d.png").string() + "'"),
               std::string::npos)

@@ -43,7 +43,7 @@ TEST_F(RenderCli, ARestartContinuesTheFramesSeriesAndPlotAsIfNeverStopped) {
     for (const auto& entry : fs::recursive_directory_iterator(whole)) {
         if (entry.is_regular_file()) files.push_back(fs::relative(entry.path(), whole));
     }
-    EXPECT_EQ(files.size(), 6u + 2u * 61u);  // 61 frames and .vtp files at steps 0, 50, ..., 3000
+    EXPECT_EQ(files.size(), 7u + 2u * 61u);  // 61 frames and .vtp files at steps 0, 50, ..., 3000, box.vtp
     for (const fs::path& file : files) {
         if (file == "run.json" || file == ".sph-vis.lock") continue;
         EXPECT_TRUE(read_file(whole / file) == read_file(part / file)) << file << " differs";
@@ -207,7 +207,7 @@ TEST_F(RenderCli, AnXvfbLostMidRunStopsLikeAFailedWriteAndKeepsTheStateItReached
     EXPECT_EQ(sph::testing::count_files(out / "vtp", std::regex(R"(particles_\d{6}\.vtp)")), frame_count);
     const std::string pvd = read_file(out / "particles.pvd");
     std::size_t entries = 0;
-    for (std::size_t at = pvd.find("<DataSet"); at != std::string::npos; at = pvd.find("<DataSet", at + 1)) ++entries;
+    for (std::size_t at = pvd.find("part=\"0\""); at != std::string::npos; at = pvd.find("part=\"0\"", at + 1)) ++entries;
     EXPECT_EQ(entries, frame_count);
 }
 

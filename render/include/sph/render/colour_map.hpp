@@ -6,6 +6,7 @@
 #include <array>
 
 #include "sph/data/scene.hpp"
+#include "sph/io/frame_colours.hpp"
 
 class vtkLookupTable;
 
@@ -14,8 +15,7 @@ namespace sph::render {
 /// A new table (the caller owns a reference) of `map` over `range`; NaN is magenta.
 vtkLookupTable* make_lookup_table(ColorMap map, const std::array<double, 2>& range);
 
-/// The colours of values above and below the range, RGB in [0, 1]: far from every colour of the map.
-std::array<double, 3> above_range_colour(ColorMap map);
-std::array<double, 3> below_range_colour(ColorMap map);
+using sph::above_range_colour;  // the colours beyond the range: io/frame_colours.hpp
+using sph::below_range_colour;
 
 }  // namespace sph::render

@@ -8,7 +8,10 @@
 #include <utility>
 #include <vector>
 
+#include "sph/data/domain.hpp"
 #include "sph/data/particles.hpp"
+
+class vtkPolyData;
 
 namespace sph::render {
 
@@ -16,9 +19,19 @@ namespace sph::render {
 /// TimeValue (VTK's name, which ParaView reads), so that a file alone knows its time.
 void write_vtp(const Particles& particles, double time, const std::filesystem::path& file);
 
+/// The walls as a band round the box: its inner edge where the discs of particles resting
+/// against a wall end (a clamped particle stops at h from the box's side; a disc of radius h/2
+/// reaches to h/2 from it), its outer edge at least `thickness` further out [m]. Four quads.
+/// Its corners lie at height `z`.
+void make_wall_band(const Domain& box, double h, double thickness, double z, vtkPolyData* band);
+/// The walls' band, from the box's sides to h/2 inside, as box.vtp: the series' second dataset.
+void write_box_vtp(const Domain& box, double h, const std::filesystem::path& file);
+
 class PvdCollection {
 public:
-    explicit PvdCollection(std::filesystem::path file) : file_(std::move(file)) {}
+    /// `box_file` (relative to the .pvd's folder; empty: none) is listed at every time as part 1.
+    explicit PvdCollection(std::filesystem::path file, std::string box_file = "")
+        : file_(std::move(file)), box_file_(std::move(box_file)) {}
     /// Adds a dataset (a path relative to the .pvd's folder) at simulated time `time` [s] and
     /// rewrites the collection, so that it lists every file written so far even if the run stops.
     void add(double time, const std::string& relative_path);
@@ -33,6 +46,7 @@ private:
     void write() const;
 
     std::filesystem::path file_;
+    std::string box_file_;
     Entries entries_;
 };
 
