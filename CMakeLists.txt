@@ -64,8 +64,12 @@ install(DIRECTORY cases/ DESTINATION ${CMAKE_INSTALL_DATADIR}/sph-vis/cases FILE
 install(FILES scripts/paraview/open-run.py DESTINATION ${CMAKE_INSTALL_DATADIR}/sph-vis/paraview)
 # The license is the README's last section (the top folder holds no other document): its text,
 # indented there as a block, is installed as the copyright file.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS README.md)
 file(READ ${PROJECT_SOURCE_DIR}/README.md readme)
 string(FIND "${readme}" "\n## License\n" license_at)
+if(license_at EQUAL -1)
+  message(FATAL_ERROR "README.md has no '## License' section, which the package installs as its copyright")
+endif()
 string(SUBSTRING "${readme}" ${license_at} -1 license)
 string(REGEX REPLACE "^\n## License\n\n[^\n]*\n[^\n]*\n\n" "" license "${license}")
 string(REGEX REPLACE "(^|\n)    " "\\1" license "${license}")
@@ -83,6 +87,13 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # mpirun for several ranks, Xvfb for frames on a machine with no display, the frames' typeface.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "openmpi-bin, xvfb, fonts-dejavu-core")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")  # --movie
+set(runtime_packages "")
+if(SPH_WITH_MPI)
+  list(APPEND runtime_packages openmpi-bin)
+endif()
+if(SPH_WITH_VTK)
+  list(APPEND runtime_packages xvfb fonts-dejavu-core)
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "ffmpeg")  # --movie
+endif()
+list(JOIN runtime_packages ", " CPACK_DEBIAN_PACKAGE_DEPENDS)
 include(CPack)

@@ -5,12 +5,15 @@
 #
 #   scripts/gallery.sh [SPH_VIS]   # default: build/release/sph-vis
 set -euo pipefail
+binary=$(realpath "${1:-$(dirname "$0")/../build/release/sph-vis}")  # before cd: a path from the caller's folder
 cd "$(dirname "$0")/.."
-binary=$(realpath "${1:-build/release/sph-vis}")
+for tool in python3 ffmpeg; do
+  command -v "$tool" >/dev/null || { echo "gallery: $tool is needed" >&2; exit 1; }
+done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-out=docs/gallery
-rm -rf "$out"
+# Made in $work and moved into docs/ at the end: a failed run leaves the gallery as it was.
+out=$work/gallery
 mkdir -p "$out"
 scenes=(one-particle two-particles three-particles four-particles dam-break block-drop droplet wave-tank
         stiff/stiff-fluid extreme/droplet-impact)
@@ -59,10 +62,12 @@ shown = ", ".join(f"{times[k]:.4g}" for k in picked)
 print(f"t = {shown} s; {report['particles']} particle{'s' if report['particles'] != 1 else ''}, {report['outcome']}.")
 PY
     echo
-    echo "![$scene: start, splash, end]($(basename "$out")/$name.png)"
+    echo "![$scene: start, splash, end](gallery/$name.png)"
     echo
-    echo "![$scene: energy]($(basename "$out")/$name-energy.png)"
+    echo "![$scene: energy](gallery/$name-energy.png)"
   } >> "$work/gallery.md"
 done
+rm -rf docs/gallery
+mv "$out" docs/gallery
 mv "$work/gallery.md" docs/gallery.md
-echo "gallery: docs/gallery.md and $out/ (${#scenes[@]} scenes)" >&2
+echo "gallery: docs/gallery.md and docs/gallery/ (${#scenes[@]} scenes)" >&2

@@ -22,9 +22,10 @@ while IFS= read -r command; do
   [ -n "$command" ] || continue
   grep -qxF -- "$command" <<<"$listed" || fail "shown but not in tests/doc_commands.txt: $command"
 done <<<"$shown"
-# A listed command may be one link of a shown chain (a && b).
+# A listed command may be a shown command or one link of a shown chain (a && b).
+links=$( { echo "$shown"; sed 's/ && /\n/g' <<<"$shown"; } | sort -u)
 while IFS= read -r command; do
-  grep -qF -- "$command" <<<"$shown" || fail "listed but shown by no document: $command"
+  grep -qxF -- "$command" <<<"$links" || fail "listed but shown by no document: $command"
 done <<<"$listed"
 
 # A scratch tree: a copy of the sources (a preset configured there builds there), its
@@ -62,8 +63,11 @@ while IFS= read -r line; do
         rest=${command#"$first"}
         subcommand=$(awk '{ if ($1 !~ /^-/) print $1 }' <<<"$rest")
         (cd "$scratch" && $first $subcommand --help >/dev/null 2>&1) || fail "--help fails: $first $subcommand"
+      elif [[ $command =~ ^cmake\ --build\ --preset\ release\ --target\ ([a-z-]+)$ ]]; then
+        cmake --build "$build_dir" --target help | grep -qw -- "${BASH_REMATCH[1]}" ||
+          fail "no target ${BASH_REMATCH[1]} in the release build"
       else
-        (cd "$scratch" && ${command%% --target*} --help >/dev/null 2>&1) || true
+        fail "no syntax check for: $command"
       fi
       ;;
   esac

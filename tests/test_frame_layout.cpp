@@ -67,6 +67,19 @@ TEST(FrameLayout, AFrameOfAnotherShapeCentresTheGroupInIt) {
     EXPECT_NEAR(t.box.left, 1600 - t.bar_title_right, 1.0);
 }
 
+TEST(FrameLayout, AVeryWideOrTallBoxKeepsItsCaptionAndBarAtTheDefaultHeight) {
+    for (const Domain& box : {Domain{0.0, 40.0, 0.0, 1.0}, Domain{0.0, 200.0, 0.0, 1.0}, Domain{0.0, 1.0, 0.0, 30.0}}) {
+        for (const int width : {400, 1024}) {
+            const int height = fitted_frame_height(width, box);
+            SCOPED_TRACE(std::to_string(width) + " x " + std::to_string(height));
+            const FrameLayout l = lay_out_frame(width, height, box);
+            EXPECT_TRUE(l.decorated);
+            expect_in_place(l, width, height, box);
+        }
+    }
+    EXPECT_EQ(fitted_frame_height(8192, Domain{0.0, 1.0, 0.0, 1e6}), 8192);  // no overflow: the largest height
+}
+
 TEST(FrameLayout, AThumbnailShowsTheBoxAlone) {
     const FrameLayout l = lay_out_frame(64, 64, unit_box);
     EXPECT_FALSE(l.decorated);

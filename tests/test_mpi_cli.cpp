@@ -68,21 +68,26 @@ TEST_F(MpiCli, AnOutputFolderThatCannotBeMadeStopsEveryRank) {
 }
 
 TEST_F(MpiCli, AWriteFailureMidRunStopsEveryRankWithOneMessage) {
-    // energy.txt on a full device: the write fails at the first flush, in the middle of the run,
-    // on rank 0 only. The other rank must not be left waiting.
-    fs::create_directories(dir_ / "out");
-    fs::create_symlink("/dev/full", dir_ / "out" / "energy.txt");
-    const Result result = run_on(2, {"--case", "block-drop", "--T", "0.5", "--quiet", "--output", (dir_ / "out").string()});
-    EXPECT_EQ(result.exit_code, 1) << result.err;
-    EXPECT_EQ(lines_with(result.err, "sph-vis: "), 1u) << result.err;
-    EXPECT_EQ(lines_with(result.err, "sph-vis: rank 0 of 2: "), 1u) << result.err;
-    EXPECT_NE(result.err.find("energy.txt: write failed"), std::string::npos) << result.err;
-    // The other outputs still finish, consistent with the state the run stopped at.
-    const auto report = nlohmann::json::parse(read_file(dir_ / "out" / "run.json"));
-    EXPECT_EQ(report["outcome"], "failed");
-    EXPECT_NE(report["failure"].get<std::string>().find("energy.txt: write failed"), std::string::npos);
-    const std::string positions = read_file(dir_ / "out" / "output.txt");
-    EXPECT_EQ(std::count(positions.begin(), positions.end(), '\n'), 651);
+    // A table on a full device: the write fails at the first flush, in the middle of the run, on
+    // rank 0 only. The other rank must not be left waiting, whether the table's rows are made
+    // alone (energy.txt) or with collective calls (diagnostics.csv: the walls' energy).
+    for (const std::string table : {"energy.txt", "diagnostics.csv"}) {
+        const fs::path out = dir_ / table;
+        fs::create_directories(out);
+        fs::create_symlink("/dev/full", out / table);
+        const Result result = run_on(2, {"--case", "block-drop", "--T", "0.5", "--quiet", "--outputs", "energy",
+                                         "positions", "diagnostics", "--output", out.string()});
+        EXPECT_EQ(result.exit_code, 1) << result.err;
+        EXPECT_EQ(lines_with(result.err, "sph-vis: "), 1u) << result.err;
+        EXPECT_EQ(lines_with(result.err, "sph-vis: rank 0 of 2: "), 1u) << result.err;
+        EXPECT_NE(result.err.find(table + ": write failed"), std::string::npos) << result.err;
+        // The other outputs still finish, consistent with the state the run stopped at.
+        const auto report = nlohmann::json::parse(read_file(out / "run.json"));
+        EXPECT_EQ(report["outcome"], "failed");
+        EXPECT_NE(report["failure"].get<std::string>().find(table + ": write failed"), std::string::npos);
+        const std::string positions = read_file(out / "output.txt");
+        EXPECT_EQ(std::count(positions.begin(), positions.end(), '\n'), 651);
+    }
 }
 
 TEST_F(MpiCli, AdaptiveStepsAreTheSameOnAnyNumberOfRanks) {

@@ -19,9 +19,10 @@ class Restart : public sph::testing::CommandTest {
 protected:
     Result sph_vis(const std::vector<std::string>& args) const { return run(SPH_VIS_EXECUTABLE, args); }
 
-    // Both files of `a` and `b`, byte for byte.
+    // The tables of `a` and `b`, byte for byte (diagnostics.csv when `a` has one).
     void expect_same_outputs(const fs::path& a, const fs::path& b) const {
-        for (const char* file : {"energy.txt", "output.txt"}) {
+        for (const char* file : {"energy.txt", "output.txt", "diagnostics.csv"}) {
+            if (std::string(file) == "diagnostics.csv" && !fs::exists(a / file)) continue;
             const std::string first = read_file(a / file);
             EXPECT_GT(first.size(), 0u) << file;
             EXPECT_TRUE(first == read_file(b / file)) << file << " differs after the restart";
@@ -35,7 +36,8 @@ class RestartSchemes : public Restart, public ::testing::WithParamInterface<Case
 
 TEST_P(RestartSchemes, ADamBreakStoppedAt40PercentAndExtendedToItsTIsTheUninterruptedRun) {
     const std::vector<std::string> scene = {"--case",   "dam-break",      "--scheme", GetParam().scheme, "--dt-mode",
-                                            GetParam().mode, "--outputs", "energy",   "positions",      "--quiet"};
+                                            GetParam().mode, "--outputs", "energy",   "positions",      "diagnostics",
+                                            "--quiet"};
     const auto with = [&scene](std::vector<std::string> more) {
         more.insert(more.begin(), scene.begin(), scene.end());
         return more;

@@ -158,10 +158,13 @@ TEST_F(UserCli, TheDebianPackageDeclaresItsDependenciesAndRunsUnpacked) {
     const Result fields = CommandTest::run("dpkg-deb", {"-f", deb.string(), "Depends"});
     ASSERT_EQ(fields.exit_code, 0) << fields.err;
     const std::string depends = fields.out;
-    for (const char* needed : {"openmpi-bin", "xvfb", "fonts-dejavu-core", "libc6", "libstdc++6"}) {
-        EXPECT_NE(depends.find(needed), std::string::npos) << needed << " missing from: " << depends;
+    std::vector<std::string> needed = {"libc6", "libstdc++6"};
+    if (SPH_BUILT_WITH_MPI) needed.insert(needed.end(), {"openmpi-bin", "libopenmpi3"});
+    if (SPH_BUILT_WITH_VTK) needed.insert(needed.end(), {"libvtk9", "xvfb", "fonts-dejavu-core"});
+    for (const std::string& package : needed) {
+        EXPECT_NE(depends.find(package), std::string::npos) << package << " missing from: " << depends;
     }
-    if (SPH_BUILT_WITH_VTK) EXPECT_NE(depends.find("libvtk9"), std::string::npos) << depends;
+    if (!SPH_BUILT_WITH_VTK) EXPECT_EQ(depends.find("xvfb"), std::string::npos) << "a build without frames needs no X";
     // Every package named is one this Debian has installed (the tests' machine runs sph-vis).
     std::istringstream list(depends);
     for (std::string item; std::getline(list, item, ',');) {

@@ -63,6 +63,11 @@ std::array<double, 2> default_range(const Scene& scene, const Particles& initial
     } else if (scene.visuals.color_by == ColorField::pressure) {
         range = {-p.k * p.rho0 * compression, 2 * p.k * p.rho0 * compression};
     }
+    // A diverging map's neutral middle is zero when the range spans it.
+    if (scene.visuals.colormap == ColorMap::coolwarm && range[0] < 0 && range[1] > 0) {
+        const double reach = std::max(-range[0], range[1]);
+        range = {-reach, reach};
+    }
     // Widened to round ends, which the colour bar's ticks then include.
     const render::NiceScale round = render::nice_scale(range[0], range[1], 5, true);
     return {round.lo, round.hi};
@@ -151,7 +156,7 @@ std::string VisualPipeline::out_of_range_note() const {
                   "%ld of %ld frames show particles beyond the colour range [%.4g, %.4g] %s in its end colours "
                   "(at most %ld below and %ld above it in a frame; values from %.4g to %.4g %s): "
                   "--color-range %.4g %.4g covers them",
-                  s.frames_out_of_range, s.frames, s.colour_range[0], s.colour_range[1], unit.c_str(),
+                  s.frames_out_of_range, s.frames_rendered, s.colour_range[0], s.colour_range[1], unit.c_str(),
                   s.values_seen.below, s.values_seen.above, s.values_seen.lowest, s.values_seen.highest,
                   unit.c_str(), covering.lo, covering.hi);
     return note;
@@ -176,7 +181,15 @@ void VisualPipeline::resume_series(const std::string& saved) {
         s.whole.continue_at(frame_);
     });
     style_ = frame_style(config_.scene, {in.f64(), in.f64()});
-    count([&](Statistics& s) { s.colour_range = style_.range; });
+    count([&](Statistics& s) {
+        s.colour_range = style_.range;
+        s.frames_rendered = in.i64();
+        s.frames_out_of_range = in.i64();
+        s.values_seen.below = in.i64();
+        s.values_seen.above = in.i64();
+        s.values_seen.lowest = in.f64();
+        s.values_seen.highest = in.f64();
+    });
     render::PvdCollection::Entries entries(in.u64());
     for (auto& [time, file] : entries) {
         time = in.f64();
@@ -196,7 +209,10 @@ std::string VisualPipeline::saved_samples() const {
     for (const auto& s : samples_) {
         for (const double v : {s.time, s.kinetic, s.potential, s.total}) out.f64(v);
     }
-    if (config_.scene.visuals.plot_elastic_energy) {
+    // Whether the samples hold the elastic energy, so that a restart that asks otherwise reads them.
+    const bool elastic = config_.scene.visuals.plot_elastic_energy;
+    out.boolean(elastic);
+    if (elastic) {
         for (const auto& s : samples_) out.f64(s.elastic);
     }
     return out.take();
@@ -207,8 +223,14 @@ void VisualPipeline::resume_samples(const std::string& saved) {
     ByteReader in(saved);
     samples_.resize(in.u64());
     for (auto& s : samples_) s = {in.f64(), in.f64(), in.f64(), in.f64()};
-    if (config_.scene.visuals.plot_elastic_energy) {
-        for (auto& s : samples_) s.elastic = in.f64();
+    // A checkpoint of a run that did not plot it leaves the curve empty up to the restart; one
+    // that did is not drawn by a restart that does not.
+    if (in.boolean()) {
+        const bool wanted = config_.scene.visuals.plot_elastic_energy;
+        for (auto& s : samples_) {
+            const double elastic = in.f64();
+            if (wanted) s.elastic = elastic;
+        }
     }
 }
 
@@ -224,6 +246,14 @@ std::string VisualPipeline::series_up_to(long next) const {
     out.i64(next);
     out.f64(style_.range[0]);
     out.f64(style_.range[1]);
+    // What the frames so far showed beyond the range, for run.json and the note at the end.
+    const Statistics s = statistics();
+    out.i64(s.frames_rendered);
+    out.i64(s.frames_out_of_range);
+    out.i64(s.values_seen.below);
+    out.i64(s.values_seen.above);
+    out.f64(s.values_seen.lowest);
+    out.f64(s.values_seen.highest);
     const std::lock_guard<std::mutex> lock(series_mutex_);
     const auto& entries = pvd_.entries();
     const std::size_t kept = std::min(entries.size(), static_cast<std::size_t>(next));
@@ -281,6 +311,7 @@ void VisualPipeline::write(const std::shared_ptr<const Particles>& all, double t
         s.values_seen.below = std::max(s.values_seen.below, values.below);
         s.values_seen.above = std::max(s.values_seen.above, values.above);
         s.frames_out_of_range += values.below + values.above > 0;
+        ++s.frames_rendered;
     });
     start = Clock::now();
     render::RgbImage image = spare_image();

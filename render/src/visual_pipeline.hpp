@@ -36,6 +36,7 @@ struct Statistics {
     render::FrameValues values_seen{0, 0, std::numeric_limits<double>::infinity(),
                                     -std::numeric_limits<double>::infinity()};
     long frames_out_of_range = 0;  ///< frames with a particle outside the colour range
+    long frames_rendered = 0;      ///< of the whole run (a restart continues the count), unlike frames
     std::array<double, 2> colour_range = {0, 0};
     InFrameOrder<std::monostate> whole;  ///< snapshots written whole; whole.next(): all below it are
     std::map<long, int> parts_written;   ///< of the snapshots not yet whole: files written (.vtp, PNG)

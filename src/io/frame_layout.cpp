@@ -61,17 +61,23 @@ FrameLayout lay_out_frame(int width, int height, const Domain& box) {
 int fitted_frame_height(int width, const Domain& box) {
     // The text size follows the height when the frame is wide and low, and the height the text:
     // a few rounds settle both (a smaller text leaves a taller box, so they converge).
+    // Heights are worked out in double and bounded before they become ints: a tall box at a large
+    // width would overflow one.
+    const auto bounded = [](double height) { return static_cast<int>(std::clamp(std::ceil(height), 16.0, 8192.0)); };
     int height = width;
     for (int round = 0; round < 8; ++round) {
         const Bands bands = bands_for(text_size_for(width, height));
         const double box_height = (width - 2 * bands.margin - bands.column) * box.height() / box.width();
-        const int next = static_cast<int>(std::ceil(2 * bands.margin + bands.caption + box_height));
+        const int next = bounded(2 * bands.margin + bands.caption + box_height);
         if (next == height) break;
         height = next;
     }
+    // A very wide box leaves too low a frame for the caption and the bar: the least height that
+    // has room for them (the box then centred in it), up to twice the width.
+    while (!lay_out_frame(width, height, box).decorated && height < std::min(8192, 2 * width)) height += 2;
     if (!lay_out_frame(width, height, box).decorated) {  // a thumbnail: the box and its walls only
         const double margin = std::max(1.0, lay_out_frame(width, height, box).wall_pixels);
-        height = static_cast<int>(std::ceil(2 * margin + (width - 2 * margin) * box.height() / box.width()));
+        height = bounded(2 * margin + (width - 2 * margin) * box.height() / box.width());
     }
     height += height % 2;
     return std::clamp(height, 16, 8192);

@@ -9,10 +9,10 @@ LineLog::LineLog(std::filesystem::path file, Trigger trigger, std::string name, 
     : Observer(trigger), file_(std::move(file)), name_(std::move(name)), header_(std::move(header)), row_(std::move(row)) {}
 
 void LineLog::observe(const RunView& run) {
-    if (file_.failed()) return;  // after a failed write, the run is about to stop
     std::string line;
-    row_(run, line);
-    if (!run.writes_files()) return;
+    row_(run, line);  // first: it may be collective, and every rank makes the same calls
+    // After a failed write the run is about to stop.
+    if (!run.writes_files() || file_.failed()) return;
     if (!file_.is_open()) {
         file_.start();
         if (!header_.empty()) pending_ += header_ + '\n';
@@ -67,9 +67,12 @@ std::unique_ptr<LineLog> energy_log(std::filesystem::path file) {
 
 std::unique_ptr<LineLog> diagnostics_log(std::filesystem::path file) {
     return std::make_unique<LineLog>(
-        std::move(file), Trigger{.every_output = 1}, "diagnostics.csv",
+        // At the start too, which writes no row but the header: a checkpoint made before the
+        // first output time then keeps a file a restart can continue.
+        std::move(file), Trigger{.at_start = true, .every_output = 1}, "diagnostics.csv",
         "t,dt,dt_limit_acoustic,dt_limit_viscous,dt_limit_force,max_density_deviation,max_speed,wall_energy_removed",
         [](const RunView& run, std::string& line) {
+            if (run.clock().steps == 0) return;  // no step yet: nothing to say of one
             const double wall_energy = run.error_proxies().wall_energy_removed;  // collective
             if (!run.writes_files()) return;
             const LastStep& step = run.last_step();

@@ -27,8 +27,11 @@ TEST_F(RenderCli, ARestartContinuesTheFramesSeriesAndPlotAsIfNeverStopped) {
     // 0.3 in one go: every file the same bytes, numbering and .pvd entries included. Step 1230 is
     // not a multiple of the frame interval, so the first part also ends with a frame of its own
     // (frame 25), which the continued run replaces by that of step 1250, as the whole run has it.
-    const std::vector<std::string> scene = {"--case", "block-drop", "--frame-every", "50", "--frame-size", "200x200",
-                                            "--quiet"};
+    // energy.png has its fourth curve, the elastic energy, which the checkpoint keeps too.
+    const std::vector<std::string> scene = {"--case",    "block-drop", "--frame-every",         "50",   "--frame-size",
+                                            "200x200",   "--quiet",    "--plot-elastic-energy", "true", "--outputs",
+                                            "energy",    "positions",  "energy-plot",           "vtp",  "frames",
+                                            "diagnostics", "--color-range", "0", "2"};
     const auto with = [&scene](std::vector<std::string> more) {
         more.insert(more.begin(), scene.begin(), scene.end());
         return more;
@@ -43,10 +46,18 @@ TEST_F(RenderCli, ARestartContinuesTheFramesSeriesAndPlotAsIfNeverStopped) {
     for (const auto& entry : fs::recursive_directory_iterator(whole)) {
         if (entry.is_regular_file()) files.push_back(fs::relative(entry.path(), whole));
     }
-    EXPECT_EQ(files.size(), 7u + 2u * 61u);  // 61 frames and .vtp files at steps 0, 50, ..., 3000, box.vtp
+    // 61 frames and .vtp files at steps 0, 50, ..., 3000; box.vtp, diagnostics.csv
+    EXPECT_EQ(files.size(), 8u + 2u * 61u);
     for (const fs::path& file : files) {
         if (file == "run.json" || file == ".sph-vis.lock") continue;
         EXPECT_TRUE(read_file(whole / file) == read_file(part / file)) << file << " differs";
+    }
+    // What the frames showed beyond the range counts the frames before the restart too.
+    const auto rendering_of = [](const fs::path& dir) { return nlohmann::json::parse(read_file(dir / "run.json"))["rendering"]; };
+    const auto one_go = rendering_of(whole), continued = rendering_of(part);
+    EXPECT_GT(one_go["frames_out_of_colour_range"].get<double>(), 0.0);
+    for (const char* key : {"frames_out_of_colour_range", "most_particles_above_colour_range", "highest_colour_value"}) {
+        EXPECT_EQ(one_go[key], continued[key]) << key;
     }
 }
 

@@ -41,7 +41,7 @@ private:
 /// energy.txt (model.md, "Energies"): `t Ek Ep Et` at t = 0 and at every output time, 17 digits.
 std::unique_ptr<LineLog> energy_log(std::filesystem::path file);
 
-/// diagnostics.csv: at every output time after t = 0, the step that led there (dt and the three
+/// diagnostics.csv: its header at the start, then at every output time after t = 0 the step that led there (dt and the three
 /// limits it was chosen against), its largest |rho - rho0| / rho0, the largest speed after it and
 /// the kinetic energy the walls have taken so far, with a header; numbers in their shortest exact
 /// form.
