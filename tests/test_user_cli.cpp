@@ -164,7 +164,9 @@ TEST_F(UserCli, TheDebianPackageDeclaresItsDependenciesAndRunsUnpacked) {
     for (const std::string& package : needed) {
         EXPECT_NE(depends.find(package), std::string::npos) << package << " missing from: " << depends;
     }
-    if (!SPH_BUILT_WITH_VTK) EXPECT_EQ(depends.find("xvfb"), std::string::npos) << "a build without frames needs no X";
+    if (!SPH_BUILT_WITH_VTK) {
+        EXPECT_EQ(depends.find("xvfb"), std::string::npos) << "a build without frames needs no X";
+    }
     // Every package named is one this Debian has installed (the tests' machine runs sph-vis).
     std::istringstream list(depends);
     for (std::string item; std::getline(list, item, ',');) {
