@@ -44,9 +44,9 @@ std::string numbered(const char* stem, long number, const char* extension) {
 }
 
 // The colour range of the run when the scene gives none, from its scales: the speed of a free
-// fall from the highest particle, a quarter more for the splashes that outrun it (the fastest
-// particle of the frames was 1.19 to 1.46 times the fall's speed in the dam break, block drop,
-// droplet and wave tank), and the compression the fall causes at sound speed sqrt(k).
+// fall from the highest particle, a quarter more for the splashes that outrun it (in frames every
+// 100 steps the fastest particle was 1.21 to 1.45 times the fall's speed in the dam break, block
+// drop, droplet and wave tank), and the compression the fall causes at sound speed sqrt(k).
 std::array<double, 2> default_range(const Scene& scene, const Particles& initial) {
     const ModelParams& p = scene.params;
     const double g = scene.terms.has(Term::gravity) ? p.g : 0.0;
