@@ -25,16 +25,16 @@ namespace {
 // A swatch is a square-ish block of 0.8 text sizes, 0.4 apart from the strip.
 constexpr double swatch_u = 0.8, swatch_gap_u = 0.4, tick_u = 0.3;
 
-// Quads with one colour per corner, in pixels.
+// Rectangles of one colour each, in pixels.
 class Quads {
 public:
     Quads() { colours_->SetNumberOfComponents(3); }
-    void add(double x0, double y0, double x1, double y1, const unsigned char bottom[3], const unsigned char top[3]) {
+    void add(double x0, double y0, double x1, double y1, const unsigned char colour[3]) {
         const vtkIdType first = points_->GetNumberOfPoints();
         const double corners[4][2] = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
         for (int c = 0; c < 4; ++c) {
             points_->InsertNextPoint(corners[c][0], corners[c][1], 0.0);
-            colours_->InsertNextTypedTuple(c < 2 ? bottom : top);
+            colours_->InsertNextTypedTuple(colour);
         }
         const vtkIdType quad[4] = {first, first + 1, first + 2, first + 3};
         cells_->InsertNextCell(4, quad);
@@ -88,13 +88,13 @@ void add_colour_bar(vtkRenderer* renderer, const ColourBarSpec& spec) {
         unsigned char colour[3];
         rgb_bytes(rgb, colour);
         const double y0 = strip.bottom + strip.height * k / entries, y1 = strip.bottom + strip.height * (k + 1) / entries;
-        quads.add(strip.left, y0, strip.right(), y1, colour, colour);
+        quads.add(strip.left, y0, strip.right(), y1, colour);
     }
     unsigned char above[3], below[3];
     rgb_bytes(spec.table->GetAboveRangeColor(), above);
     rgb_bytes(spec.table->GetBelowRangeColor(), below);
-    quads.add(strip.left, layout.bar.top() - swatch, strip.right(), layout.bar.top(), above, above);
-    if (spec.below_swatch) quads.add(strip.left, layout.bar.bottom, strip.right(), layout.bar.bottom + swatch, below, below);
+    quads.add(strip.left, layout.bar.top() - swatch, strip.right(), layout.bar.top(), above);
+    if (spec.below_swatch) quads.add(strip.left, layout.bar.bottom, strip.right(), layout.bar.bottom + swatch, below);
 
     // Ticks and labels at round values, each at its value's height on the strip.
     const NiceScale scale = nice_scale(lo, hi, 5, false);
@@ -102,7 +102,7 @@ void add_colour_bar(vtkRenderer* renderer, const ColourBarSpec& spec) {
     const double tick = std::max(2.0, std::round(tick_u * u)), line = std::max(1.0, std::round(u / 14.0));
     for (std::size_t k = 0; k < scale.ticks.size(); ++k) {
         const double y = strip.bottom + strip.height * (hi > lo ? (scale.ticks[k] - lo) / (hi - lo) : 0.5);
-        quads.add(strip.right(), y - line / 2, strip.right() + tick, y + line / 2, ink, ink);
+        quads.add(strip.right(), y - line / 2, strip.right() + tick, y + line / 2, ink);
         vtkNew<vtkTextActor> label;
         label->SetInput(scale.labels[k].c_str());
         spec.style_text(label->GetTextProperty(), u * 4 / 5);

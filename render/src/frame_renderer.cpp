@@ -3,8 +3,6 @@
 #include "sph/data/names.hpp"
 #include "sph/io/files.hpp"
 #include "sph/render/headless_display.hpp"
-#include "sph/io/frame_layout.hpp"
-#include "sph/render/nice_scale.hpp"
 #include "sph/render/vtk_files.hpp"
 #include "sph/render/vtp_series.hpp"
 #include "colour_bar.hpp"

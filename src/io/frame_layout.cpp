@@ -75,8 +75,9 @@ int fitted_frame_height(int width, const Domain& box) {
     // A very wide box leaves too low a frame for the caption and the bar: the least height that
     // has room for them (the box then centred in it), up to twice the width.
     while (!lay_out_frame(width, height, box).decorated && height < std::min(8192, 2 * width)) height += 2;
-    if (!lay_out_frame(width, height, box).decorated) {  // a thumbnail: the box and its walls only
-        const double margin = std::max(1.0, lay_out_frame(width, height, box).wall_pixels);
+    if (const FrameLayout layout = lay_out_frame(width, height, box); !layout.decorated) {
+        // A thumbnail: the box and its walls only.
+        const double margin = std::max(1.0, layout.wall_pixels);
         height = bounded(2 * margin + (width - 2 * margin) * box.height() / box.width());
     }
     height += height % 2;
