@@ -10,6 +10,7 @@ add_executable(sph_unit_tests
   test_domain.cpp
   test_exact_sum.cpp
   test_frame_layout.cpp
+  test_number_format.cpp
   test_initial_conditions.cpp
   test_kernels.cpp
   test_accuracy.cpp

@@ -171,7 +171,7 @@ TEST_F(Cli, TheSameRunTwiceWritesTheSameBytes) {
         EXPECT_TRUE(first.err.empty()) << "--quiet prints nothing: " << first.err;
         for (const char* file : {"energy.txt", "output.txt"}) {
             const std::string a = read_file(dir_ / "a" / file);
-            EXPECT_GT(a.size(), 100u);
+            EXPECT_GE(std::count(a.begin(), a.end(), '\n'), 4) << name << " " << file << ": a line per particle or step";
             EXPECT_EQ(a, read_file(dir_ / "b" / file)) << name << " " << file;
         }
     }

@@ -38,7 +38,8 @@ private:
     std::chrono::steady_clock::time_point flushed_ = std::chrono::steady_clock::now();
 };
 
-/// energy.txt (model.md, "Energies"): `t Ek Ep Et` at t = 0 and at every output time, 17 digits.
+/// energy.txt (model.md, "Energies"): `t Ek Ep Et` at t = 0 and at every output time, each number
+/// in its shortest exact form.
 std::unique_ptr<LineLog> energy_log(std::filesystem::path file);
 
 /// diagnostics.csv: its header at the start, then at every output time after t = 0 the step that led there (dt and the three

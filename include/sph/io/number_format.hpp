@@ -4,12 +4,12 @@
 
 namespace sph {
 
-/// Appends `value` with 17 significant digits, the shortest width that always round-trips a double
-/// (model.md's file formats), in the "general" notation of printf's %.17g.
+/// Appends the shortest text that reads back as the same double ("0.0002", not
+/// "0.00020000000000000001"): every file keeps the exact value (model.md asks for round-trip text) in
+/// as few characters as that allows, so a person can read it and a file is smaller.
 void append_number(std::string& out, double value);
 
-/// The shortest text that reads back as the same double ("0.01", not "0.01000000000000000021"):
-/// for messages and keys that people read and that must still compare exactly.
+/// The same text as a string, for messages and keys.
 std::string shortest_number(double value);
 
 }  // namespace sph

@@ -6,7 +6,7 @@
 
 namespace sph {
 
-/// output.txt (model.md): the final positions, `x y` per line, in particle id order, 17 digits.
+/// output.txt (model.md): the final positions, `x y` per line, in particle id order, shortest exact form.
 class PositionsFile final : public Observer {
 public:
     explicit PositionsFile(std::filesystem::path file) : Observer({}), path_(std::move(file)) {}
