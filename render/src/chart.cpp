@@ -224,22 +224,28 @@ RgbImage draw_chart(const Chart& spec) {
     const int label_size = std::max(10, static_cast<int>(base / 55)), title_size = std::max(12, static_cast<int>(base / 40));
     const int axis_title_size = std::max(10, static_cast<int>(base / 48)), pad = std::max(6, static_cast<int>(base / 90));
 
-    // Ranges over the finite values (positive ones on a log axis).
-    const auto range_of = [&](std::vector<double> Series::*values, bool log) {
+    // Ranges over the finite values (positive ones on a log axis), of the series on one side when
+    // `side` is given.
+    enum Side { both, left_side, right_side };
+    const auto range_of = [&](std::vector<double> Series::*values, bool log, Side side) {
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
         for (const Series& series : spec.series) {
+            if (side != both && series.right_axis != (side == right_side)) continue;
             for (const double v : series.*values) {
                 if (std::isfinite(v) && (!log || v > 0)) lo = std::min(lo, v), hi = std::max(hi, v);
             }
         }
         return std::array<double, 2>{lo, hi};
     };
-    const auto [x_lo, x_hi] = range_of(&Series::x, spec.log_x);
-    const auto [y_lo, y_hi] = range_of(&Series::y, spec.log_y);
+    const bool two_axes = std::any_of(spec.series.begin(), spec.series.end(), [](const Series& s) { return s.right_axis; });
+    const auto [x_lo, x_hi] = range_of(&Series::x, spec.log_x, both);
+    const auto [y_lo, y_hi] = range_of(&Series::y, spec.log_y, two_axes ? left_side : both);
+    const auto [y2_lo, y2_hi] = range_of(&Series::y, spec.log_y, right_side);
     const Axis x_axis = make_axis(x_lo, x_hi, spec.log_x), y_axis = make_axis(y_lo, y_hi, spec.log_y);
+    const Axis y2_axis = two_axes ? make_axis(y2_lo, y2_hi, spec.log_y) : Axis{};
 
-    std::vector<Text> x_labels(x_axis.labels.size()), y_labels(y_axis.labels.size());
-    int widest_y_label = 0, label_height = 0;
+    std::vector<Text> x_labels(x_axis.labels.size()), y_labels(y_axis.labels.size()), y2_labels(y2_axis.labels.size());
+    int widest_y_label = 0, widest_y2_label = 0, label_height = 0;
     for (std::size_t k = 0; k < x_labels.size(); ++k) {
         x_labels[k] = render_text(x_axis.labels[k], label_size);
         label_height = std::max(label_height, x_labels[k].height);
@@ -248,8 +254,13 @@ RgbImage draw_chart(const Chart& spec) {
         y_labels[k] = render_text(y_axis.labels[k], label_size);
         widest_y_label = std::max(widest_y_label, y_labels[k].width);
     }
+    for (std::size_t k = 0; k < y2_labels.size(); ++k) {
+        y2_labels[k] = render_text(y2_axis.labels[k], label_size);
+        widest_y2_label = std::max(widest_y2_label, y2_labels[k].width);
+    }
     const Text title = render_text(spec.title, title_size, true), x_title = render_text(spec.x_title, axis_title_size);
     const Text y_title = render_text(spec.y_title, axis_title_size, false, true);
+    const Text y2_title = two_axes ? render_text(spec.right_y_title, axis_title_size, false, true) : Text{};
     std::vector<Text> names;
     int widest_name = 0;
     for (const Series& series : spec.series) {
@@ -261,7 +272,8 @@ RgbImage draw_chart(const Chart& spec) {
     // The plot area: what the titles, labels and legend leave. On a canvas too small for them
     // (energy.png takes the frames' size, which may be a thumbnail) only the curves are drawn.
     int left = pad + y_title.width + pad + widest_y_label + tick + pad / 2;
-    int right = spec.width - (pad + sample + pad / 2 + widest_name + 2 * pad);
+    const int right_axis_width = two_axes ? tick + pad / 2 + widest_y2_label + pad + y2_title.width + pad : 0;
+    int right = spec.width - (pad + sample + pad / 2 + widest_name + 2 * pad) - right_axis_width;
     int top = pad + title.height + 2 * pad;
     int bottom = spec.height - (pad + x_title.height + pad + label_height + tick + pad / 2);
     const bool labelled = right - left >= 64 && bottom - top >= 64;
@@ -271,7 +283,8 @@ RgbImage draw_chart(const Chart& spec) {
         bottom = spec.height - 2;
     }
     const auto px = [&](double x) { return left + fraction_of(x_axis, x) * (right - left); };
-    const auto py = [&](double y) { return bottom - fraction_of(y_axis, y) * (bottom - top); };
+    const auto row_on = [&](const Axis& axis, double y) { return bottom - fraction_of(axis, y) * (bottom - top); };
+    const auto py = [&](double y) { return row_on(y_axis, y); };
 
     for (const double t : x_axis.ticks)
         canvas.fill(static_cast<int>(px(t)), top, static_cast<int>(px(t)) + 1, bottom, grid);
@@ -287,6 +300,8 @@ RgbImage draw_chart(const Chart& spec) {
             }
             points.clear();
         };
+        const Axis& series_axis = series.right_axis ? y2_axis : y_axis;
+        const auto to_row = [&](double y) { return row_on(series_axis, y); };
         for (std::size_t k = 0; k < series.x.size() && k < series.y.size(); ++k) {
             const double x = series.x[k], y = series.y[k];
             const bool shown = std::isfinite(x) && std::isfinite(y) && (!spec.log_x || x > 0) && (!spec.log_y || y > 0);
@@ -294,10 +309,10 @@ RgbImage draw_chart(const Chart& spec) {
                 flush_line();  // a gap in the line
                 continue;
             }
-            if (series.style != Series::points) points.push_back({px(x), py(y)});
+            if (series.style != Series::points) points.push_back({px(x), to_row(y)});
             if (series.style != Series::line) {
                 const double size = series.style == Series::points ? 2.5 * series.width : 2.0 * series.width;
-                coverage.mark(series.marker, px(x), py(y), size);
+                coverage.mark(series.marker, px(x), to_row(y), size);
             }
         }
         flush_line();
@@ -320,12 +335,18 @@ RgbImage draw_chart(const Chart& spec) {
         canvas.fill(left - tick, y, left, y + 1, ink);
         draw_text(canvas, y_labels[k], left - tick - pad / 2 - y_labels[k].width, y - y_labels[k].height / 2);
     }
+    for (std::size_t k = 0; k < y2_axis.ticks.size(); ++k) {
+        const int y = static_cast<int>(row_on(y2_axis, y2_axis.ticks[k]));
+        canvas.fill(right + 1, y, right + 1 + tick, y + 1, ink);
+        draw_text(canvas, y2_labels[k], right + 1 + tick + pad / 2, y - y2_labels[k].height / 2);
+    }
+    if (two_axes) draw_text(canvas, y2_title, right + 1 + tick + pad / 2 + widest_y2_label + pad, (top + bottom - y2_title.height) / 2);
     draw_text(canvas, title, (spec.width - title.width) / 2, pad);
     draw_text(canvas, x_title, (left + right - x_title.width) / 2, spec.height - pad - x_title.height);
     draw_text(canvas, y_title, pad, (top + bottom - y_title.height) / 2);
 
     // The legend, right of the plot, centred on it.
-    const int row = label_size * 3 / 2, legend_left = right + 2 * pad;
+    const int row = label_size * 3 / 2, legend_left = right + right_axis_width + 2 * pad;
     int y = (top + bottom) / 2 - row * static_cast<int>(spec.series.size()) / 2;
     for (std::size_t k = 0; k < spec.series.size(); ++k, y += row) {
         const Series& series = spec.series[k];

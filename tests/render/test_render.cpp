@@ -111,6 +111,46 @@ TEST(Render, TheStoredElasticEnergyIsAFourthCurveWhenSampled) {
     EXPECT_EQ(elastic_pixels(false), 0u);
 }
 
+TEST(Render, ASeriesOnTheRightAxisKeepsBothScalesReadable) {
+    // A curve 10,000 times larger than another: on one shared axis the small one is a flat line
+    // at the bottom; with the large one measured on the right-hand axis each spans the plot.
+    const auto rows_spanned = [](bool right_axis) {
+        Chart chart;
+        chart.width = 640;
+        chart.height = 360;
+        chart.right_y_title = "large [J/m]";
+        Series small{"small", {}, {}, {200, 30, 30}, Series::line, Series::circle, 2.0f};
+        Series large{"large", {}, {}, {30, 30, 200}, Series::line, Series::circle, 2.0f, right_axis};
+        for (int i = 0; i <= 400; ++i) {
+            const double t = i * 0.01;
+            small.x.push_back(t);
+            small.y.push_back(1 + std::sin(3 * t));
+            large.x.push_back(t);
+            large.y.push_back(10000 * (1 + std::cos(2 * t)));
+        }
+        chart.series = {small, large};
+        const RgbImage image = draw_chart(chart);
+        std::array<int, 2> lowest{image.height(), image.height()}, highest{-1, -1};
+        for (int row = 0; row < image.height(); ++row) {
+            for (int column = 0; column < image.width() * 3 / 4; ++column) {  // left of the legend
+                const auto* p = image.pixel(column, row);
+                for (std::size_t s = 0; s < 2; ++s) {
+                    const Colour& c = chart.series[s].colour;
+                    if (distance({p[0], p[1], p[2]}, {c[0], c[1], c[2]}) <= 20) {
+                        lowest[s] = std::min(lowest[s], row);
+                        highest[s] = std::max(highest[s], row);
+                    }
+                }
+            }
+        }
+        return std::array<int, 2>{highest[0] - lowest[0], highest[1] - lowest[1]};
+    };
+    const auto shared = rows_spanned(false), own = rows_spanned(true);
+    EXPECT_LT(shared[0], 10) << "on a shared axis the small curve is flat";
+    EXPECT_GT(own[0], 360 / 2) << "the small curve on the left axis";
+    EXPECT_GT(own[1], 360 / 2) << "the large curve on the right axis";
+}
+
 TEST(Render, ChartsDrawUnbrokenLinesLogAxesAndMarkersWithoutADisplay) {
     // A flat line of 20,001 samples (drawn dashed when every sub-pixel step was stroked) must
     // cover every pixel column of the plot; points with markers on log axes keep their colours.

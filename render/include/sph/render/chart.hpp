@@ -21,10 +21,12 @@ struct Series {
     enum Style { line, points, line_and_points } style = line;
     enum Marker { circle, cross, square, diamond } marker = circle;
     float width = 2.0f;  ///< line width or marker size [pixels]
+    bool right_axis = false;  ///< measured on the right-hand axis (a quantity of another scale)
 };
 
 struct Chart {
     std::string title, x_title, y_title;
+    std::string right_y_title;  ///< the right-hand axis, drawn when a series is measured on it
     bool log_x = false, log_y = false;
     int width = 1024, height = 768;
     std::vector<Series> series;

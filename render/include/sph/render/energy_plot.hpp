@@ -1,5 +1,6 @@
 #pragma once
-// energy.png: kinetic, potential and total energy against time, drawn with VTK's charts.
+// energy.png: kinetic, potential and total energy against time (and optionally the stored elastic
+// energy, on an axis of its own), drawn by chart.hpp.
 
 #include <filesystem>
 #include <limits>
