@@ -27,6 +27,10 @@ void expect_in_place(const FrameLayout& l, int width, int height, const Domain& 
     EXPECT_GT(l.bar.left, l.box.right());
     EXPECT_GT(l.labels_left, l.bar.right());
     EXPECT_LE(l.bar_title_right, width);
+    EXPECT_GE(l.caption_left, 0.0);
+    // Room on the clock's line for "t = 10.0000 s" and "density [kg/m³]" (30 characters of about
+    // 0.55 of the text size) side by side.
+    EXPECT_GE(l.bar_title_right - l.caption_left, 30 * 0.55 * l.text_size) << "the clock meets the bar's title";
     EXPECT_EQ(l.bar.bottom, l.box.bottom);
     EXPECT_EQ(l.bar.height, l.box.height);
 }
@@ -64,7 +68,7 @@ TEST(FrameLayout, AFrameOfAnotherShapeCentresTheGroupInIt) {
     // The tower in a wide frame: the height limits it, the width left over is shared.
     const FrameLayout t = lay_out_frame(1600, 600, tower);
     expect_in_place(t, 1600, 600, tower);
-    EXPECT_NEAR(t.box.left, 1600 - t.bar_title_right, 1.0);
+    EXPECT_NEAR(t.caption_left, 1600 - t.bar_title_right, 1.0);
 }
 
 TEST(FrameLayout, AVeryWideOrTallBoxKeepsItsCaptionAndBarAtTheDefaultHeight) {
@@ -77,6 +81,12 @@ TEST(FrameLayout, AVeryWideOrTallBoxKeepsItsCaptionAndBarAtTheDefaultHeight) {
             expect_in_place(l, width, height, box);
         }
     }
+    // A narrow column in a square frame: the caption's line is wider than the box and its bar.
+    const Domain column{0.0, 0.08, 0.0, 2.0};
+    const FrameLayout l = lay_out_frame(1024, 1024, column);
+    EXPECT_TRUE(l.decorated);
+    expect_in_place(l, 1024, 1024, column);
+    EXPECT_LT(l.caption_left, l.box.left);
     EXPECT_EQ(fitted_frame_height(8192, Domain{0.0, 1.0, 0.0, 1e6}), 8192);  // no overflow: the largest height
 }
 

@@ -11,6 +11,9 @@ namespace {
 // characters at the font's 0.55 u average advance).
 constexpr double margin_u = 0.6, line_u = 1.3, caption_gap_u = 0.4;
 constexpr double bar_gap_u = 1.0, bar_u = 1.0, label_gap_u = 0.6, labels_u = 3.2;
+// The clock and the colour bar's title share the caption's lower line: "t = 10.0000 s", a gap and
+// "density [kg/m³]", 30 characters at 0.55 u.
+constexpr double clock_line_u = 17.0;
 
 int text_size_for(int width, int height) {
     return std::max(9, static_cast<int>(std::lround(std::min(width / 40.0, height / 16.0))));
@@ -55,6 +58,15 @@ FrameLayout lay_out_frame(int width, int height, const Domain& box) {
     layout.caption_left = layout.box.left;
     layout.clock_bottom = layout.box.top() + std::round(caption_gap_u * u);
     layout.title_bottom = layout.clock_bottom + std::round(line_u * u);
+    // Over a box narrower than the clock's line needs (a tall column) the line is widened about
+    // the group's centre, within the margins, so that the clock and the bar's title do not overlap.
+    const double needed = std::round(clock_line_u * u);
+    if (layout.decorated && layout.bar_title_right - layout.caption_left < needed) {
+        const double centre = 0.5 * (layout.caption_left + layout.bar_title_right);
+        const double right = std::min(width - bands.margin, std::max(centre + 0.5 * needed, bands.margin + needed));
+        layout.bar_title_right = right;
+        layout.caption_left = std::max(bands.margin, right - needed);
+    }
     return layout;
 }
 
