@@ -88,7 +88,7 @@ install(TARGETS sph-vis)
 
 # The studies: running scenes in this process and their tables (no VTK), used by sph-study and the
 # accuracy tests; sph-study itself draws its figures with the render library's charts.
-add_library(sph_study study/study.cpp)
+add_library(sph_study study/study.cpp study/accuracy_reading.cpp)
 target_link_libraries(sph_study PUBLIC sph_core)
 target_compile_definitions(sph_study PRIVATE SPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 

@@ -14,6 +14,7 @@ add_executable(sph_unit_tests
   test_initial_conditions.cpp
   test_kernels.cpp
   test_accuracy.cpp
+  test_accuracy_reading.cpp
   test_observers.cpp
   test_physics.cpp
   test_oracle_references.cpp

@@ -3,6 +3,7 @@
 // of docs/accuracy.md.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -10,21 +11,13 @@
 #include <sstream>
 
 #include "sph/render/chart.hpp"
+#include "sph/study/accuracy_findings.hpp"
 #include "sph/study/study.hpp"
 
 namespace sph::study {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Point {
-    std::string study, scene, scheme, mode;
-    double resolution;  ///< dt (time studies) or h (resolution studies)
-    RunResult result;
-    double error;       ///< NaN when the run did not complete
-};
-
-const char* scheme_names[] = {"coursework", "second-order"};
 
 std::vector<std::string> with(std::vector<std::string> overrides, const std::vector<std::string>& more) {
     overrides.insert(overrides.end(), more.begin(), more.end());
@@ -127,51 +120,74 @@ void surge_front(const SurgeData& data, const std::vector<double>& resolutions, 
     }
 }
 
-// A resting layer of depth 0.2 m, settled for 1 s: the pressure averaged over each layer of
-// particles against rho0 g (H - y), RMS over the layers relative to rho0 g H, where H is the top
+// A resting layer of depth 0.2 m, sampled at 1, 3 and 10 s: the pressure averaged over each layer
+// of particles against rho0 g (H - y), RMS over the layers relative to rho0 g H, where H is the top
 // of the top layer's share (max y + s / 2). Also the interior pressure gradient (a least-squares
-// line through the layers) over -rho0 g: 1 for a hydrostatic profile. Both at the coursework's
-// spacing s = h for three h, and at s = h / 2 and h / 3 (more neighbours in the kernel).
-struct TankCase {
-    double h, spacing;
-};
+// line through the layers) over -rho0 g: 1 for a hydrostatic profile; and how far E_p still swings
+// after the first second. At the coursework's spacing s = h for three h, and at s = h / 2 and
+// h / 3 (more neighbours in the kernel).
+std::array<double, 2> tank_profile(const Particles& all, double spacing, double rho0, double g) {
+    std::map<long, std::pair<double, double>> layers;  // layer -> (sum of p, count)
+    double top = 0;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        auto& layer = layers[std::lround(all.y[i] / spacing)];
+        layer.first += all.p[i];
+        layer.second += 1;
+        top = std::max(top, all.y[i]);
+    }
+    const double H = top + spacing / 2;
+    double sum = 0, sy = 0, sp = 0, syy = 0, syp = 0, n = 0;
+    for (const auto& [index, layer] : layers) {
+        const double y = static_cast<double>(index) * spacing, mean = layer.first / layer.second;
+        sum += std::pow(mean - rho0 * g * (H - y), 2);
+        // The interior: away from the floor and the free surface by two layers.
+        if (y < 2.5 * spacing || y > H - 2.5 * spacing) continue;
+        sy += y, sp += mean, syy += y * y, syp += y * mean, n += 1;
+    }
+    const double error = std::sqrt(sum / static_cast<double>(layers.size())) / (rho0 * g * H);
+    return {error, n >= 2 ? (n * syp - sy * sp) / (n * syy - sy * sy) / (-rho0 * g) : NAN};
+}
 
-void resting_tank(const std::vector<TankCase>& cases, std::vector<Point>& points, std::vector<Row>& gradients) {
-    for (const auto& [h, spacing] : cases) {
+void resting_tank(const std::vector<TankCase>& cases, AccuracyFindings& findings, std::vector<Row>& rows) {
+    constexpr auto times = TankFindings::times;
+    for (const TankCase& layout : cases) {
+        const auto [h, spacing] = layout;
         const std::string label = "tank, h/s = " + number(h / spacing, 2);
         const Scene scene = load_scene("dam-break", {"--block", "0 1 0 0.2", "--h", number(h, 17), "--spacing",
-                                                     number(spacing, 17), "--noise", "0", "--dt", "0.01", "--T", "1",
-                                                     "--dt-mode", "adaptive"});
+                                                     number(spacing, 17), "--noise", "0", "--dt", "0.01", "--T",
+                                                     number(times.back(), 17), "--dt-mode", "adaptive"});
+        TankFindings tank{layout};
+        tank.error.fill(NAN);
+        tank.gradient.fill(NAN);
+        double lowest = INFINITY, highest = -INFINITY, potential_sum = 0, samples = 0;
+        const auto sample = [&](const Simulation& s) {
+            if (s.time() < times.front() - 1e-9) return;
+            const double potential = s.energies().potential;
+            lowest = std::min(lowest, potential), highest = std::max(highest, potential);
+            potential_sum += potential, samples += 1;
+            for (std::size_t k = 0; k < times.size(); ++k) {
+                if (std::abs(s.time() - times[k]) > 1e-9) continue;
+                const auto [error, gradient] = tank_profile(s.gather(), spacing, scene.params.rho0, scene.params.g);
+                tank.error[k] = error, tank.gradient[k] = gradient;
+            }
+        };
         Point p{"resolution: resting tank", label, "coursework", "adaptive", h, {}, NAN};
-        p.result = run_scene(scene);
-        double gradient_ratio = NAN;
-        if (p.result.stable) {
-            const Particles& all = p.result.final_state;
-            const double rho0 = scene.params.rho0, g = scene.params.g;
-            std::map<long, std::pair<double, double>> layers;  // layer -> (sum of p, count)
-            double top = 0;
-            for (std::size_t i = 0; i < all.size(); ++i) {
-                auto& layer = layers[std::lround(all.y[i] / spacing)];
-                layer.first += all.p[i];
-                layer.second += 1;
-                top = std::max(top, all.y[i]);
-            }
-            const double H = top + spacing / 2;
-            double sum = 0, sy = 0, sp = 0, syy = 0, syp = 0, n = 0;
-            for (const auto& [index, layer] : layers) {
-                const double y = static_cast<double>(index) * spacing, mean = layer.first / layer.second;
-                sum += std::pow(mean - rho0 * g * (H - y), 2);
-                // The interior: away from the floor and the free surface by two layers.
-                if (y < 2.5 * spacing || y > H - 2.5 * spacing) continue;
-                sy += y, sp += mean, syy += y * y, syp += y * mean, n += 1;
-            }
-            p.error = std::sqrt(sum / static_cast<double>(layers.size())) / (rho0 * g * H);
-            if (n >= 2) gradient_ratio = (n * syp - sy * sp) / (n * syy - sy * sy) / (-rho0 * g);
+        p.result = run_scene(scene, sample);
+        tank.stable = p.result.stable;
+        tank.particles = p.result.final_state.size();
+        if (tank.stable) {
+            p.error = tank.error.back();
+            tank.potential_swing = (highest - lowest) / (2 * potential_sum / samples);
         }
-        gradients.push_back({label, number(h, 3), number(spacing, 3), std::to_string(p.result.final_state.size()),
-                             number(p.error, 3), number(gradient_ratio, 3), number(p.result.wall_seconds, 3)});
+        Row row = {label, number(h, 3), number(spacing, 3), std::to_string(tank.particles), number(p.error, 3)};
+        for (const double gradient : tank.gradient) row.push_back(number(gradient, 3));
+        row.push_back(tank.stable ? number(100 * tank.potential_swing, 2) + " %" : "-");
+        row.push_back(number(p.result.proxies.max_density_deviation, 3));
+        row.push_back(number(p.result.wall_seconds, 3));
+        rows.push_back(std::move(row));
         log_point(p);
-        points.push_back(std::move(p));
+        findings.tanks.push_back(tank);
+        findings.points.push_back(std::move(p));
     }
 }
 
@@ -217,23 +233,37 @@ void draw_error_against_time(const std::vector<Point>& points, const std::string
     render::draw_chart(chart, file);
 }
 
-// Observed orders of the time studies: slope over the completed fixed-mode runs with dt <= 2.5e-4.
-std::vector<Row> order_rows(const std::vector<Point>& points) {
-    std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> fits;
-    std::vector<std::string> order;
+// Observed orders of the time studies, over the completed fixed-mode runs with dt <= 2.5e-4: the
+// least-squares slope, and the order between each two successive steps.
+std::vector<OrderFindings> observed_orders(const std::vector<Point>& points) {
+    std::vector<OrderFindings> orders;
+    std::map<std::string, std::vector<const Point*>> runs;
     for (const Point& p : points) {
         if (p.study.rfind("time", 0) != 0 || p.mode != "fixed" || !std::isfinite(p.error) || p.resolution > 2.5e-4)
             continue;
         const std::string key = p.scene + " | " + p.scheme;
-        if (!fits.count(key)) order.push_back(key);
-        fits[key].first.push_back(p.resolution);
-        fits[key].second.push_back(p.error);
+        if (!runs.count(key)) orders.push_back({p.scene, p.scheme, 0.0, {}, 0});
+        runs[key].push_back(&p);
     }
+    for (OrderFindings& order : orders) {
+        auto& study = runs[order.scene + " | " + order.scheme];
+        std::sort(study.begin(), study.end(), [](const Point* a, const Point* b) { return a->resolution > b->resolution; });
+        std::vector<double> steps, errors;
+        for (const Point* p : study) steps.push_back(p->resolution), errors.push_back(p->error);
+        order.fitted = observed_order(steps, errors);
+        for (std::size_t k = 0; k + 1 < steps.size(); ++k)
+            order.pairwise.push_back(std::log(errors[k] / errors[k + 1]) / std::log(steps[k] / steps[k + 1]));
+        order.runs = steps.size();
+    }
+    return orders;
+}
+
+std::vector<Row> order_rows(const std::vector<OrderFindings>& orders) {
     std::vector<Row> rows;
-    for (const auto& key : order) {
-        const auto bar = key.find(" | ");
-        rows.push_back({key.substr(0, bar), key.substr(bar + 3), number(observed_order(fits[key].first, fits[key].second), 3),
-                        std::to_string(fits[key].first.size())});
+    for (const OrderFindings& order : orders) {
+        std::string pairwise;
+        for (const double o : order.pairwise) pairwise += (pairwise.empty() ? "" : ", ") + number(o, 2);
+        rows.push_back({order.scene, order.scheme, number(order.fitted, 3), pairwise, std::to_string(order.runs)});
     }
     return rows;
 }
@@ -241,7 +271,8 @@ std::vector<Row> order_rows(const std::vector<Point>& points) {
 }  // namespace
 
 int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
-    std::vector<Point> points;
+    AccuracyFindings findings;
+    std::vector<Point>& points = findings.points;
     const std::vector<double> steps = {1e-3, 5e-4, 2.5e-4, 1.25e-4, 6.25e-5, 3.125e-5, 1.5625e-5};
     std::fprintf(stderr, "time convergence\n");
     time_convergence("four-particles", 0.4, steps, points);
@@ -249,8 +280,9 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
     std::fprintf(stderr, "resolution convergence\n");
     surge_front(read_surge_front(data_dir / "martin_moyce_1952_surge_front.csv"), {0.02, 0.01, 0.005, 0.0025}, points);
     std::vector<Row> tank_rows;
-    resting_tank({{0.02, 0.02}, {0.01, 0.01}, {0.005, 0.005}, {0.02, 0.01}, {0.02, 0.02 / 3}}, points, tank_rows);
-    const double fall[] = {free_fall_deviation(scheme_names[0]), free_fall_deviation(scheme_names[1])};  // T = 0.3 s
+    resting_tank({{0.02, 0.02}, {0.01, 0.01}, {0.005, 0.005}, {0.02, 0.01}, {0.02, 0.02 / 3}}, findings, tank_rows);
+    findings.free_fall = {free_fall_deviation(scheme_names[0]), free_fall_deviation(scheme_names[1])};  // T = 0.3 s
+    findings.orders = observed_orders(points);
 
     fs::create_directories(docs / "accuracy");
     std::vector<Row> rows;
@@ -268,16 +300,20 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
     draw_error_against_time(points, "resolution: surge", "surge front against Martin & Moyce (1952)",
                             "RMS error of x_front / a", docs / "accuracy" / "surge_front.png");
 
-    std::string page = machine_note() + "\n\n";
+    std::string page = accuracy_reading(findings) + "\n" + machine_note() + "\n\n";
     page += "Free fall of one particle to t = 0.3 s (before its bounce), largest |y - (y0 - g dt^2 n^2 / 2)|: coursework " +
-            number(fall[0], 3) + " m, second-order " + number(fall[1], 3) + " m.\n\n";
-    page += "Observed orders (fixed dt, runs with dt <= 2.5e-4 s):\n\n" +
-            markdown_table({"scene", "scheme", "observed order", "runs"}, order_rows(points)) + "\n";
+            number(findings.free_fall[0], 3) + " m, second-order " + number(findings.free_fall[1], 3) + " m.\n\n";
+    page += "Observed orders (fixed dt, runs with dt <= 2.5e-4 s): the least-squares slope, and the order between "
+            "each two successive steps, from the largest:\n\n" +
+            markdown_table({"scene", "scheme", "observed order", "pairwise orders", "runs"}, order_rows(findings.orders)) +
+            "\n";
     page += "![time convergence](accuracy/time_convergence.png)\n\n![surge front](accuracy/surge_front.png)\n\n";
-    page += "Resting tank after 1 s (adaptive steps): layer-averaged pressure against rho0 g (H - y), and the "
-            "interior pressure gradient over -rho0 g:\n\n" +
-            markdown_table({"case", "h [m]", "spacing [m]", "particles", "RMS error / (rho0 g H)",
-                            "gradient / (-rho0 g)", "wall [s]"},
+    page += "Resting tank (adaptive steps), sampled at 1, 3 and 10 s: layer-averaged pressure against rho0 g (H - y) "
+            "at 10 s, the interior pressure gradient over -rho0 g at each time, the swing of E_p from 1 s to 10 s "
+            "((max - min) / (2 mean)), and the largest density deviation of the run:\n\n" +
+            markdown_table({"case", "h [m]", "spacing [m]", "particles", "RMS error / (rho0 g H) at 10 s",
+                            "gradient / (-rho0 g) at 1 s", "at 3 s", "at 10 s", "E_p swing", "max density deviation",
+                            "wall [s]"},
                            tank_rows) +
             "\n";
     page += "Every run (also in accuracy/accuracy.csv):\n\n" + markdown_table(header, rows);
