@@ -8,6 +8,7 @@
 
 #include "oracle.hpp"
 #include "sph/io/run_config.hpp"
+#include "sph/model/integrator.hpp"
 #include "sph/run/simulation.hpp"
 
 namespace sph {
@@ -98,6 +99,41 @@ TEST(Physics, ApproachWallsReverseWithoutMovingTheParticle) {
     const double v_reflected = -scene.params.e * (-0.1 - 0.5 * g * dt);
     EXPECT_DOUBLE_EQ(b.vy, v_reflected);
     EXPECT_DOUBLE_EQ(b.y, 0.009 + v_reflected * dt);  // still below h: not put back on the wall
+}
+
+TEST(Physics, WallsOnSharesOfThreadsGiveTheBitsOfOnePass) {
+    // Many particles beyond every wall line, each variant of the walls: on 1 thread and on shares
+    // of 3 threads (as small as 1 particle), the same positions, velocities and removed energy,
+    // to the bit (the removed energy is an exact sum, merged from the shares).
+    std::mt19937_64 random(5);
+    std::uniform_real_distribution<double> u(-0.2, 1.2), w(-3.0, 3.0);
+    Particles start;
+    start.resize(5000);
+    for (std::size_t i = 0; i < start.size(); ++i) {
+        start.x[i] = u(random), start.y[i] = u(random), start.vx[i] = w(random), start.vy[i] = w(random);
+        start.ax[i] = w(random), start.ay[i] = w(random);
+    }
+    std::vector<std::uint8_t> counted(start.size());
+    for (std::size_t i = 0; i < counted.size(); ++i) counted[i] = i % 7 != 0;
+    for (const WallMode mode : {WallMode::clamp, WallMode::approach}) {
+        for (const bool reflect : {false, true}) {
+            const Walls walls{mode, Domain{}, 0.01, 0.5, reflect};
+            Particles one = start, many = start;
+            ExactSum removed_one, removed_many;
+            walls.before_drift(one, removed_one, &counted);
+            walls.after_drift(one, 1e-3, removed_one, &counted);
+            const Threading shares{.threads = 3, .minimum_share = 1};
+            walls.before_drift(many, removed_many, &counted, shares);
+            walls.after_drift(many, 1e-3, removed_many, &counted, shares);
+            EXPECT_GT(removed_one.value(), 0.0);
+            EXPECT_EQ(removed_many.value(), removed_one.value());
+            EXPECT_EQ(removed_many.limbs(), removed_one.limbs());
+            EXPECT_EQ(many.x, one.x);
+            EXPECT_EQ(many.y, one.y);
+            EXPECT_EQ(many.vx, one.vx);
+            EXPECT_EQ(many.vy, one.vy);
+        }
+    }
 }
 
 TEST(Physics, TwoParticlesStayOnTheirVerticalLineAndThePressureBouncesTheUpperOne) {

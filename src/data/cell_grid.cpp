@@ -95,8 +95,10 @@ void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::u
     });
     const std::size_t kept = all.kept;
     order_.resize(kept);
-    cells_.clear();
-    if (kept == 0) return;
+    if (kept == 0) {
+        cells_.clear();
+        return;
+    }
 
     // Where the bounding box of the occupied cells holds few cells per particle (a fluid, however
     // it is spread), one counting sort over that box; where the particles are sparse in a wide
@@ -203,9 +205,10 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
     const std::uint32_t* const ends = histogram(shares.count - 1);
     const auto start_of = [ends](std::size_t c) { return c == 0 ? 0u : ends[c - 1]; };
     // Each row share lists its occupied cells after those of the row shares before.
-    // With room to grow: a vector resized from empty gets exactly the size asked for, and a count
-    // that creeps up as the fluid spreads would then cost a fresh allocation (and its page faults)
-    // nearly every step.
+    // The list keeps its size between steps, as every entry is written below: resized from empty
+    // it would be set to zeros first, every step (a sixth of the binning at 102,400 particles on
+    // 2 threads). With room to grow: a count that creeps up as the fluid spreads would otherwise
+    // cost a fresh allocation (and its page faults) nearly every step.
     if (cells_.capacity() < occupied.back()) cells_.reserve(occupied.back() + occupied.back() / 2);
     cells_.resize(occupied.back());
     run_shares(row_shares.count, [&](std::size_t r) {
@@ -232,6 +235,7 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
 }
 
 void CellGrid::sort_sparse() {
+    cells_.clear();
     std::stable_sort(order_.begin(), order_.end(), [this](std::uint32_t a, std::uint32_t b) {
         return row_of_[a] < row_of_[b] || (row_of_[a] == row_of_[b] && column_of_[a] < column_of_[b]);
     });

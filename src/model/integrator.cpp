@@ -33,11 +33,29 @@ void drift(Particles& particles, double dt, const Threading& threading) {
 
 namespace {
 
+struct IndexSpan {
+    std::size_t begin, end;
+};
+
+// The walls act on each particle alone: on shares of the particles, each share summing the energy
+// it removes on its own. The sums are exact, so merging them gives the bits of one sum in any
+// order, on any number of threads.
+template <typename Body>
+void on_shares(std::size_t n, const Threading& threading, ExactSum& removed, const Body& body) {
+    const EvenShares shares(n, threading);
+    if (shares.count == 1) {
+        body(IndexSpan{0, n}, removed);
+        return;
+    }
+    std::vector<ExactSum> parts(shares.count);
+    run_shares(shares.count, [&](std::size_t s) { body(IndexSpan{shares.begin(s), shares.end(s)}, parts[s]); });
+    for (const ExactSum& part : parts) removed.merge(part);
+}
+
 // The hits are rare: their energy is added in a second branch that costs nothing otherwise.
 void clamp_axis(std::vector<double>& position, std::vector<double>& velocity, double low, double high, double e,
-                const std::uint8_t* counted, ExactSum& removed) {
-    const std::size_t n = position.size();
-    for (std::size_t i = 0; i < n; ++i) {
+                const std::uint8_t* counted, IndexSpan span, ExactSum& removed) {
+    for (std::size_t i = span.begin; i < span.end; ++i) {
         const double x = position[i];
         if (!(x < low) && !(x > high)) continue;
         const double u = velocity[i];
@@ -79,9 +97,9 @@ double bounce(double depth, double& v, double a, double e, double dt, double& im
 }
 
 void reflect_axis(std::vector<double>& position, std::vector<double>& velocity, const std::vector<double>& acceleration,
-                  double low, double high, double e, double dt, const std::uint8_t* counted, ExactSum& removed) {
-    const std::size_t n = position.size();
-    for (std::size_t i = 0; i < n; ++i) {
+                  double low, double high, double e, double dt, const std::uint8_t* counted, IndexSpan span,
+                  ExactSum& removed) {
+    for (std::size_t i = span.begin; i < span.end; ++i) {
         const double x = position[i];
         if (!(x < low) && !(x > high)) continue;
         double impact = 0.0;
@@ -97,9 +115,8 @@ void reflect_axis(std::vector<double>& position, std::vector<double>& velocity, 
 }
 
 void reflect_approaching_axis(const std::vector<double>& position, std::vector<double>& velocity, double low,
-                              double high, double e, const std::uint8_t* counted, ExactSum& removed) {
-    const std::size_t n = position.size();
-    for (std::size_t i = 0; i < n; ++i) {
+                              double high, double e, const std::uint8_t* counted, IndexSpan span, ExactSum& removed) {
+    for (std::size_t i = span.begin; i < span.end; ++i) {
         const double u = velocity[i];
         if ((position[i] < low && u < 0.0) || (position[i] > high && u > 0.0)) {
             velocity[i] = -e * u;
@@ -110,24 +127,29 @@ void reflect_approaching_axis(const std::vector<double>& position, std::vector<d
 
 }  // namespace
 
-void Walls::before_drift(Particles& particles, ExactSum& removed, const std::vector<std::uint8_t>* counted) const {
+void Walls::before_drift(Particles& particles, ExactSum& removed, const std::vector<std::uint8_t>* counted,
+                         const Threading& threading) const {
     if (mode != WallMode::approach) return;
     const std::uint8_t* mask = counted ? counted->data() : nullptr;
-    reflect_approaching_axis(particles.x, particles.vx, box.x0 + h, box.x1 - h, e, mask, removed);
-    reflect_approaching_axis(particles.y, particles.vy, box.y0 + h, box.y1 - h, e, mask, removed);
+    on_shares(particles.size(), threading, removed, [&](IndexSpan span, ExactSum& sum) {
+        reflect_approaching_axis(particles.x, particles.vx, box.x0 + h, box.x1 - h, e, mask, span, sum);
+        reflect_approaching_axis(particles.y, particles.vy, box.y0 + h, box.y1 - h, e, mask, span, sum);
+    });
 }
 
-void Walls::after_drift(Particles& particles, double dt, ExactSum& removed,
-                        const std::vector<std::uint8_t>* counted) const {
+void Walls::after_drift(Particles& particles, double dt, ExactSum& removed, const std::vector<std::uint8_t>* counted,
+                        const Threading& threading) const {
     if (mode != WallMode::clamp) return;
     const std::uint8_t* mask = counted ? counted->data() : nullptr;
-    if (reflect_at_crossing) {
-        reflect_axis(particles.x, particles.vx, particles.ax, box.x0 + h, box.x1 - h, e, dt, mask, removed);
-        reflect_axis(particles.y, particles.vy, particles.ay, box.y0 + h, box.y1 - h, e, dt, mask, removed);
-        return;
-    }
-    clamp_axis(particles.x, particles.vx, box.x0 + h, box.x1 - h, e, mask, removed);
-    clamp_axis(particles.y, particles.vy, box.y0 + h, box.y1 - h, e, mask, removed);
+    on_shares(particles.size(), threading, removed, [&](IndexSpan span, ExactSum& sum) {
+        if (reflect_at_crossing) {
+            reflect_axis(particles.x, particles.vx, particles.ax, box.x0 + h, box.x1 - h, e, dt, mask, span, sum);
+            reflect_axis(particles.y, particles.vy, particles.ay, box.y0 + h, box.y1 - h, e, dt, mask, span, sum);
+            return;
+        }
+        clamp_axis(particles.x, particles.vx, box.x0 + h, box.x1 - h, e, mask, span, sum);
+        clamp_axis(particles.y, particles.vy, box.y0 + h, box.y1 - h, e, mask, span, sum);
+    });
 }
 
 }  // namespace sph

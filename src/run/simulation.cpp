@@ -223,7 +223,7 @@ void Simulation::integrate(double dt) {
     }
     {
         auto timer = timers_.time(stage_.walls);
-        walls_.before_drift(particles_, tally_.wall_removed, counted);
+        walls_.before_drift(particles_, tally_.wall_removed, counted, bands_.threading());
     }
     {
         auto timer = timers_.time(stage_.integrate);
@@ -231,7 +231,7 @@ void Simulation::integrate(double dt) {
     }
     {
         auto timer = timers_.time(stage_.walls);
-        walls_.after_drift(particles_, dt, tally_.wall_removed, counted);
+        walls_.after_drift(particles_, dt, tally_.wall_removed, counted, bands_.threading());
     }
 }
 

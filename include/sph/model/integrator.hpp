@@ -40,16 +40,16 @@ struct Walls {
 
     /// Before the position update: the `approach` variant reverses and damps the normal velocity of
     /// a particle within h of a wall and moving towards it.
-    void before_drift(Particles& particles, ExactSum& removed,
-                      const std::vector<std::uint8_t>* counted = nullptr) const;
+    void before_drift(Particles& particles, ExactSum& removed, const std::vector<std::uint8_t>* counted = nullptr,
+                      const Threading& threading = {}) const;
     /// After the position update of a step of length dt: `clamp` puts a particle beyond h back on
     /// the wall line and multiplies its normal velocity by -e. With reflect_at_crossing, the step
     /// is replayed as the motion under the step's constant acceleration that leap-frog follows:
     /// the particle meets the wall line at the root of the quadratic, leaves it with -e times its
     /// velocity there, and ends the step where that motion puts it, with the half-step velocity
     /// that gives the right velocity at the step's end (second order through the bounce).
-    void after_drift(Particles& particles, double dt, ExactSum& removed,
-                     const std::vector<std::uint8_t>* counted = nullptr) const;
+    void after_drift(Particles& particles, double dt, ExactSum& removed, const std::vector<std::uint8_t>* counted = nullptr,
+                     const Threading& threading = {}) const;
 };
 
 }  // namespace sph
