@@ -83,7 +83,7 @@ gtest_discover_tests(sph_scene_tests PROPERTIES LABELS scenes TIMEOUT 300)
 
 # MPI: the in-process checks on 1 to 4 ranks, and sph-vis under mpirun.
 if(SPH_WITH_MPI)
-  add_executable(sph_mpi_tests test_mpi.cpp)
+  add_executable(sph_mpi_tests test_mpi.cpp test_mpi_runs.cpp)
   target_link_libraries(sph_mpi_tests PRIVATE sph_core sph_world GTest::gtest)
   foreach(ranks 1 2 3 4)
     add_test(NAME mpi_ranks_${ranks}
