@@ -8,7 +8,10 @@ add_library(sph_core
   data/scene.cpp
   data/thread_shares.cpp
   # model: the SPH model's kernels, pair terms, integrator, walls, stability limits, initial state
+  model/boundary_particles.cpp
+  model/consistent_model.cpp
   model/density.cpp
+  model/fluid_model.cpp
   model/initial_conditions.cpp
   model/integrator.cpp
   model/pair_loop.cpp

@@ -3,9 +3,11 @@ include(GoogleTest)
 
 # Unit tests of the core: no MPI, no VTK, no files beyond temporary ones.
 add_executable(sph_unit_tests
+  test_boundary_particles.cpp
   test_cell_grid.cpp
   test_checkpoint.cpp
   test_config.cpp
+  test_consistent_model.cpp
   test_decomposition.cpp
   test_domain.cpp
   test_exact_sum.cpp
@@ -112,7 +114,8 @@ if(SPH_WITH_VTK)
   target_compile_definitions(sph_render_tests PRIVATE SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   gtest_discover_tests(sph_render_tests PROPERTIES LABELS render TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
-  add_executable(sph_render_cli_tests render/test_render_cli.cpp render/test_render_stops_cli.cpp)
+  add_executable(sph_render_cli_tests render/test_render_cli.cpp render/test_render_stops_cli.cpp
+                 render/test_boundary_cli.cpp)
   target_link_libraries(sph_render_cli_tests PRIVATE sph_render GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(sph_render_cli_tests PRIVATE
     SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>" SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")

@@ -203,7 +203,11 @@ Evaluated evaluate_on_the_grid(const PointSet& set, std::uint64_t seed, const Mo
     grid.bin(e.particles);
     compute_density(e.particles, grid, Kernels(params.h), mass, e.bands);
     compute_pressure(e.particles, params.k, params.rho0, mass, e.volume);
-    Accelerations(params, terms).compute(e.particles, e.bands, e.volume);
+    Scene scene;
+    scene.params = params;
+    scene.terms = terms;
+    const std::vector<double> no_pressure_terms;
+    Accelerations(scene).compute(e.particles, e.bands, {e.volume, no_pressure_terms, mass});
     return e;
 }
 

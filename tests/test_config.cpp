@@ -87,7 +87,7 @@ TEST(Config, MalformedValuesNameTheKeyAndWhatWasExpected) {
     CaseFile word("point = 0.5 half\n");
     EXPECT_NE(error_of({"--case", word.path()}).find("'half' is not a number"), std::string::npos);
     CaseFile walls(std::string(valid_scene) + "walls = sticky\n");
-    EXPECT_NE(error_of({"--case", walls.path()}).find("'sticky' is not one of clamp, approach or none"),
+    EXPECT_NE(error_of({"--case", walls.path()}).find("'sticky' is not one of clamp, approach, none or dummy-particles"),
               std::string::npos);
     CaseFile terms(std::string(valid_scene) + "terms = pressure magic\n");
     EXPECT_NE(error_of({"--case", terms.path()}).find(":6: key 'terms': 'magic' is not one of pressure, viscosity or gravity"),
@@ -203,6 +203,26 @@ TEST(RunEstimate, MemoryAndFilesFollowTheSceneAndARunThatCannotFitIsRefused) {
     EXPECT_NO_THROW(check_resources(huge, "output/block-drop", false));  // the ranks that do not write
     EXPECT_EQ(bytes_text(999), "999 bytes");
     EXPECT_EQ(bytes_text(1.5e9), "1.5 GB");
+}
+
+TEST(Config, TheConsistentModelsKeysAreRefusedInTheCourseworkModelAndOutOfRange) {
+    EXPECT_NE(error_of({"--case", "dam-break", "--c0", "30"}).find("'c0' belongs to model = consistent"),
+              std::string::npos);
+    EXPECT_NE(error_of({"--case", "dam-break", "--model", "consistent", "--alpha", "-1"}).find("alpha = -1"),
+              std::string::npos);
+    EXPECT_NE(error_of({"--case", "dam-break", "--model", "consistent", "--background-pressure", "nan"})
+                  .find("background-pressure"),
+              std::string::npos);
+    EXPECT_NE(error_of({"--case", "dam-break", "--model", "fluid"}).find("one of coursework or consistent"),
+              std::string::npos);
+}
+
+TEST(Config, WallsOfDummyParticlesBelongToTheConsistentModel) {
+    EXPECT_NE(error_of({"--case", "dam-break", "--walls", "dummy-particles"})
+                  .find("walls = dummy-particles belongs to model = consistent"),
+              std::string::npos);
+    EXPECT_NE(error_of({"--case", "dam-break", "--wall-slip", "no-slip"}).find("'wall-slip' belongs to model = consistent"),
+              std::string::npos);
 }
 
 }  // namespace

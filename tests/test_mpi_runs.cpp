@@ -1,6 +1,6 @@
 // Whole runs on the ranks this program was started on (CTest runs it on 1 to 4), against a
 // one-rank run of the same scene inside each process: the same bits after every step, with
-// threads on every rank, and after a restored state.
+// threads on every rank, in both models, and after a restored state.
 // Collective tests: EXPECT, never ASSERT, wherever a return would leave other ranks waiting.
 #include <gtest/gtest.h>
 
@@ -48,6 +48,35 @@ TEST(Mpi, EnergiesAndStatesAreBitwiseThoseOfOneRank) {
             EXPECT_EQ(parallel.decomposition().blocks_per_strip(), 2);
         }
         expect_the_bits_of(parallel, reference, name);
+    }
+}
+
+TEST(Mpi, TheConsistentModelKeepsTheBitsOfOneRankWithThreads) {
+    // Its support is 2.6 spacings, so cells and halos are wider than the coursework's; the dam
+    // break crosses the strips' cuts, with artificial and laminar viscosity, on both schemes.
+    SerialComm serial;
+    const Threading threads{.threads = 2, .minimum_share = 1};
+    for (const std::string scheme : {"coursework", "second-order"}) {
+        const Scene chosen = scene("dam-break", {"--model", "consistent", "--mu", "0.001", "--T", "0.1", "--scheme", scheme});
+        Simulation parallel(chosen, *world, threads);
+        Simulation reference(chosen, serial);
+        expect_the_bits_of(parallel, reference, "dam-break, consistent, " + scheme);
+    }
+}
+
+TEST(Mpi, WallsOfDummyParticlesRunOnOneRankAndAreRefusedOnMore) {
+    const Scene chosen = scene("dam-break", {"--model", "consistent", "--walls", "dummy-particles", "--T", "0.01"});
+    if (world->size() == 1) {
+        Simulation run(chosen, *world);
+        run.step();
+        EXPECT_EQ(run.steps_done(), 1);
+        return;
+    }
+    try {
+        Simulation run(chosen, *world);
+        ADD_FAILURE() << "accepted on " << world->size() << " ranks";
+    } catch (const BadInitialState& refused) {
+        if (world->rank() == 0) EXPECT_NE(std::string(refused.what()).find("runs on one rank"), std::string::npos);
     }
 }
 

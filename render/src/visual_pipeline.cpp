@@ -11,6 +11,8 @@
 #include <regex>
 #include <utility>
 
+#include "sph/model/boundary_particles.hpp"
+#include "sph/model/consistent_model.hpp"
 #include "sph/data/names.hpp"
 #include "sph/io/byte_codec.hpp"
 #include "sph/io/files.hpp"
@@ -46,7 +48,9 @@ std::string numbered(const char* stem, long number, const char* extension) {
 // The colour range of the run when the scene gives none, from its scales: the speed of a free
 // fall from the highest particle, a quarter more for the splashes that outrun it (in frames every
 // 100 steps the fastest particle was 1.21 to 1.45 times the fall's speed in the dam break, block
-// drop, droplet and wave tank), and the compression the fall causes at sound speed sqrt(k).
+// drop, droplet and wave tank), and the compression the fall causes at the model's sound speed:
+// in the coursework model the Mach number at sqrt(k), in the consistent one Tait's (v / c0)^2,
+// with pressures from 0, where its equation holds them.
 std::array<double, 2> default_range(const Scene& scene, const Particles& initial) {
     const ModelParams& p = scene.params;
     const double g = scene.terms.has(Term::gravity) ? p.g : 0.0;
@@ -56,12 +60,18 @@ std::array<double, 2> default_range(const Scene& scene, const Particles& initial
         fastest = std::max(fastest, std::hypot(initial.vx[i], initial.vy[i]));
     }
     const double speed = 1.25 * std::sqrt(2 * std::abs(g) * fall) + fastest;
-    const double compression = p.k > 0 ? std::clamp(speed / std::sqrt(p.k), 0.01, 0.5) : 0.05;
+    const bool consistent = scene.model == Model::consistent;
+    const double c0 = consistent ? resolved_sound_speed(scene) : 0.0;
+    const double compression = consistent ? std::clamp(speed * speed / (c0 * c0), 0.005, 0.5)
+                               : p.k > 0  ? std::clamp(speed / std::sqrt(p.k), 0.01, 0.5)
+                                          : 0.05;
     std::array<double, 2> range = {0.0, speed > 0 ? speed : 1.0};
     if (scene.visuals.color_by == ColorField::density) {
         range = {p.rho0 * (1 - compression), p.rho0 * (1 + 2 * compression)};
     } else if (scene.visuals.color_by == ColorField::pressure) {
-        range = {-p.k * p.rho0 * compression, 2 * p.k * p.rho0 * compression};
+        range = consistent ? std::array<double, 2>{scene.consistent.background_pressure,
+                                                   scene.consistent.background_pressure + 2 * c0 * c0 * p.rho0 * compression}
+                           : std::array<double, 2>{-p.k * p.rho0 * compression, 2 * p.k * p.rho0 * compression};
     }
     // A diverging map's neutral middle is zero when the range spans it.
     if (scene.visuals.colormap == ColorMap::coolwarm && range[0] < 0 && range[1] > 0) {
@@ -78,10 +88,18 @@ render::FrameStyle frame_style(const Scene& scene, const std::array<double, 2>& 
             valid_utf8(scene.name), scene.box,      scene.visuals.colormap, scene.visuals.antialias};
 }
 
+// The datasets every time of the series lists beside the particles: the walls' band, and their
+// particles when the walls are made of them.
+std::vector<std::string> static_parts(const Scene& scene, bool vtp) {
+    if (!vtp) return {};
+    if (scene.walls == WallMode::dummy_particles) return {"box.vtp", "boundary.vtp"};
+    return {"box.vtp"};
+}
+
 }  // namespace
 
 VisualPipeline::VisualPipeline(const RunConfig& config, Wanted wanted)
-    : config_(config), wanted_(wanted), pvd_(config.output_dir / "particles.pvd", wanted.vtp ? "box.vtp" : "") {
+    : config_(config), wanted_(wanted), pvd_(config.output_dir / "particles.pvd", static_parts(config.scene, wanted.vtp)) {
     // VTK's own threads (TBB) left out, unless the user chose otherwise: the encoders already
     // share the cores with the solver, and a .vtp's range computations over a few thousand
     // values cost more to hand out than to do (a TBB thread spun beside every run with .vtp
@@ -91,6 +109,12 @@ VisualPipeline::VisualPipeline(const RunConfig& config, Wanted wanted)
     if (wanted_.vtp) {
         fs::create_directories(config_.output_dir / "vtp");
         render::write_box_vtp(config.scene.box, config.scene.params.h, config_.output_dir / "box.vtp");
+        if (config.scene.walls == WallMode::dummy_particles) {
+            // The walls' particles depend only on the scene, and never move.
+            const BoundaryParticles walls(config.scene.box, particle_spacing(config.scene), support_radius(config.scene),
+                                          false);
+            render::write_boundary_vtp(walls.x(), walls.y(), config_.output_dir / "boundary.vtp");
+        }
     }
     if (wanted_.stream) {
         movie_ = std::make_unique<render::MovieStream>(config_.output_dir, config.scene.visuals.width,

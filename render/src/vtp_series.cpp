@@ -113,6 +113,24 @@ void write_box_vtp(const Domain& box, double h, const std::filesystem::path& fil
     write_whole(*writer, file);
 }
 
+void write_boundary_vtp(const std::vector<double>& x, const std::vector<double>& y, const std::filesystem::path& file) {
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(static_cast<vtkIdType>(x.size()));
+    vtkNew<vtkCellArray> vertices;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+        points->SetPoint(static_cast<vtkIdType>(k), x[k], y[k], 0.0);
+        const vtkIdType id = static_cast<vtkIdType>(k);
+        vertices->InsertNextCell(1, &id);
+    }
+    vtkNew<vtkPolyData> walls;
+    walls->SetPoints(points);
+    walls->SetVerts(vertices);
+    vtkNew<StreamedWriter<vtkXMLPolyDataWriter>> writer;
+    writer->SetInputData(walls);
+    write_whole(*writer, file);
+}
+
 void PvdCollection::add(double time, const std::string& relative_path) {
     entries_.emplace_back(time, relative_path);
     try {
@@ -137,10 +155,10 @@ void PvdCollection::write() const {
         text += "    <DataSet timestep=\"";
         append_number(text, t);
         text += "\" group=\"\" part=\"0\" file=\"" + path + "\"/>\n";
-        if (!box_file_.empty()) {
+        for (std::size_t part = 0; part < static_files_.size(); ++part) {
             text += "    <DataSet timestep=\"";
             append_number(text, t);
-            text += "\" group=\"\" part=\"1\" file=\"" + box_file_ + "\"/>\n";
+            text += "\" group=\"\" part=\"" + std::to_string(part + 1) + "\" file=\"" + static_files_[part] + "\"/>\n";
         }
     }
     text += "  </Collection>\n</VTKFile>\n";

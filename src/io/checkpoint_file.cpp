@@ -179,6 +179,12 @@ NamedValues scene_fingerprint(const Scene& scene) {
                         {"scheme", std::string(to_string(st.scheme))},
                         {"blow-up-speed", shortest_number(st.blow_up_speed)},
                         {"blow-up-density", shortest_number(st.blow_up_density)}};
+    if (scene.model == Model::consistent) {
+        keys.emplace_back("model", std::string(to_string(scene.model)));
+        keys.emplace_back("c0", shortest_number(scene.consistent.c0));
+        keys.emplace_back("alpha", shortest_number(scene.consistent.alpha));
+        keys.emplace_back("background-pressure", shortest_number(scene.consistent.background_pressure));
+    }
     std::string terms;
     for (const auto& [term, word] : Names<Term>::words) {
         if (!scene.terms.has(term)) continue;

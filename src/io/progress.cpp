@@ -113,7 +113,7 @@ void LimitWarning::observe(const RunView& run) {
     said_ = true;
     if (!run.writes_files()) return;
     end_progress_line();
-    std::fprintf(stderr, "sph-vis: %s\n", run.first_excess().message().c_str());
+    std::fprintf(stderr, "sph-vis: %s\n", run.first_excess().message(stability_coefficients_of(run.scene().model)).c_str());
 }
 
 }  // namespace sph

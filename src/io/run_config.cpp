@@ -9,6 +9,7 @@
 #include "sph/io/case_lookup.hpp"
 #include "sph/io/checkpoint_file.hpp"
 #include "sph/io/options.hpp"
+#include "sph/model/consistent_model.hpp"
 #include "sph/io/scene_reader.hpp"
 #include "sph/io/scene_validation.hpp"
 
@@ -96,6 +97,7 @@ RunConfig load_run_config(const std::vector<std::string>& given) {
     }
     config.scene = read_scene(settings, file);
     validate_scene(config.scene, [&](const std::string& key) { return origin_of(settings, key, file); });
+    config.scene = with_resolved_sound_speed(config.scene);
     const auto output = command_line.find("output");
     config.output_dir = output != command_line.end() ? std::filesystem::path(output->second.front().text)
                                                      : std::filesystem::path("output") / config.scene.name;

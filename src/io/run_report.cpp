@@ -9,6 +9,7 @@
 #include "sph/data/names.hpp"
 #include "sph/io/files.hpp"
 #include "sph/io/frame_colours.hpp"
+#include "sph/model/consistent_model.hpp"
 
 namespace sph {
 
@@ -58,6 +59,14 @@ void RunReport::write(const RunView& run, const char* outcome) {
     report["box"] = {{"x0", scene.box.x0}, {"x1", scene.box.x1}, {"y0", scene.box.y0}, {"y1", scene.box.y1}};
     report["parameters"] = {{"k", p.k}, {"rho0", p.rho0}, {"mu", p.mu}, {"g", p.g},
                             {"h", p.h}, {"e", p.e},       {"dt", p.dt}, {"T", p.T}};
+    report["model"] = std::string(to_string(scene.model));
+    if (scene.model == Model::consistent) {
+        report["consistent_model"] = {{"c0", scene.consistent.c0},
+                                      {"alpha", scene.consistent.alpha},
+                                      {"background_pressure", scene.consistent.background_pressure},
+                                      {"smoothing_length", smoothing_length(scene)},
+                                      {"support_radius", support_radius(scene)}};
+    }
     report["walls"] = std::string(to_string(scene.walls));
     // How the frames look, for whoever draws the series again (scripts/paraview/open-run.py).
     report["frames"] = {{"color_by", std::string(to_string(scene.visuals.color_by))},
@@ -133,14 +142,15 @@ void RunReport::write(const RunView& run, const char* outcome) {
         return out;
     };
     auto limits = nlohmann::ordered_json::object();
+    const StabilityCoefficients& coefficients = stability_coefficients_of(run.scene().model);
     for (int which = 0; which < limit_count; ++which) {
-        limits[limit_names[which]] = {{"coefficient", stability_coefficients.of(which)},
+        limits[limit_names[which]] = {{"coefficient", coefficients.of(which)},
                                       {"limit_s", range(record.limit_range(which))},
                                       {"largest_dt_over_limit", record.largest_number(which)},
                                       {"steps_it_set_dt", record.binding_steps(which)}};
     }
     limits["dt_s"] = range(record.dt_range());
-    if (run.first_excess().step >= 0) limits["first_excess"] = run.first_excess().message();
+    if (run.first_excess().step >= 0) limits["first_excess"] = run.first_excess().message(coefficients);
     report["time_step_limits"] = limits;
     report["error_proxies"] = {{"max_density_deviation", proxies.max_density_deviation},
                                {"mean_density_deviation", proxies.mean_density_deviation},

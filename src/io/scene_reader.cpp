@@ -36,6 +36,11 @@ const NumberKey number_keys[] = {
      [](Scene& s) -> double& { return s.stepping.blow_up_density; }},
     {"spacing", "grid spacing of blocks and discs [m]; 0 means h", [](Scene& s) -> double& { return s.particles.spacing; }},
     {"noise", "initial noise amplitude, a fraction of the spacing", [](Scene& s) -> double& { return s.particles.noise; }},
+    {"c0", "consistent model: speed of sound [m/s]; 0 means 10 x the largest speed of a fall or throw",
+     [](Scene& s) -> double& { return s.consistent.c0; }},
+    {"alpha", "consistent model: Monaghan's artificial viscosity; 0: none", [](Scene& s) -> double& { return s.consistent.alpha; }},
+    {"background-pressure", "consistent model: pressure added to Tait's [Pa]",
+     [](Scene& s) -> double& { return s.consistent.background_pressure; }},
 };
 // clang-format on
 
@@ -59,6 +64,9 @@ OptionTable make_scene_keys() {
         keys.push_back({key.name, OptionSpec::value, "NUMBER",
                         std::string(key.help) + " (" + format_default(key.field(defaults)) + ")"});
     }
+    keys.push_back({"model", OptionSpec::value, "MODEL",
+                    word_list<Model>() + ": model.md, or weakly compressible SPH with Wendland C2, Tait and a "
+                                         "symmetric pressure force" + default_word(defaults.model)});
     keys.push_back({"dt-mode", OptionSpec::value, "MODE",
                     word_list<DtMode>() + ": dt as given, or from the stability limits" +
                         default_word(defaults.stepping.mode)});
@@ -67,6 +75,8 @@ OptionTable make_scene_keys() {
                         default_word(defaults.stepping.scheme)});
     keys.push_back({"box", OptionSpec::words, "X0 X1 Y0 Y1", "the box whose sides are the walls [m] (0 1 0 1)"});
     keys.push_back({"walls", OptionSpec::value, "WALLS", word_list<WallMode>() + default_word(defaults.walls)});
+    keys.push_back({"wall-slip", OptionSpec::value, "SLIP",
+                    "walls = dummy-particles: " + word_list<WallSlip>() + default_word(defaults.consistent.wall_slip)});
     keys.push_back({"terms", OptionSpec::words, "TERM...",
                     "force terms, any of: " + word_list<Term>(" ", " ") + " (all)"});
     keys.push_back({"point", OptionSpec::words, "X Y", "a particle [m]; a coordinate may be the word h (repeatable)"});
@@ -250,7 +260,17 @@ Scene read_scene(const Settings& settings, const std::filesystem::path& file) {
     for (const NumberKey& key : number_keys) {
         if (const Token* token = single(settings, key.name)) key.field(scene) = number_of(*token, key.name);
     }
+    read_word(settings, "model", scene.model);
+    if (scene.model == Model::coursework) {
+        for (const char* key : {"c0", "alpha", "background-pressure", "wall-slip"}) {
+            if (const Token* token = single(settings, key)) {
+                throw ConfigError(token->origin + ": key '" + key + "' belongs to model = consistent; this scene's "
+                                  "model is coursework (give model = consistent, or drop the key)");
+            }
+        }
+    }
     read_word(settings, "walls", scene.walls);
+    read_word(settings, "wall-slip", scene.consistent.wall_slip);
     read_word(settings, "dt-mode", scene.stepping.mode);
     read_word(settings, "scheme", scene.stepping.scheme);
     read_set(settings, "terms", scene.terms);

@@ -45,8 +45,15 @@ void validate_scene(const Scene& scene, const KeyOrigin& where) {
                                      {"T", p.T},
                                      {"spacing", scene.particles.spacing},
                                      {"noise", scene.particles.noise},
-                                     {"dt-max", scene.stepping.dt_max}}) {
+                                     {"dt-max", scene.stepping.dt_max},
+                                     {"c0", scene.consistent.c0},
+                                     {"alpha", scene.consistent.alpha},
+                                     {"background-pressure", scene.consistent.background_pressure}}) {
         require(std::isfinite(value), key, value, "a finite number");
+    }
+    if (scene.walls == WallMode::dummy_particles && scene.model != Model::consistent) {
+        throw ConfigError(where("walls") + ": walls = dummy-particles belongs to model = consistent; this scene's "
+                                           "model is coursework");
     }
     const Domain& box = scene.box;
     if (!(std::isfinite(box.x0 + box.x1 + box.y0 + box.y1) && box.x0 < box.x1 && box.y0 < box.y1)) {
@@ -73,6 +80,10 @@ void validate_scene(const Scene& scene, const KeyOrigin& where) {
     require(p.k >= 0, "k", p.k, "k >= 0");
     require(p.rho0 > 0, "rho0", p.rho0, "rho0 > 0");
     require(p.mu >= 0, "mu", p.mu, "mu >= 0");
+    require(scene.consistent.c0 >= 0, "c0", scene.consistent.c0, "c0 > 0 [m/s], or 0 for 10 x the fall's speed");
+    require(scene.consistent.alpha >= 0, "alpha", scene.consistent.alpha, "alpha >= 0");
+    require(scene.consistent.background_pressure >= 0, "background-pressure", scene.consistent.background_pressure,
+            "a pressure >= 0 [Pa]");
     require(scene.particles.spacing == 0 || scene.particles.spacing >= 1e-6, "spacing", scene.particles.spacing,
             "spacing >= 1e-6 [m], or 0 for h");
     require(scene.particles.noise >= 0 && scene.particles.noise < 0.5, "noise", scene.particles.noise,

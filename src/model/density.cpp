@@ -14,8 +14,10 @@ inline double distance2(double xi, double yi, const double* x, const double* y, 
     return dx * dx + dy * dy;
 }
 
-// The particles of one band (row_bands.hpp), each visiting its candidates after it.
-void band_density(Particles& particles, const std::vector<Cell>& cells, const Kernels& kernels, double mass,
+// The particles of one band (row_bands.hpp), each visiting its candidates after it, with the
+// kernel of either model (Kernels or WendlandKernel: density_shape, h2, density_coefficient).
+template <typename Kernel>
+void band_density(Particles& particles, const std::vector<Cell>& cells, const Kernel& kernels, double mass,
                   const RowBand* below, RowBand& band) {
     const double* __restrict x = particles.x.data();
     const double* __restrict y = particles.y.data();
@@ -79,13 +81,23 @@ void band_density(Particles& particles, const std::vector<Cell>& cells, const Ke
     first[band.slots.end - base] = count;
 }
 
+template <typename Kernel>
+void density_of_bands(Particles& particles, const CellGrid& grid, const Kernel& kernel, double mass, RowBands& bands) {
+    bands.split(grid);
+    bands.for_each([&](std::size_t b) {
+        band_density(particles, grid.cells(), kernel, mass, b > 0 ? &bands[b - 1] : nullptr, bands[b]);
+    });
+}
+
 }  // namespace
 
 void compute_density(Particles& particles, const CellGrid& grid, const Kernels& kernels, double mass, RowBands& bands) {
-    bands.split(grid);
-    bands.for_each([&](std::size_t b) {
-        band_density(particles, grid.cells(), kernels, mass, b > 0 ? &bands[b - 1] : nullptr, bands[b]);
-    });
+    density_of_bands(particles, grid, kernels, mass, bands);
+}
+
+void compute_density(Particles& particles, const CellGrid& grid, const WendlandKernel& kernel, double mass,
+                     RowBands& bands) {
+    density_of_bands(particles, grid, kernel, mass, bands);
 }
 
 void compute_pressure(Particles& particles, double k, double rho0, double mass, std::vector<double>& volume,
@@ -100,6 +112,23 @@ void compute_pressure(Particles& particles, double k, double rho0, double mass, 
         for (std::size_t i = begin; i < end; ++i) {
             p[i] = pressure_of(rho[i], k, rho0);
             v[i] = mass / rho[i];
+        }
+    });
+}
+
+void compute_pressure(Particles& particles, const TaitEquation& equation, double mass, std::vector<double>& volume,
+                      std::vector<double>& pressure_term, const Threading& threading) {
+    volume.resize(particles.size());
+    pressure_term.resize(particles.size());
+    const double* __restrict rho = particles.rho.data();
+    double* __restrict p = particles.p.data();
+    double* __restrict v = volume.data();
+    double* __restrict term = pressure_term.data();
+    for_shares_of(particles.size(), threading, [=](std::size_t begin, std::size_t end) {
+        for (std::size_t i = begin; i < end; ++i) {
+            p[i] = equation.pressure(rho[i]);
+            v[i] = mass / rho[i];
+            term[i] = v[i] * p[i] / rho[i];
         }
     });
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sph/data/thread_shares.hpp"
+#include "sph/model/consistent_model.hpp"
 
 namespace sph {
 
@@ -126,6 +127,12 @@ void reflect_approaching_axis(const std::vector<double>& position, std::vector<d
 }
 
 }  // namespace
+
+Walls walls_of(const Scene& scene) {
+    const bool dummy = scene.walls == WallMode::dummy_particles;
+    return {dummy ? WallMode::clamp : scene.walls, scene.box, dummy ? 0.5 * particle_spacing(scene) : scene.params.h,
+            scene.params.e, scene.stepping.scheme == Scheme::second_order};
+}
 
 void Walls::before_drift(Particles& particles, ExactSum& removed, const std::vector<std::uint8_t>* counted,
                          const Threading& threading) const {

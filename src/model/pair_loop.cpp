@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sph/data/names.hpp"
+#include "sph/model/consistent_terms.hpp"
 #include "sph/model/terms.hpp"
 
 namespace sph {
@@ -18,22 +19,27 @@ namespace {
 template <typename... Evaluators>
 struct TermList {};
 
-/// Every evaluator of terms.hpp, in the order their forces are added. Adding a term is one
-/// evaluator there, its place here and its word in names.hpp.
-using AllTerms = TermList<PressureForce, ViscousForce, GravityForce>;
+/// Each model's evaluators, in the order their forces are added: the coursework's of terms.hpp,
+/// the consistent model's of consistent_terms.hpp. Adding a term is one evaluator there, its place
+/// here and, if the `terms` key names it, its word in names.hpp.
+using CourseworkTerms = TermList<PressureForce, ViscousForce, GravityForce>;
+using ConsistentTerms = TermList<SymmetricPressureForce, ArtificialViscosity, LaminarViscosity, GravityForce>;
 
 template <typename... Evaluators>
-constexpr std::uint32_t kinds_of(TermList<Evaluators...>) {
-    return (0u | ... | (1u << static_cast<unsigned>(Evaluators::kind)));
+constexpr std::uint32_t bits_of(TermList<Evaluators...>) {
+    return (0u | ... | (1u << Evaluators::bit));
 }
-static_assert(kinds_of(AllTerms{}) == all_of<Term>().bits(), "every Term needs exactly one evaluator in AllTerms");
+static_assert(bits_of(CourseworkTerms{}) == all_of<Term>().bits(), "every Term needs exactly one coursework evaluator");
+constexpr std::uint32_t artificial_viscosity_bit = 1u << ArtificialViscosity::bit;
+static_assert(bits_of(ConsistentTerms{}) == (all_of<Term>().bits() | artificial_viscosity_bit),
+              "every Term and the artificial viscosity need exactly one consistent evaluator");
 
 }  // namespace
 
 class Accelerations::Pass {
 public:
     virtual ~Pass() = default;
-    virtual void run(Particles& particles, const RowBands& bands, const PairFields& fields) = 0;
+    virtual void run(Particles& particles, const RowBands& bands, const PairFields& fields, const WallInputs* walls) = 0;
 };
 
 namespace {
@@ -44,12 +50,12 @@ namespace {
 template <typename... Ts>
 class PassOf final : public Accelerations::Pass {
 public:
-    PassOf(const ModelParams& params, const Kernels& kernels) : kernels_(kernels), terms_(Ts({params, kernels_})...) {}
+    PassOf(const Scene& scene, const Kernels& kernels) : kernels_(kernels), terms_(Ts({scene, scene.params, kernels_})...) {}
 
-    void run(Particles& particles, const RowBands& bands, const PairFields& fields) override {
+    void run(Particles& particles, const RowBands& bands, const PairFields& fields, const WallInputs* walls) override {
         constexpr bool any_pairwise = (false || ... || Ts::pairwise);
         if constexpr (any_pairwise) {
-            pair_pass(particles, bands, fields, std::index_sequence_for<Ts...>{});
+            pair_pass(particles, bands, fields, walls, std::index_sequence_for<Ts...>{});
         } else {
             body_pass(particles, fields, std::index_sequence_for<Ts...>{});
         }
@@ -61,19 +67,26 @@ private:
     using SumsOf = std::conditional_t<T::pairwise, std::vector<typename T::Sum>, std::monostate>;
 
     template <std::size_t... I>
-    void pair_pass(Particles& particles, const RowBands& bands, const PairFields& fields, std::index_sequence<I...>) {
+    void pair_pass(Particles& particles, const RowBands& bands, const PairFields& fields, const WallInputs* walls,
+                   std::index_sequence<I...>) {
         const auto n = static_cast<std::uint32_t>(particles.size());
         const std::tuple<typename Ts::Sum*...> sums{prepare<Ts>(std::get<I>(sums_), n)...};
+        // The loop with walls and the one without are separate, so that the latter tests nothing.
         bands.for_each([&](std::size_t b) {
-            band_pass(particles, b > 0 ? &bands[b - 1] : nullptr, bands[b], sums, fields, std::index_sequence<I...>{});
+            const RowBand* below = b > 0 ? &bands[b - 1] : nullptr;
+            if (walls) {
+                band_pass<true>(particles, below, bands[b], sums, fields, walls, std::index_sequence<I...>{});
+            } else {
+                band_pass<false>(particles, below, bands[b], sums, fields, walls, std::index_sequence<I...>{});
+            }
         });
     }
 
     // The pairs of one band (row_bands.hpp): first, on its particles, the terms of their partners
     // in the band below; then its own particles, giving nothing to partners in the band above.
-    template <std::size_t... I>
+    template <bool WithWalls, std::size_t... I>
     void band_pass(Particles& particles, const RowBand* below, const RowBand& band,
-                   const std::tuple<typename Ts::Sum*...>& sums, const PairFields& fields,
+                   const std::tuple<typename Ts::Sum*...>& sums, const PairFields& fields, const WallInputs* walls,
                    std::index_sequence<I...> terms_index) const {
         (clear<Ts>(std::get<I>(sums), band.slots), ...);
         // Local copies of the terms and the arrays: GCC 12 then keeps more of them in registers.
@@ -113,6 +126,12 @@ private:
                     visit<false>(terms, sum, sums, own, f, xi, yi, partner[k], inverse_h, terms_index);
                 }
             }
+            if constexpr (WithWalls) {
+                const WallPairs& wall = walls->pairs;
+                for (std::size_t k = wall.first[i]; k < wall.first[i + 1]; ++k) {
+                    visit_wall(terms, sum, own, walls->fields, xi, yi, wall.partner[k], inverse_h, terms_index);
+                }
+            }
             Force force;
             (std::get<I>(terms).apply(std::get<I>(sum), std::get<I>(own), f.rho[i], i, force), ...);
             ax[i] = force.x / f.rho[i];
@@ -150,6 +169,22 @@ private:
                      std::get<I>(other), pair),
              ...);
         }
+    }
+
+    // The terms of a wall partner w into i's sums; the wall's own are not kept.
+    template <std::size_t... I>
+    static void visit_wall(const std::tuple<Ts...>& terms, std::tuple<typename Ts::Sum...>& on_i,
+                           const std::tuple<typename Ts::Own...>& own, const PairFields& wall, double xi, double yi,
+                           std::uint32_t w, double inverse_h, std::index_sequence<I...>) {
+        const double dx = xi - wall.x[w];
+        const double dy = yi - wall.y[w];
+        const double r2 = dx * dx + dy * dy;
+        const PairGeometry pair{dx, dy, r2, std::sqrt(r2) * inverse_h};
+        const std::tuple<typename Ts::Own...> other{std::get<I>(terms).own(w, wall)...};
+        std::tuple<typename Ts::Sum...> discarded{};
+        (add<Ts>(std::get<I>(terms), std::get<I>(on_i), std::get<I>(discarded), std::get<I>(own), std::get<I>(other),
+                 pair),
+         ...);
     }
 
     // No pair term: each particle on its own.
@@ -206,7 +241,7 @@ private:
     std::tuple<SumsOf<Ts>...> sums_;  // scratch, kept between steps so that a step allocates nothing
 };
 
-// The pass for the subset of AllTerms whose kinds are the bits of Mask.
+// The pass for the evaluators of a model's list whose bits are in Mask.
 template <std::uint32_t Mask, typename Chosen, typename Rest>
 struct Select;
 template <std::uint32_t Mask, typename... Chosen>
@@ -215,40 +250,48 @@ struct Select<Mask, TermList<Chosen...>, TermList<>> {
 };
 template <std::uint32_t Mask, typename... Chosen, typename T, typename... Rest>
 struct Select<Mask, TermList<Chosen...>, TermList<T, Rest...>> {
-    static constexpr bool wanted = ((Mask >> static_cast<unsigned>(T::kind)) & 1u) != 0;
+    static constexpr bool wanted = ((Mask >> T::bit) & 1u) != 0;
     using type = typename Select<Mask, std::conditional_t<wanted, TermList<Chosen..., T>, TermList<Chosen...>>,
                                  TermList<Rest...>>::type;
 };
 
-using Factory = std::unique_ptr<Accelerations::Pass> (*)(const ModelParams&, const Kernels&);
+using Factory = std::unique_ptr<Accelerations::Pass> (*)(const Scene&, const Kernels&);
 
 template <typename P>
-std::unique_ptr<Accelerations::Pass> make(const ModelParams& params, const Kernels& kernels) {
-    return std::make_unique<P>(params, kernels);
+std::unique_ptr<Accelerations::Pass> make(const Scene& scene, const Kernels& kernels) {
+    return std::make_unique<P>(scene, kernels);
 }
 
-template <std::uint32_t... Masks>
+template <typename List, std::uint32_t... Masks>
 constexpr std::array<Factory, sizeof...(Masks)> factories(std::integer_sequence<std::uint32_t, Masks...>) {
-    return {&make<typename Select<Masks, TermList<>, AllTerms>::type>...};
+    return {&make<typename Select<Masks, TermList<>, List>::type>...};
 }
 
-// One loop per subset of the terms, indexed by the subset's bits (Terms::bits).
-constexpr auto pass_for = factories(std::make_integer_sequence<std::uint32_t, all_of<Term>().bits() + 1>{});
+// One loop per subset of a model's evaluators, indexed by the subset's bits.
+template <typename List>
+constexpr auto pass_for = factories<List>(std::make_integer_sequence<std::uint32_t, bits_of(List{}) + 1>{});
+
+std::unique_ptr<Accelerations::Pass> pass_of(const Scene& scene) {
+    const Kernels kernels(support_radius(scene));
+    if (scene.model == Model::coursework) return pass_for<CourseworkTerms>[scene.terms.bits()](scene, kernels);
+    const std::uint32_t mask = scene.terms.bits() | (scene.consistent.alpha > 0 ? artificial_viscosity_bit : 0u);
+    return pass_for<ConsistentTerms>[mask](scene, kernels);
+}
 
 }  // namespace
 
-Accelerations::Accelerations(const ModelParams& params, const Terms& terms)
-    : pass_(pass_for[terms.bits()](params, Kernels(params.h))) {}
+Accelerations::Accelerations(const Scene& scene) : pass_(pass_of(scene)) {}
 
 Accelerations::~Accelerations() = default;
 Accelerations::Accelerations(Accelerations&&) noexcept = default;
 Accelerations& Accelerations::operator=(Accelerations&&) noexcept = default;
 
-void Accelerations::compute(Particles& particles, const RowBands& bands, const std::vector<double>& volume,
-                            const double* viscous_vx, const double* viscous_vy) {
-    const PairFields fields{particles.x.data(), particles.y.data(),   viscous_vx,   viscous_vy,
-                            particles.p.data(), particles.rho.data(), volume.data()};
-    pass_->run(particles, bands, fields);
+void Accelerations::compute(Particles& particles, const RowBands& bands, const PairInputs& inputs,
+                            const double* viscous_vx, const double* viscous_vy, const WallInputs* walls) {
+    const PairFields fields{particles.x.data(),   particles.y.data(),   viscous_vx,
+                            viscous_vy,           particles.p.data(),   particles.rho.data(),
+                            inputs.volume.data(), inputs.pressure_term.data(), inputs.mass};
+    pass_->run(particles, bands, fields, walls);
 }
 
 }  // namespace sph

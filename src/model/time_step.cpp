@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sph/model/consistent_model.hpp"
+
 namespace sph {
 
 StepLimits step_limits(const ModelParams& params, const Terms& terms, double max_speed, double max_acceleration) {
@@ -15,10 +17,22 @@ StepLimits step_limits(const ModelParams& params, const Terms& terms, double max
     return limits;
 }
 
-double stable_step(const StepLimits& limits, int* binding) {
+StepLimits step_limits(const Scene& scene, double max_speed, double max_acceleration) {
+    if (scene.model == Model::coursework) return step_limits(scene.params, scene.terms, max_speed, max_acceleration);
+    const ModelParams& params = scene.params;
+    const double length = smoothing_length(scene);
+    StepLimits limits;
+    const double signal = (scene.terms.has(Term::pressure) ? resolved_sound_speed(scene) : 0.0) + max_speed;
+    if (signal > 0) limits.acoustic = length / signal;
+    if (scene.terms.has(Term::viscosity) && params.mu > 0) limits.viscous = params.rho0 * length * length / params.mu;
+    if (max_acceleration > 0) limits.force = std::sqrt(length / max_acceleration);
+    return limits;
+}
+
+double stable_step(const StepLimits& limits, const StabilityCoefficients& coefficients, int* binding) {
     double best = no_limit;
     for (int which = 0; which < limit_count; ++which) {
-        const double bound = stability_coefficients.of(which) * limit_of(limits, which);
+        const double bound = coefficients.of(which) * limit_of(limits, which);
         if (bound < best) {
             best = bound;
             if (binding) *binding = which;
@@ -29,7 +43,8 @@ double stable_step(const StepLimits& limits, int* binding) {
 
 double reference_speed(const Scene& scene) {
     const ModelParams& params = scene.params;
-    const double sound = scene.terms.has(Term::pressure) ? std::sqrt(params.k) : 0.0;
+    const double c = scene.model == Model::consistent ? resolved_sound_speed(scene) : std::sqrt(params.k);
+    const double sound = scene.terms.has(Term::pressure) ? c : 0.0;
     const double fall = scene.terms.has(Term::gravity) ? std::sqrt(2.0 * std::abs(params.g) * scene.box.height()) : 0.0;
     const double thrown = std::hypot(scene.particles.velocity[0], scene.particles.velocity[1]);
     return std::max({sound, fall, thrown, 1.0});
@@ -53,12 +68,12 @@ void StepRecord::add(double dt, const StepLimits& limits, int binding) {
     ++steps_;
 }
 
-std::string LimitExcess::message() const {
+std::string LimitExcess::message(const StabilityCoefficients& coefficients) const {
     char text[400];
     std::snprintf(text, sizeof text,
                   "warning: in step %ld (from t = %.6g s) dt = %.3g s exceeds the %s stability bound %.3g s "
                   "(%.3g x the %s limit); the run may go unstable: try --dt %.2g or --dt-mode adaptive",
-                  step, time, dt, limit_names[limit], bound, stability_coefficients.of(limit), limit_names[limit],
+                  step, time, dt, limit_names[limit], bound, coefficients.of(limit), limit_names[limit],
                   0.9 * bound);
     return text;
 }

@@ -95,10 +95,11 @@ std::string what_went_wrong(Problem problem, const Culprit& worst, const FailedS
 std::string which_bound(const FailedState& state) {
     const StepLimits& limits = state.last_good.kept ? state.last_good.limits : state.limits;
     const double dt = state.clock.dt;
+    const StabilityCoefficients& coefficients = stability_coefficients_of(state.scene.model);
     int broken = 0;
     double worst_ratio = 0.0;
     for (int which = 0; which < limit_count; ++which) {
-        const double ratio = dt / (stability_coefficients.of(which) * limit_of(limits, which));
+        const double ratio = dt / (coefficients.of(which) * limit_of(limits, which));
         if (ratio > worst_ratio) {
             worst_ratio = ratio;
             broken = which;
@@ -106,8 +107,8 @@ std::string which_bound(const FailedState& state) {
     }
     char why[400];
     std::snprintf(why, sizeof why, "dt = %.3g s was %.3g x the %s bound (%g x the %s limit %.3g s)%s; a stable dt is <= %.3g s",
-                  dt, worst_ratio, limit_names[broken], stability_coefficients.of(broken), limit_names[broken],
-                  limit_of(limits, broken), worst_ratio > 1.0 ? "" : ", within it", stable_step(limits));
+                  dt, worst_ratio, limit_names[broken], coefficients.of(broken), limit_names[broken],
+                  limit_of(limits, broken), worst_ratio > 1.0 ? "" : ", within it", stable_step(limits, coefficients));
     return why;
 }
 

@@ -5,24 +5,22 @@
 #include <cstdio>
 #include <unordered_map>
 
-#include "sph/model/density.hpp"
 #include "sph/model/initial_conditions.hpp"
 #include "sph/run/diagnosis.hpp"
 
 namespace sph {
-
 Simulation::Simulation(const Scene& scene, Comm& comm, const Threading& threading)
-    : scene_(scene),
+    : scene_(with_resolved_sound_speed(scene)),
       comm_(comm),
-      kernels_(scene.params.h),
-      grid_(scene.params.h, scene.box),
+      model_(scene_),
+      grid_(support_radius(scene), scene.box),
       bands_(threading),
       balancer_(comm, grid_.domain_columns(), grid_.domain_rows()),
       halo_(comm, scene.stepping.scheme == Scheme::second_order),
-      accelerations_(scene.params, scene.terms),
-      walls_{scene.walls, scene.box, scene.params.h, scene.params.e, scene.stepping.scheme == Scheme::second_order},
+      accelerations_(scene_),
+      walls_(walls_of(scene)),
       controller_(scene),
-      guard_(scene, 0.0),
+      guard_(scene_, 0.0),
       predict_velocities_(scene.stepping.scheme == Scheme::second_order) {
     stage_.exchange_particles = timers_.add("migrate and halo");
     stage_.bin = timers_.add("bin");
@@ -55,19 +53,31 @@ Simulation::Simulation(const Scene& scene, Comm& comm, const Threading& threadin
     halo_.own_all(particles_.size());
     balancer_.place(particles_, halo_.owned_slots(), grid_);
 
-    // Mass rescaling: densities with m = 1, then m = N rho0 / sum rho over the owned particles,
-    // summed exactly so that the result does not depend on the order or the number of ranks.
-    prepare_neighbours(1.0);
-    ExactSum density_sum;
-    for (std::size_t k = 0; k < particles_.size(); ++k) {
-        if (halo_.owned(k)) density_sum.add(particles_.rho[k]);
+    if (scene_.walls == WallMode::dummy_particles && comm_.size() > 1) {
+        throw BadInitialState(comm_.rank() == 0 ? "walls = dummy-particles runs on one rank (with --threads) for "
+                                                  "now; this run has " +
+                                                      std::to_string(comm_.size()) + " ranks"
+                                                : "");
     }
-    sum_all(comm_, {&density_sum});
-    mass_ = static_cast<double>(global_count_) * scene_.params.rho0 / density_sum.value();
-    // The positions (and the halo) are those of the first pass: only the densities change.
-    compute_density(particles_, grid_, kernels_, mass_, bands_);
-    halo_.exchange_field(particles_.rho);
-    compute_pressure(particles_, scene_.params.k, scene_.params.rho0, mass_, volume_, bands_.threading());
+    if (const auto lattice_mass = model_.lattice_mass()) {
+        // The consistent model's mass gives the resting bulk rho0 (consistent_model.hpp).
+        mass_ = *lattice_mass;
+        prepare_neighbours(mass_);
+    } else {
+        // Mass rescaling: densities with m = 1, then m = N rho0 / sum rho over the owned particles,
+        // summed exactly so that the result does not depend on the order or the number of ranks.
+        prepare_neighbours(1.0);
+        ExactSum density_sum;
+        for (std::size_t k = 0; k < particles_.size(); ++k) {
+            if (halo_.owned(k)) density_sum.add(particles_.rho[k]);
+        }
+        sum_all(comm_, {&density_sum});
+        mass_ = static_cast<double>(global_count_) * scene_.params.rho0 / density_sum.value();
+        // The positions (and the halo) are those of the first pass: only the densities change.
+        model_.densities(particles_, grid_, bands_, mass_);
+        halo_.exchange_field(particles_.rho);
+        model_.pressures(particles_, mass_, bands_.threading());
+    }
     const double g = scene_.terms.has(Term::gravity) ? scene_.params.g : 0.0;
     motion_ = survey_motion(particles_, halo_.owned_slots(), mass_, g, comm_);
     tally_.add(motion_);
@@ -112,12 +122,12 @@ void Simulation::refuse_crowded_cells(const std::vector<Point>& positions) const
     if (most <= max_particles_per_cell) return;
     std::string message;
     if (comm_.rank() == 0) {
-        const double h = scene_.params.h;
+        const double h = support_radius(scene_);
         const double x = scene_.box.x0 + (static_cast<double>(worst % grid_.domain_columns()) + 0.5) * h;
         const double y = scene_.box.y0 + (static_cast<double>(worst / grid_.domain_columns()) + 0.5) * h;
         char text[256];
         std::snprintf(text, sizeof text,
-                      "the initial state puts %u particles in one cell of h x h (near x = %.4g, y = %.4g m; at most "
+                      "the initial state puts %u particles in one cell of the kernel's support (near x = %.4g, y = %.4g m; at most "
                       "%u): every step would pair them all; use a spacing nearer h",
                       most, x, y, max_particles_per_cell);
         message = text;
@@ -158,7 +168,7 @@ void Simulation::prepare_neighbours(double mass, bool balance) {
     }
     {
         auto timer = timers_.time(stage_.density);
-        compute_density(particles_, grid_, kernels_, mass, bands_);
+        model_.densities(particles_, grid_, bands_, mass);
     }
     {
         auto timer = timers_.time(stage_.exchange_densities);
@@ -168,14 +178,15 @@ void Simulation::prepare_neighbours(double mass, bool balance) {
         // Pressure follows from density by the equation of state, so halo copies compute it
         // themselves from the density their owner sent: the same bits as the owner's.
         auto timer = timers_.time(stage_.pressure);
-        compute_pressure(particles_, scene_.params.k, scene_.params.rho0, mass, volume_, bands_.threading());
+        model_.pressures(particles_, mass, bands_.threading());
     }
 }
 
 void Simulation::compute_forces() {
     auto timer = timers_.time(stage_.forces);
     if (!predict_velocities_) {
-        accelerations_.compute(particles_, bands_, volume_);
+        const WallInputs* walls = model_.wall_inputs(particles_, particles_.vx.data(), particles_.vy.data(), mass_);
+        accelerations_.compute(particles_, bands_, model_.pair_inputs(mass_), walls);
         return;
     }
     // Velocities at the whole step, predicted with the step before's acceleration: the viscous
@@ -193,7 +204,9 @@ void Simulation::compute_forces() {
         predicted_vx_[i] = particles_.vx[i] + half * previous_ax_[i];
         predicted_vy_[i] = particles_.vy[i] + half * previous_ay_[i];
     }
-    accelerations_.compute(particles_, bands_, volume_, predicted_vx_.data(), predicted_vy_.data());
+    const WallInputs* walls = model_.wall_inputs(particles_, predicted_vx_.data(), predicted_vy_.data(), mass_);
+    accelerations_.compute(particles_, bands_, model_.pair_inputs(mass_), predicted_vx_.data(), predicted_vy_.data(),
+                           walls);
 }
 
 double Simulation::elastic_energy() const {
@@ -208,7 +221,7 @@ void Simulation::survey_and_keep() {
     tally_.add(survey, scene_.params.rho0);
     const double rho0 = scene_.params.rho0;
     last_step_.max_density_deviation = std::max(survey.max_density - rho0, rho0 - survey.min_density) / rho0;
-    limits_ = step_limits(scene_.params, scene_.terms, motion_.max_speed, survey.max_acceleration);
+    limits_ = step_limits(scene_, motion_.max_speed, survey.max_acceleration);
     const auto problem = guard_.check_forces(survey, steps_done(), motion_.energies, [this] { return elastic_energy(); });
     if (problem) fail(*problem);
     keep_good_state();

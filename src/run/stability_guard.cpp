@@ -1,5 +1,7 @@
 #include "sph/run/stability_guard.hpp"
 
+#include "sph/model/consistent_model.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -128,10 +130,18 @@ ForceSurvey survey_forces(const Particles& p, const std::vector<std::uint8_t>& o
 
 double elastic_energy(const Particles& particles, const std::vector<std::uint8_t>& owned, double mass,
                       const Scene& scene, Comm& comm) {
-    // Per unit mass, the integral of p / rho^2 from rho0 to rho with p = k (rho - rho0).
     if (!scene.terms.has(Term::pressure)) return 0.0;
     ExactSum elastic;
     const double rho0 = scene.params.rho0;
+    if (scene.model == Model::consistent) {
+        const TaitEquation equation(resolved_sound_speed(scene), rho0, scene.consistent.background_pressure);
+        for (std::size_t k = 0; k < particles.size(); ++k) {
+            if (owned[k]) elastic.add(equation.elastic_energy(particles.rho[k]));
+        }
+        sum_all(comm, {&elastic});
+        return mass * elastic.value();
+    }
+    // Per unit mass, the integral of p / rho^2 from rho0 to rho with p = k (rho - rho0).
     for (std::size_t k = 0; k < particles.size(); ++k) {
         const double ratio = particles.rho[k] / rho0;
         if (owned[k]) elastic.add(std::log(ratio) + 1.0 / ratio - 1.0);

@@ -5,7 +5,8 @@
 namespace sph {
 
 StepController::StepController(const Scene& scene)
-    : mode_(scene.stepping.mode),
+    : coefficients_(stability_coefficients_of(scene.model)),
+      mode_(scene.stepping.mode),
       interval_(scene.params.dt),
       most_(scene.stepping.dt_max > 0 ? std::min(scene.stepping.dt_max, scene.params.dt) : scene.params.dt),
       total_outputs_(step_count(scene.params)) {}
@@ -15,7 +16,7 @@ std::optional<double> StepController::choose(const StepLimits& limits) {
     if (mode_ == DtMode::fixed) {
         if (state_.first_excess.step < 0) {
             int limit = 0;
-            const double bound = stable_step(limits, &limit);
+            const double bound = stable_step(limits, coefficients_, &limit);
             if (interval_ > bound) state_.first_excess = {clock.steps + 1, clock.time, interval_, bound, limit};
         }
         state_.record.add(interval_, limits, -1);
@@ -23,7 +24,7 @@ std::optional<double> StepController::choose(const StepLimits& limits) {
         return interval_;
     }
     int binding = -1;
-    double dt = stable_step(limits, &binding);
+    double dt = stable_step(limits, coefficients_, &binding);
     const double stable = dt;
     if (dt >= most_) {
         dt = most_;

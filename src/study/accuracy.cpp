@@ -79,43 +79,57 @@ SurgeData read_surge_front(const fs::path& file) {
 // spans [h/2, a + h/2]: measured from its wall side, the front is x_max + h/2 - h/2 = x_max.
 // The dam break's noise (5 % of the spacing) breaks the lattice's symmetry, without which a
 // column at spacing h never spreads: its horizontal neighbours stay at q = 1, outside the kernel.
+// The consistent model's walls of dummy particles put the wall surface half a spacing inside the
+// box, where the clamp's wall line puts the fluid's edge: the front is x_max there too.
 void surge_front(const SurgeData& data, const std::vector<double>& resolutions, std::vector<Point>& points) {
     const double a = 0.1, g = 9.81;
     const double time_scale = std::sqrt(2 * g / a);
     const double T = std::ceil(data.T.back() / time_scale * 1000) / 1000;
+    const auto measure = [&](const std::string& study, const std::string& label, const char* scheme, const char* mode,
+                             double h, const std::vector<std::string>& model) {
+        // Fixed mode keeps the coursework's acoustic number (dt = 1e-4 at h = 0.01).
+        const double dt = std::string(mode) == "fixed" ? 1e-4 * h / 0.01 : 1e-3;
+        std::vector<double> times, fronts;
+        const auto track = [&](const Simulation& s) {
+            const Particles all = s.gather();
+            times.push_back(s.time() * time_scale);
+            fronts.push_back(*std::max_element(all.x.begin(), all.x.end()) / a);
+        };
+        const Scene scene = load_scene("dam-break", with({"--block", "0 0.1 0 0.2", "--h", number(h, 17), "--dt",
+                                                          number(dt, 17), "--T", number(T, 17), "--dt-mode", mode,
+                                                          "--scheme", scheme},
+                                                         model));
+        Point p{study, label, scheme, mode, h, {}, NAN};
+        p.result = run_scene(scene, track);
+        if (p.result.stable) {
+            double sum = 0;
+            for (std::size_t i = 0; i < data.T.size(); ++i) {
+                const auto at = std::lower_bound(times.begin(), times.end(), data.T[i]) - times.begin();
+                const auto k = std::clamp<std::ptrdiff_t>(at, 1, static_cast<std::ptrdiff_t>(times.size()) - 1);
+                const double w = (data.T[i] - times[k - 1]) / (times[k] - times[k - 1]);
+                const double Z = fronts[k - 1] + w * (fronts[k] - fronts[k - 1]);
+                sum += (Z - data.Z[i]) * (Z - data.Z[i]);
+            }
+            p.error = std::sqrt(sum / static_cast<double>(data.T.size()));
+        }
+        log_point(p);
+        points.push_back(std::move(p));
+    };
     // The coursework's fluid (mu = 1 Pa s) with both schemes, and water's viscosity (1e-3 Pa s).
     const std::pair<const char*, const char*> variants[] = {
         {scheme_names[0], "1"}, {scheme_names[1], "1"}, {scheme_names[0], "0.001"}};
     for (const auto& [scheme, mu] : variants) {
         for (const char* mode : {"fixed", "adaptive"}) {
             for (const double h : resolutions) {
-                // Fixed mode keeps the coursework's acoustic number (dt = 1e-4 at h = 0.01).
-                const double dt = std::string(mode) == "fixed" ? 1e-4 * h / 0.01 : 1e-3;
-                std::vector<double> times, fronts;
-                const auto track = [&](const Simulation& s) {
-                    const Particles all = s.gather();
-                    times.push_back(s.time() * time_scale);
-                    fronts.push_back(*std::max_element(all.x.begin(), all.x.end()) / a);
-                };
-                const Scene scene = load_scene("dam-break", {"--block", "0 0.1 0 0.2", "--h", number(h, 17), "--dt",
-                                                             number(dt, 17), "--T", number(T, 17), "--dt-mode", mode,
-                                                             "--scheme", scheme, "--mu", mu});
-                Point p{"resolution: surge front", std::string("column, mu = ") + mu, scheme, mode, h, {}, NAN};
-                p.result = run_scene(scene, track);
-                if (p.result.stable) {
-                    double sum = 0;
-                    for (std::size_t i = 0; i < data.T.size(); ++i) {
-                        const auto at = std::lower_bound(times.begin(), times.end(), data.T[i]) - times.begin();
-                        const auto k = std::clamp<std::ptrdiff_t>(at, 1, static_cast<std::ptrdiff_t>(times.size()) - 1);
-                        const double w = (data.T[i] - times[k - 1]) / (times[k] - times[k - 1]);
-                        const double Z = fronts[k - 1] + w * (fronts[k] - fronts[k - 1]);
-                        sum += (Z - data.Z[i]) * (Z - data.Z[i]);
-                    }
-                    p.error = std::sqrt(sum / static_cast<double>(data.T.size()));
-                }
-                log_point(p);
-                points.push_back(std::move(p));
+                measure("resolution: surge front", std::string("column, mu = ") + mu, scheme, mode, h, {"--mu", mu});
             }
+        }
+    }
+    // The consistent model with water's viscosity on walls of dummy particles.
+    for (const char* mode : {"fixed", "adaptive"}) {
+        for (const double h : resolutions) {
+            measure(consistent_surge_study, "column, consistent model, mu = 0.001", scheme_names[1], mode, h,
+                    {"--model", "consistent", "--walls", "dummy-particles", "--mu", "0.001"});
         }
     }
 }
@@ -200,6 +214,9 @@ render::Colour colour_of(std::size_t index) {
 void draw_error_against_time(const std::vector<Point>& points, const std::string& prefix, const std::string& title,
                              const std::string& error_title, const fs::path& file) {
     render::Chart chart;
+    // Wide enough for the legend's longest names beside a plot of the usual size.
+    chart.width = 1440;
+    chart.height = 810;
     chart.title = title;
     chart.x_title = "wall time [s]";
     chart.y_title = error_title;

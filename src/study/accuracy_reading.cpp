@@ -152,7 +152,17 @@ std::string surge_and_tank_reading(const AccuracyFindings& f) {
                     error_of(fine) + " at h = 0.0025 m)";
         }
         if (std::isfinite(water_lo)) text += "; with water's viscosity (μ = 10⁻³ Pa s) it is " + range(water_lo, water_hi);
-        text += ". The resting tank says why.\n";
+        text += ". The resting tank says why.";
+        const Point* consistent_coarse = find(f.points, consistent_surge_study, scheme_names[1], "fixed", 0.02);
+        const Point* consistent_fine = find(f.points, consistent_surge_study, scheme_names[1], "fixed", 0.0025);
+        if (consistent_coarse && consistent_fine) {
+            const bool falls = std::isfinite(consistent_coarse->error) && std::isfinite(consistent_fine->error) &&
+                               consistent_fine->error < consistent_coarse->error;
+            text += " The consistent model (water's μ, walls of dummy particles, fixed steps) has " +
+                    error_of(consistent_coarse) + " at h = 0.02 m and " + error_of(consistent_fine) +
+                    " at h = 0.0025 m" + (falls ? ", falling with resolution" : "") + ".";
+        }
+        text += "\n";
     }
     double gradient_lo = INFINITY, gradient_hi = -INFINITY, error_lo = INFINITY, error_hi = -INFINITY;
     std::string denser;

@@ -95,9 +95,11 @@ void BM_Forces(benchmark::State& state) {
     const auto& params = binned.simulation.params();
     std::vector<double> volume;
     sph::compute_pressure(binned.particles, params.k, params.rho0, binned.simulation.mass(), volume);
-    sph::Accelerations accelerations(params, binned.simulation.scene().terms);
+    sph::Accelerations accelerations(binned.simulation.scene());
+    const std::vector<double> no_pressure_terms;
+    const sph::PairInputs inputs{volume, no_pressure_terms, binned.simulation.mass()};
     for (auto _ : state) {
-        accelerations.compute(binned.particles, binned.bands, volume);
+        accelerations.compute(binned.particles, binned.bands, inputs);
         benchmark::DoNotOptimize(binned.particles.ax.data());
     }
     state.SetItemsProcessed(state.iterations() * static_cast<long>(binned.particles.size()));

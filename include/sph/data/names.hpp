@@ -23,9 +23,20 @@ template <typename Enum>
 struct Names;
 
 template <>
+struct Names<Model> {
+    static constexpr std::array<Word<Model>, 2> words{
+        {{Model::coursework, "coursework"}, {Model::consistent, "consistent"}}};
+};
+template <>
 struct Names<WallMode> {
-    static constexpr std::array<Word<WallMode>, 3> words{
-        {{WallMode::clamp, "clamp"}, {WallMode::approach, "approach"}, {WallMode::none, "none"}}};
+    static constexpr std::array<Word<WallMode>, 4> words{
+        {{WallMode::clamp, "clamp"}, {WallMode::approach, "approach"}, {WallMode::none, "none"},
+         {WallMode::dummy_particles, "dummy-particles"}}};
+};
+template <>
+struct Names<WallSlip> {
+    static constexpr std::array<Word<WallSlip>, 2> words{
+        {{WallSlip::free_slip, "free-slip"}, {WallSlip::no_slip, "no-slip"}}};
 };
 template <>
 struct Names<DtMode> {

@@ -25,6 +25,30 @@ struct ModelParams {
     double T = 2.0;        ///< total integration time [s]
 };
 
+/// How walls of dummy particles act on the fluid's velocity.
+enum class WallSlip {
+    free_slip,  ///< no viscous force from the walls; at rest for the artificial viscosity
+    no_slip,    ///< the fluid's velocity mirrored in the walls (Adami, Hu & Adams 2012, eq. 22)
+};
+
+/// Which physics the step computes.
+enum class Model {
+    coursework,  ///< model.md, to the bit: the default
+    consistent,  ///< standard weakly compressible SPH (consistent_model.hpp): Wendland C2, Tait, symmetric pressure
+};
+
+/// The consistent model's own parameters; the coursework model ignores them.
+struct ConsistentParams {
+    /// Speed of sound of Tait's equation [m/s]; 0 means 10 times the largest speed of the scene's
+    /// fall or throw (resolved_sound_speed in consistent_model.hpp).
+    double c0 = 0.0;
+    /// Monaghan's artificial viscosity alpha [-]; 0 constructs no artificial viscosity.
+    double alpha = 0.01;
+    /// Added to every pressure [Pa]: a positive one keeps the particles of a confined flow apart.
+    double background_pressure = 0.0;
+    WallSlip wall_slip = WallSlip::free_slip;
+};
+
 /// round(T / dt): the number of steps a run takes.
 long step_count(const ModelParams& params);
 
@@ -32,10 +56,13 @@ enum class WallMode {
     clamp,     ///< model.md step 8: put back on the wall, normal velocity times -e
     approach,  ///< the original report's variant: reverse and damp when within h and approaching
     none,      ///< no walls (free space), for tests of the pair terms alone
+    dummy_particles,  ///< consistent model: layers of fixed particles (boundary_particles.hpp), a clamp half a spacing inside as a backstop
 };
+
 
 /// The force terms of model.md (steps 3 to 5). A term the scene does not list is not constructed.
 enum class Term { pressure, viscosity, gravity };
+constexpr unsigned term_count = 3;
 using Terms = EnumSet<Term>;
 
 /// Axis-aligned block [x0, x1] x [y0, y1] filled on a grid (model.md, "Grid block").
@@ -118,7 +145,9 @@ struct Visuals {
 struct Scene {
     std::string name;         ///< used for the default output folder and reports
     std::string source_file;  ///< the case file it was read from (empty if none)
+    Model model = Model::coursework;
     ModelParams params;
+    ConsistentParams consistent;
     Domain box;  ///< the walls
     WallMode walls = WallMode::clamp;
     Terms terms{Term::pressure, Term::viscosity, Term::gravity};

@@ -6,6 +6,7 @@
 #include "sph/data/cell_grid.hpp"
 #include "sph/data/particles.hpp"
 #include "sph/data/row_bands.hpp"
+#include "sph/model/consistent_model.hpp"
 #include "sph/model/kernels.hpp"
 
 namespace sph {
@@ -16,8 +17,17 @@ namespace sph {
 /// of their own.
 void compute_density(Particles& particles, const CellGrid& grid, const Kernels& kernels, double mass, RowBands& bands);
 
+/// The same with the consistent model's kernel (consistent_model.hpp).
+void compute_density(Particles& particles, const CellGrid& grid, const WendlandKernel& kernel, double mass,
+                     RowBands& bands);
+
 /// Step 2, and the volumes m / rho_j that the pair terms use [m^3], the particles shared as `threading` allows.
 void compute_pressure(Particles& particles, double k, double rho0, double mass, std::vector<double>& volume,
                       const Threading& threading = {});
+
+/// The consistent model's pressures by Tait's equation, the volumes m / rho and the pressure
+/// force's m p / rho^2, one per particle.
+void compute_pressure(Particles& particles, const TaitEquation& equation, double mass, std::vector<double>& volume,
+                      std::vector<double>& pressure_term, const Threading& threading = {});
 
 }  // namespace sph

@@ -52,4 +52,9 @@ struct Walls {
                      const Threading& threading = {}) const;
 };
 
+/// The scene's walls. Walls of dummy particles (boundary_particles.hpp) act through the pair terms
+/// and keep a clamp as a backstop, on their surface half a spacing inside the box: a particle
+/// that their pressure did not stop is put back there.
+Walls walls_of(const Scene& scene);
+
 }  // namespace sph

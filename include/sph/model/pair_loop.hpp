@@ -9,12 +9,29 @@
 #include "sph/data/particles.hpp"
 #include "sph/data/row_bands.hpp"
 #include "sph/data/scene.hpp"
+#include "sph/model/boundary_particles.hpp"
 
 namespace sph {
 
+/// What the pair terms read beside the particles' own fields: the volumes m / rho_j, the
+/// consistent model's m p / rho^2 (empty in the coursework model) and the mass.
+struct PairInputs {
+    const std::vector<double>& volume;
+    const std::vector<double>& pressure_term;
+    double mass;
+};
+
+/// Walls of dummy particles (boundary_particles.hpp): each fluid particle's wall partners and the
+/// walls' fields, which the terms read as they read a fluid partner's.
+struct WallInputs {
+    const WallPairs& pairs;
+    PairFields fields;
+};
+
 class Accelerations {
 public:
-    Accelerations(const ModelParams& params, const Terms& terms);
+    /// The loop for the scene's model and terms.
+    explicit Accelerations(const Scene& scene);
     ~Accelerations();
     Accelerations(Accelerations&&) noexcept;
     Accelerations& operator=(Accelerations&&) noexcept;
@@ -24,10 +41,12 @@ public:
     /// pairs of the density pass known, each band on its own thread. The viscous term uses the
     /// velocities (viscous_vx, viscous_vy), one per particle: particles.vx and particles.vy in the
     /// coursework scheme, velocities predicted to the whole step otherwise.
-    void compute(Particles& particles, const RowBands& bands, const std::vector<double>& volume,
-                 const double* viscous_vx, const double* viscous_vy);
-    void compute(Particles& particles, const RowBands& bands, const std::vector<double>& volume) {
-        compute(particles, bands, volume, particles.vx.data(), particles.vy.data());
+    /// With `walls`, each particle also takes the terms of its wall partners, after its own.
+    void compute(Particles& particles, const RowBands& bands, const PairInputs& inputs, const double* viscous_vx,
+                 const double* viscous_vy, const WallInputs* walls = nullptr);
+    void compute(Particles& particles, const RowBands& bands, const PairInputs& inputs,
+                 const WallInputs* walls = nullptr) {
+        compute(particles, bands, inputs, particles.vx.data(), particles.vy.data(), walls);
     }
 
     class Pass;  // the loop for one subset of the terms

@@ -5,7 +5,8 @@
 // scene's terms over the step's interacting pairs (pair_list.hpp).
 //
 // An evaluator has:
-//   static constexpr Term kind;        which word of the `terms` key it is (names.hpp)
+//   static constexpr Term kind;        which word of the `terms` key it is (names.hpp), if any
+//   static constexpr unsigned bit;     its bit in the mask that chooses a loop (Terms::bits, then beyond)
 //   static constexpr bool pairwise;    whether it needs the pairs
 //   explicit Evaluator(const TermContext&);
 //   struct Sum;                        what it accumulates over j (pair terms; empty for body terms)
@@ -14,7 +15,7 @@
 //   void apply(const Sum&, const Own&, rho_i, i, Force&) const;          the force on i
 // `add` must give particle j exactly what a sum over j's own neighbours would add for i: the
 // pair's geometry seen from j is (-dx, -dy), whose products are the negated products, bit for bit.
-// Forces are added in the order of AllTerms (pair_loop.cpp), whatever order the scene lists them in.
+// Forces are added in the order of the model's list (pair_loop.cpp), whatever order the scene lists them in.
 
 #include <cstdint>
 
@@ -25,6 +26,7 @@ namespace sph {
 
 /// What every evaluator is built from.
 struct TermContext {
+    const Scene& scene;
     const ModelParams& params;
     const Kernels& kernels;
 };
@@ -38,12 +40,26 @@ struct PairFields {
     const double* __restrict p;
     const double* __restrict rho;
     const double* __restrict volume;  ///< m / rho
+    const double* __restrict pressure_term;  ///< m p / rho^2, for the consistent model's pressure force
+    double mass;                             ///< of every particle [kg per m of depth]
 };
 
 /// One interacting pair (i, j), i < j, r < h: r_ij = x_i - x_j = (dx, dy), r^2 and q = r / h.
 struct PairGeometry {
     double dx, dy, r2, q;
 };
+
+/// The sum of a pair term that adds a vector per pair.
+struct VectorSum {
+    double x = 0.0, y = 0.0;
+};
+/// What the viscous terms read of a particle: its velocity and volume.
+struct VelocityAndVolume {
+    double vx, vy, volume;
+};
+inline VelocityAndVolume velocity_and_volume(std::uint32_t i, const PairFields& f) {
+    return {f.vx[i], f.vy[i], f.volume[i]};
+}
 
 /// A force density on one particle [N/m^3]: a_i = force / rho_i.
 struct Force {
@@ -54,6 +70,7 @@ struct Force {
 class PressureForce {
 public:
     static constexpr Term kind = Term::pressure;
+    static constexpr unsigned bit = static_cast<unsigned>(kind);  ///< its place in the loop's choice
     static constexpr bool pairwise = true;
     explicit PressureForce(const TermContext& context) : scale_(pressure_scale(context.kernels)) {}
 
@@ -85,16 +102,13 @@ private:
 class ViscousForce {
 public:
     static constexpr Term kind = Term::viscosity;
+    static constexpr unsigned bit = static_cast<unsigned>(kind);  ///< its place in the loop's choice
     static constexpr bool pairwise = true;
     explicit ViscousForce(const TermContext& context) : scale_(viscous_scale(context.kernels, context.params.mu)) {}
 
-    struct Sum {
-        double x = 0.0, y = 0.0;
-    };
-    struct Own {
-        double vx, vy, volume;
-    };
-    Own own(std::uint32_t i, const PairFields& f) const { return {f.vx[i], f.vy[i], f.volume[i]}; }
+    using Sum = VectorSum;
+    using Own = VelocityAndVolume;
+    Own own(std::uint32_t i, const PairFields& f) const { return velocity_and_volume(i, f); }
     void add(Sum& on_i, Sum& on_j, const Own& i, const Own& j, const PairGeometry& g) const {
         // Well defined at r = 0: coincident particles interact.
         const PairFactors s = viscous_pairs(g.q, i.volume, j.volume);
@@ -117,6 +131,7 @@ private:
 class GravityForce {
 public:
     static constexpr Term kind = Term::gravity;
+    static constexpr unsigned bit = static_cast<unsigned>(kind);  ///< its place in the loop's choice
     static constexpr bool pairwise = false;
     explicit GravityForce(const TermContext& context) : g_(context.params.g) {}
 

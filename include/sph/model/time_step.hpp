@@ -33,15 +33,27 @@ struct StabilityCoefficients {
     double of(int limit) const { return values[static_cast<std::size_t>(limit)]; }
 };
 constexpr StabilityCoefficients stability_coefficients{{2.5, 0.15, 0.25}};
+/// The consistent model's, on its own scales (step_limits): the field's usual values until its own
+/// map sets them: a Courant number of 0.2 on the smoothing length (Monaghan 1992, section 10),
+/// 0.125 l^2 / nu for the viscosity (Morris, Fox & Zhu 1997, eq. 13) and 0.25 sqrt(l / |a|).
+constexpr StabilityCoefficients consistent_stability_coefficients{{0.2, 0.125, 0.25}};
+inline const StabilityCoefficients& stability_coefficients_of(Model model) {
+    return model == Model::consistent ? consistent_stability_coefficients : stability_coefficients;
+}
 
 /// E_k + E_p rising above its value after the first step plus the elastic energy then stored by
 /// more than this fraction of Simulation::energy_scale() is a blow-up (see docs/stability.md).
 constexpr double energy_growth_tolerance = 0.02;
 
+/// The coursework model's limits: with c = sqrt(k) and the kernel radius h.
 StepLimits step_limits(const ModelParams& params, const Terms& terms, double max_speed, double max_acceleration);
+/// The scene's model's limits: the coursework's, or the consistent model's with its speed of sound
+/// c0 (resolved_sound_speed), the smoothing length l in place of h and mu / rho0 as nu.
+StepLimits step_limits(const Scene& scene, double max_speed, double max_acceleration);
 
-/// The largest step the limits allow, coefficients applied; `binding` gets which limit sets it.
-double stable_step(const StepLimits& limits, int* binding = nullptr);
+/// The largest step the limits allow, the model's coefficients applied; `binding` gets which limit sets it.
+double stable_step(const StepLimits& limits, const StabilityCoefficients& coefficients = stability_coefficients,
+                   int* binding = nullptr);
 
 /// The speed [m/s] against which "far beyond the sound speed" is judged: the sound speed, but no
 /// less than the speed of a fall across the whole box, the speed the particles start with, or
@@ -95,7 +107,7 @@ struct LimitExcess {
     long step = -1;  ///< the step's number, from 1; -1: never
     double time = 0.0, dt = 0.0, bound = 0.0;
     int limit = 0;
-    std::string message() const;
+    std::string message(const StabilityCoefficients& coefficients = stability_coefficients) const;
 };
 
 }  // namespace sph

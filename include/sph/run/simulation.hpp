@@ -6,6 +6,7 @@
 // parts are built; the list of stages is the same for every scene.
 
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,6 +16,8 @@
 #include "sph/data/row_bands.hpp"
 #include "sph/data/scene.hpp"
 #include "sph/model/initial_conditions.hpp"
+#include "sph/model/consistent_model.hpp"
+#include "sph/model/fluid_model.hpp"
 #include "sph/model/integrator.hpp"
 #include "sph/model/kernels.hpp"
 #include "sph/model/pair_loop.hpp"
@@ -176,7 +179,7 @@ private:
 
     Scene scene_;
     Comm& comm_;
-    Kernels kernels_;
+    FluidModel model_;  // steps 1 and 2 of the scene's model
     CellGrid grid_;
     RowBands bands_;  // the pair passes' shares of the cells, with the pairs the density pass found
     LoadBalancer balancer_;
@@ -185,7 +188,6 @@ private:
     Walls walls_;
     StepController controller_;
     Particles particles_;
-    std::vector<double> volume_;
     std::size_t global_count_ = 0;
     std::size_t id_range_ = 0;  // ids are below it: the initial count
     Particles excluded_;        // this rank's share of the last step's exclusions

@@ -46,6 +46,7 @@ public:
     void restore(const State& state) { state_ = state; }
 
 private:
+    StabilityCoefficients coefficients_;
     DtMode mode_;
     double interval_;  ///< dt: the fixed step, or the output interval [s]
     double most_;      ///< the largest adaptive step [s]

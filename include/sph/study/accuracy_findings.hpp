@@ -18,6 +18,8 @@ struct Point {
 };
 
 inline const char* const scheme_names[] = {"coursework", "second-order"};
+/// The surge front of the consistent model, a study of its own beside the coursework model's.
+inline const char* const consistent_surge_study = "resolution: surge front, consistent model";
 
 /// A resting tank's pressure profile at the times it is sampled.
 struct TankCase {

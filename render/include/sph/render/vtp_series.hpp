@@ -26,12 +26,15 @@ void write_vtp(const Particles& particles, double time, const std::filesystem::p
 void make_wall_band(const Domain& box, double h, double thickness, double z, vtkPolyData* band);
 /// The walls' band, from the box's sides to h/2 inside, as box.vtp: the series' second dataset.
 void write_box_vtp(const Domain& box, double h, const std::filesystem::path& file);
+/// Walls of dummy particles (boundary_particles.hpp), their fixed positions as vertices, as
+/// boundary.vtp: the series' third dataset.
+void write_boundary_vtp(const std::vector<double>& x, const std::vector<double>& y, const std::filesystem::path& file);
 
 class PvdCollection {
 public:
-    /// `box_file` (relative to the .pvd's folder; empty: none) is listed at every time as part 1.
-    explicit PvdCollection(std::filesystem::path file, std::string box_file = "")
-        : file_(std::move(file)), box_file_(std::move(box_file)) {}
+    /// `static_files` (relative to the .pvd's folder) are listed at every time as parts 1, 2, ...
+    explicit PvdCollection(std::filesystem::path file, std::vector<std::string> static_files = {})
+        : file_(std::move(file)), static_files_(std::move(static_files)) {}
     /// Adds a dataset (a path relative to the .pvd's folder) at simulated time `time` [s] and
     /// rewrites the collection, so that it lists every file written so far even if the run stops.
     void add(double time, const std::string& relative_path);
@@ -46,7 +49,7 @@ private:
     void write() const;
 
     std::filesystem::path file_;
-    std::string box_file_;
+    std::vector<std::string> static_files_;
     Entries entries_;
 };
 

@@ -1,0 +1,117 @@
+#pragma once
+// The force terms of the consistent model (consistent_model.hpp), evaluators of the generic pair
+// loop (pair_loop.cpp) with the interface terms.hpp describes. Each pair's contribution to j is
+// the exact negation of its contribution to i (up to the factors of j's own), so momentum is
+// conserved pair by pair. q is r / H, H the kernel's support; grad_i W = -C (1 - q)^3 r_ij with
+// C = 140 / (pi H^4), and the terms fold C in once, at the end.
+
+#include <cstdint>
+
+#include "sph/model/consistent_model.hpp"
+#include "sph/model/terms.hpp"
+
+namespace sph {
+
+/// The symmetric pressure force (Monaghan 1992, eq. 3.3), the gradient of the elastic energy
+/// m sum_i e(rho_i) of the summation density: a_i = -sum_j m (p_i / rho_i^2 + p_j / rho_j^2) grad_i W.
+/// It reads m p / rho^2 per particle (PairFields::pressure_term).
+class SymmetricPressureForce {
+public:
+    static constexpr Term kind = Term::pressure;
+    static constexpr unsigned bit = static_cast<unsigned>(kind);
+    static constexpr bool pairwise = true;
+    explicit SymmetricPressureForce(const TermContext& context) : scale_(WendlandKernel(context.kernels.h).gradient_coefficient) {}
+
+    using Sum = VectorSum;
+    struct Own {
+        double pressure_term;
+    };
+    Own own(std::uint32_t i, const PairFields& f) const { return {f.pressure_term[i]}; }
+    void add(Sum& on_i, Sum& on_j, const Own& i, const Own& j, const PairGeometry& g) const {
+        const double s = (i.pressure_term + j.pressure_term) * WendlandKernel::gradient_shape(g.q);
+        on_i.x += s * g.dx;
+        on_i.y += s * g.dy;
+        on_j.x -= s * g.dx;
+        on_j.y -= s * g.dy;
+    }
+    void apply(const Sum& sum, const Own&, double rho, std::uint32_t, Force& force) const {
+        force.x += rho * (scale_ * sum.x);
+        force.y += rho * (scale_ * sum.y);
+    }
+
+private:
+    double scale_;
+};
+
+/// Monaghan's artificial viscosity (Monaghan 1992, eq. 4.1, with its beta term 0): for
+/// approaching particles, Pi_ij = -alpha c0 mu_ij / rho_ij with mu_ij = l v_ij . r_ij / (r^2 +
+/// 0.01 l^2), l the smoothing length and rho_ij the mean density; a_i = -sum_j m Pi_ij grad_i W.
+/// It damps the acoustic noise of the weakly compressible fluid; alpha = 0 does not construct it.
+class ArtificialViscosity {
+public:
+    static constexpr unsigned bit = term_count;  // not a word of `terms`: set by the scene's alpha
+    static constexpr bool pairwise = true;
+    explicit ArtificialViscosity(const TermContext& context)
+        : smoothing_(0.5 * context.kernels.h),
+          softening_(0.01 * smoothing_ * smoothing_),
+          strength_(2.0 * context.scene.consistent.alpha * resolved_sound_speed(context.scene) * smoothing_),
+          scale_(WendlandKernel(context.kernels.h).gradient_coefficient) {}
+
+    using Sum = VectorSum;
+    struct Own {
+        double vx, vy, rho, mass;
+    };
+    Own own(std::uint32_t i, const PairFields& f) const { return {f.vx[i], f.vy[i], f.rho[i], f.mass}; }
+    void add(Sum& on_i, Sum& on_j, const Own& i, const Own& j, const PairGeometry& g) const {
+        const double approach = (i.vx - j.vx) * g.dx + (i.vy - j.vy) * g.dy;
+        // m Pi_ij (1 - q)^3 without m and C; only approaching pairs (v_ij . r_ij < 0) are damped.
+        const double pi = -strength_ * approach / ((g.r2 + softening_) * (i.rho + j.rho));
+        const double s = keep_if(approach < 0.0, pi * WendlandKernel::gradient_shape(g.q));
+        on_i.x += s * g.dx;
+        on_i.y += s * g.dy;
+        on_j.x -= s * g.dx;
+        on_j.y -= s * g.dy;
+    }
+    void apply(const Sum& sum, const Own& i, double rho, std::uint32_t, Force& force) const {
+        force.x += rho * (i.mass * scale_ * sum.x);
+        force.y += rho * (i.mass * scale_ * sum.y);
+    }
+
+private:
+    double smoothing_, softening_, strength_, scale_;
+};
+
+/// The laminar viscosity of the physical mu (Morris, Fox & Zhu 1997, eq. 8):
+/// a_i = sum_j m (mu_i + mu_j) r_ij . grad_i W / (rho_i rho_j (r^2 + 0.01 l^2)) v_ij, which with
+/// a constant mu is the force density -2 mu sum_j (m / rho_j) C (1 - q)^3 r^2 / (r^2 + 0.01 l^2) v_ij.
+class LaminarViscosity {
+public:
+    static constexpr Term kind = Term::viscosity;
+    static constexpr unsigned bit = static_cast<unsigned>(kind);
+    static constexpr bool pairwise = true;
+    explicit LaminarViscosity(const TermContext& context)
+        : softening_(0.01 * 0.25 * context.kernels.h * context.kernels.h),
+          scale_(-2.0 * context.params.mu * WendlandKernel(context.kernels.h).gradient_coefficient) {}
+
+    using Sum = VectorSum;
+    using Own = VelocityAndVolume;
+    Own own(std::uint32_t i, const PairFields& f) const { return velocity_and_volume(i, f); }
+    void add(Sum& on_i, Sum& on_j, const Own& i, const Own& j, const PairGeometry& g) const {
+        const double shape = WendlandKernel::gradient_shape(g.q) * g.r2 / (g.r2 + softening_);
+        const double dvx = i.vx - j.vx, dvy = i.vy - j.vy;
+        const double on_i_factor = j.volume * shape, on_j_factor = i.volume * shape;
+        on_i.x += on_i_factor * dvx;
+        on_i.y += on_i_factor * dvy;
+        on_j.x -= on_j_factor * dvx;
+        on_j.y -= on_j_factor * dvy;
+    }
+    void apply(const Sum& sum, const Own&, double, std::uint32_t, Force& force) const {
+        force.x += scale_ * sum.x;
+        force.y += scale_ * sum.y;
+    }
+
+private:
+    double softening_, scale_;
+};
+
+}  // namespace sph

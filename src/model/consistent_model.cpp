@@ -1,0 +1,51 @@
+#include "sph/model/consistent_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sph/model/initial_conditions.hpp"
+#include "sph/model/integrator.hpp"
+
+namespace sph {
+
+double resolved_sound_speed(const Scene& scene) {
+    if (scene.consistent.c0 > 0) return scene.consistent.c0;
+    const double g = scene.terms.has(Term::gravity) ? scene.params.g : 0.0;
+    double drop = 0.0;
+    for (const Point& point : initial_positions(scene)) {
+        drop = std::max(drop, fall_height(scene.box, scene.params.h, g, point[1]));
+    }
+    const double fall = std::sqrt(2.0 * std::abs(g) * drop);
+    const double thrown = std::hypot(scene.particles.velocity[0], scene.particles.velocity[1]);
+    return std::max(10.0 * std::max(fall, thrown), 1.0);
+}
+
+double lattice_mass(const WendlandKernel& kernel, double spacing, double rho0) {
+    // Every lattice point within the support, the centre's own term included; summed from the
+    // outside in, so that the small terms are not lost against the large.
+    const long reach = static_cast<long>(std::ceil(kernel.h / spacing));
+    double sum = 0.0;
+    for (long ring = reach; ring >= 0; --ring) {
+        for (long i = -ring; i <= ring; ++i) {
+            for (long j = -ring; j <= ring; ++j) {
+                if (std::max(std::abs(i), std::abs(j)) != ring) continue;
+                const double dx = static_cast<double>(i) * spacing, dy = static_cast<double>(j) * spacing;
+                sum += kernel.density_shape(dx * dx + dy * dy);
+            }
+        }
+    }
+    return rho0 / (kernel.density_coefficient * sum);
+}
+
+double TaitEquation::elastic_energy(double rho) const {
+    // With x = rho / rho0, p = B x^7 - (B - p_b), and the integral of p / rho^2 is
+    // (B (x^6 - 1) / 6 + (B - p_b) (1 / x - 1)) / rho0. Below the density where p reaches 0 the
+    // pressure is held at 0, so the energy stays where it was there.
+    const double held = background < stiffness ? std::pow(1.0 - background / stiffness, 1.0 / gamma) : 0.0;
+    const double x = std::max(rho * inverse_rho0, held);
+    return (stiffness * std::expm1((gamma - 1.0) * std::log(x)) / (gamma - 1.0) +
+            (stiffness - background) * (1.0 - x) / x) *
+           inverse_rho0;
+}
+
+}  // namespace sph

@@ -1,0 +1,191 @@
+// The consistent model (consistent_model.hpp) against what its parts must be: a kernel of unit
+// integral whose gradient is its derivative, an equation of state whose stored energy is the
+// integral of p / rho^2, a bulk at rest at rho0, pair forces that conserve momentum and angular
+// momentum, and an inviscid run whose energy error falls as dt^2.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <numbers>
+
+#include "sph/io/run_config.hpp"
+#include "sph/model/consistent_model.hpp"
+#include "sph/run/simulation.hpp"
+
+namespace sph {
+namespace {
+
+Scene consistent(const std::string& name, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"--case", name, "--model", "consistent"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return load_run_config(args).scene;
+}
+
+// Composite Simpson's rule on n (even) intervals.
+double simpson(const std::function<double(double)>& f, double a, double b, int n) {
+    const double step = (b - a) / n;
+    double sum = f(a) + f(b);
+    for (int k = 1; k < n; ++k) sum += (k % 2 == 1 ? 4.0 : 2.0) * f(a + k * step);
+    return sum * step / 3.0;
+}
+
+TEST(ConsistentModel, TheWendlandKernelIntegratesToOneAndItsGradientIsItsDerivative) {
+    for (const double support : {0.026, 0.3}) {
+        const WendlandKernel kernel(support);
+        const double integral =
+            simpson([&](double r) { return kernel.value(r) * 2.0 * std::numbers::pi * r; }, 0.0, support, 2000);
+        EXPECT_NEAR(integral, 1.0, 1e-12) << support;
+        for (const double q : {0.05, 0.3, 0.5, 0.77, 0.99}) {
+            const double r = q * support, step = 1e-6 * support;
+            const double derivative = (kernel.value(r + step) - kernel.value(r - step)) / (2.0 * step);
+            // grad_i W = -C (1 - q)^3 r_ij, whose length is dW/dr (negative: W falls with r).
+            const double gradient = -kernel.gradient_coefficient * WendlandKernel::gradient_shape(q) * r;
+            EXPECT_NEAR(gradient, derivative, 1e-7 * std::abs(derivative)) << support << " q " << q;
+        }
+        EXPECT_EQ(kernel.value(support), 0.0);
+        EXPECT_EQ(kernel.value(1.5 * support), 0.0);
+    }
+}
+
+TEST(ConsistentModel, TheLatticeMassIsNearRho0TimesTheSpacingSquared) {
+    // The lattice sum of a kernel of unit integral is about 1 / s^2 when the support spans several
+    // spacings; Wendland's C2 at 2.6 spacings overshoots it by 1.05 % (a known bias of the kernel's
+    // density estimate, Dehnen & Aly 2012, section 5), which m = rho0 s^2 would leave as a pressure.
+    const double spacing = 0.01, rho0 = 1000.0;
+    const double mass = lattice_mass(WendlandKernel(2.0 * smoothing_per_spacing * spacing), spacing, rho0);
+    EXPECT_NEAR(mass / (rho0 * spacing * spacing), 1.0 / 1.0105, 0.0005);
+}
+
+TEST(ConsistentModel, TaitsStoredEnergyIsTheIntegralOfPressureOverDensitySquared) {
+    for (const double background : {0.0, 2.0e4}) {
+        const TaitEquation tait(20.0, 1000.0, background);
+        for (const double ratio : {0.9, 0.97, 1.0, 1.004, 1.03, 1.1}) {
+            const double rho = ratio * 1000.0;
+            const double integral =
+                simpson([&](double r) { return tait.pressure(r) / (r * r); }, 1000.0, rho, 200000);
+            EXPECT_NEAR(tait.elastic_energy(rho), integral, 1e-9 * (1.0 + std::abs(integral)))
+                << "p_b " << background << " rho " << rho;
+        }
+        // Held at 0 from below: a thinner fluid pulls nothing.
+        EXPECT_EQ(TaitEquation(20.0, 1000.0, 0.0).pressure(900.0), 0.0);
+    }
+}
+
+TEST(ConsistentModel, ABulkOnTheLatticeStartsAtRho0) {
+    // A block far from every wall, no gravity: a particle with a full neighbourhood has rho0, a
+    // corner particle (a quarter of the neighbourhood and the row's) far less.
+    SerialComm comm;
+    const Simulation run(consistent("dam-break", {"--block", "0.3", "0.6", "0.3", "0.6", "--noise", "0",
+                                                  "--terms", "pressure", "--walls", "none"}),
+                         comm);
+    const Particles& p = run.particles();
+    int inner = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        const bool deep = std::abs(p.x[k] - 0.45) < 0.1 && std::abs(p.y[k] - 0.45) < 0.1;
+        if (!deep) continue;
+        ++inner;
+        EXPECT_NEAR(p.rho[k], 1000.0, 1e-9) << p.x[k] << " " << p.y[k];
+        EXPECT_NEAR(p.p[k], 0.0, 1e-5);
+    }
+    EXPECT_GT(inner, 300);
+}
+
+// Sum of m v and of m (x v_y - y v_x) over the particles.
+struct Momenta {
+    double x = 0.0, y = 0.0, angular = 0.0, scale = 0.0;
+};
+Momenta momenta_of(const Simulation& run) {
+    const Particles& p = run.particles();
+    Momenta total;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        total.x += run.mass() * p.vx[k];
+        total.y += run.mass() * p.vy[k];
+        total.angular += run.mass() * (p.x[k] * p.vy[k] - p.y[k] * p.vx[k]);
+        total.scale += run.mass() * std::hypot(p.vx[k], p.vy[k]);
+    }
+    return total;
+}
+
+TEST(ConsistentModel, ThePairTermsConserveMomentumAndTheCentralOnesAngularMomentum) {
+    // A noisy drop thrown and spun in free space. Every pair gives its particles opposite forces,
+    // so the momentum keeps its value; the pressure and the artificial viscosity act along the
+    // line of the pair, so the angular momentum too (the laminar viscosity acts along v_ij and does not).
+    for (const std::string terms : {"pressure", "pressure viscosity"}) {
+        SerialComm comm;
+        Simulation run(consistent("droplet", {"--walls", "none", "--terms", terms, "--mu", "0.05", "--alpha", "0.5",
+                                              "--noise", "0.3", "--velocity", "0.3", "0.2", "--c0", "20",
+                                              "--T", "0.02"}),
+                       comm);
+        const Momenta before = momenta_of(run);
+        while (!run.finished()) run.step();
+        const Momenta after = momenta_of(run);
+        // The pressure of the noisy start set the particles moving: a scale for the errors.
+        EXPECT_GT(after.scale, 1.05 * before.scale) << terms;
+        EXPECT_NEAR(after.x, before.x, 1e-13 * after.scale) << terms;
+        EXPECT_NEAR(after.y, before.y, 1e-13 * after.scale) << terms;
+        if (terms == "pressure") EXPECT_NEAR(after.angular, before.angular, 1e-13 * after.scale) << terms;
+    }
+}
+
+// The largest |E - E(0)| over an inviscid run of a noisy drop in free space, E = E_k + the stored
+// elastic energy at whole steps (E(0) = 12.955 J/m, all elastic):
+// after step n the densities are those of x^(n-1), and the mean of the half-step velocities
+// around it gives v^(n-1) to second order.
+struct EnergyError {
+    double largest, initial;
+};
+EnergyError largest_energy_error(double dt) {
+    SerialComm comm;
+    Simulation run(consistent("droplet", {"--walls", "none", "--terms", "pressure", "--alpha", "0", "--noise", "0.2",
+                                          "--c0", "20", "--T", "0.02", "--dt", std::to_string(dt)}),
+                   comm);
+    const auto velocities = [&run] {
+        std::map<std::int64_t, std::array<double, 2>> by_id;
+        const Particles& p = run.particles();
+        for (std::size_t k = 0; k < p.size(); ++k) by_id[p.id[k]] = {p.vx[k], p.vy[k]};
+        return by_id;
+    };
+    const double initial = run.energies().kinetic + run.elastic_energy();
+    double largest = 0.0;
+    auto before = velocities();
+    bool first = true;
+    while (!run.finished()) {
+        run.step();
+        auto now = velocities();
+        if (!first) {
+            double kinetic = 0.0;
+            for (const auto& [id, v] : now) {
+                const auto& w = before.at(id);
+                kinetic += 0.5 * run.mass() * (std::pow(0.5 * (v[0] + w[0]), 2) + std::pow(0.5 * (v[1] + w[1]), 2));
+            }
+            largest = std::max(largest, std::abs(kinetic + run.elastic_energy() - initial));
+        }
+        first = false;
+        before = std::move(now);
+    }
+    return {largest, initial};
+}
+
+TEST(ConsistentModel, AnInviscidRunConservesEnergyToSecondOrderInDt) {
+    const double coarse = largest_energy_error(1e-4).largest, middle = largest_energy_error(5e-5).largest;
+    const EnergyError finest = largest_energy_error(2.5e-5);
+    const double fine = finest.largest;
+    // Halving dt divides the error by about 4 (measured: 0.057, 0.0144, 0.0036 J/m, of an
+    // elastic energy of 13 J/m that the noisy start stores and the run turns into motion).
+    EXPECT_LT(fine, 5e-4 * finest.initial);
+    EXPECT_GT(coarse / middle, 3.4) << coarse << " " << middle;
+    EXPECT_GT(middle / fine, 3.4) << middle << " " << fine;
+    EXPECT_LT(coarse / middle, 4.6) << coarse << " " << middle;
+    EXPECT_LT(middle / fine, 4.6) << middle << " " << fine;
+}
+
+TEST(ConsistentModel, TheSoundSpeedIsTenTimesTheFallsSpeed) {
+    // The dam break's highest particle is at 0.2 m, the floor's wall line at h = 0.01 m.
+    const Scene scene = consistent("dam-break", {"--noise", "0"});
+    EXPECT_NEAR(scene.consistent.c0, 10.0 * std::sqrt(2.0 * 9.81 * 0.19), 1e-9);
+    EXPECT_EQ(consistent("dam-break", {"--c0", "33"}).consistent.c0, 33.0);
+}
+
+}  // namespace
+}  // namespace sph
