@@ -53,5 +53,36 @@ TEST(AccuracyReading, SaysWhatTheFiguresShowAndQuotesThem) {
     EXPECT_EQ(falling.find("grows with resolution"), std::string::npos) << falling;
 }
 
+TEST(AccuracyReading, QuotesTheConsistentModelsTankEnergyAndFront) {
+    AccuracyFindings f = findings(0.58, 0.77);
+    for (const auto& [h, error] : {std::pair{0.02, 0.043}, {0.01, 0.032}, {0.005, 0.023}}) {
+        ConsistentTankFindings tank{h};
+        tank.averaged_error = error;
+        tank.stable = true;
+        f.consistent_tanks.push_back(tank);
+    }
+    // An unstable largest step, then errors that fall four times per halving: order 2.
+    f.consistent_energy = {{2e-4, NAN, 13.0}, {1e-4, 0.0572, 13.0}, {5e-5, 0.0143, 13.0}, {2.5e-5, 0.003575, 13.0}};
+    Point coarse{consistent_surge_study, "column, consistent model, mu = 0.001", "second-order", "fixed", 0.02, {}, 0.13};
+    Point fine = coarse;
+    fine.resolution = 0.0025;
+    fine.error = 0.29;
+    f.points.push_back(coarse);
+    f.points.push_back(fine);
+    const std::string text = accuracy_reading(f);
+    EXPECT_NE(text.find("misses ρ0 g (H − y) by 4.3 % at h = 0.02 m, 3.2 % at h = 0.01 m, 2.3 % at h = 0.005 m of ρ0 g H, "
+                        "falling with resolution"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("falls from 0.44 % at dt = 0.0001 s to 0.028 % at dt = 2.5e-05 s, with pairwise orders 2."),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("Larger steps went unstable"), std::string::npos) << text;
+    EXPECT_NE(text.find("has 0.13 at h = 0.02 m and 0.29 at h = 0.0025 m."), std::string::npos) << text;
+    // A tank error that does not fall is not said to.
+    f.consistent_tanks[2].averaged_error = 0.05;
+    EXPECT_EQ(accuracy_reading(f).find("of ρ0 g H, falling with resolution"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace sph::study

@@ -124,7 +124,9 @@ TEST(ConsistentModel, ThePairTermsConserveMomentumAndTheCentralOnesAngularMoment
         EXPECT_GT(after.scale, 1.05 * before.scale) << terms;
         EXPECT_NEAR(after.x, before.x, 1e-13 * after.scale) << terms;
         EXPECT_NEAR(after.y, before.y, 1e-13 * after.scale) << terms;
-        if (terms == "pressure") EXPECT_NEAR(after.angular, before.angular, 1e-13 * after.scale) << terms;
+        if (terms == "pressure") {
+            EXPECT_NEAR(after.angular, before.angular, 1e-13 * after.scale) << terms;
+        }
     }
 }
 

@@ -76,7 +76,9 @@ TEST(Mpi, WallsOfDummyParticlesRunOnOneRankAndAreRefusedOnMore) {
         Simulation run(chosen, *world);
         ADD_FAILURE() << "accepted on " << world->size() << " ranks";
     } catch (const BadInitialState& refused) {
-        if (world->rank() == 0) EXPECT_NE(std::string(refused.what()).find("runs on one rank"), std::string::npos);
+        if (world->rank() == 0) {
+            EXPECT_NE(std::string(refused.what()).find("runs on one rank"), std::string::npos);
+        }
     }
 }
 

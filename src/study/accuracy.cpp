@@ -81,6 +81,23 @@ SurgeData read_surge_front(const fs::path& file) {
 // column at spacing h never spreads: its horizontal neighbours stay at q = 1, outside the kernel.
 // The consistent model's walls of dummy particles put the wall surface half a spacing inside the
 // box, where the clamp's wall line puts the fluid's edge: the front is x_max there too.
+// The RMS difference of a curve (times, values), interpolated linearly, from measured points:
+// those within the curve's times.
+double rms_against(const std::vector<double>& times, const std::vector<double>& values, const SurgeData& data) {
+    double sum = 0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < data.T.size(); ++i) {
+        if (data.T[i] > times.back()) continue;
+        const auto at = std::lower_bound(times.begin(), times.end(), data.T[i]) - times.begin();
+        const auto k = std::clamp<std::ptrdiff_t>(at, 1, static_cast<std::ptrdiff_t>(times.size()) - 1);
+        const double w = (data.T[i] - times[k - 1]) / (times[k] - times[k - 1]);
+        const double Z = values[k - 1] + w * (values[k] - values[k - 1]);
+        sum += (Z - data.Z[i]) * (Z - data.Z[i]);
+        ++count;
+    }
+    return std::sqrt(sum / static_cast<double>(count));
+}
+
 void surge_front(const SurgeData& data, const std::vector<double>& resolutions, std::vector<Point>& points) {
     const double a = 0.1, g = 9.81;
     const double time_scale = std::sqrt(2 * g / a);
@@ -101,17 +118,7 @@ void surge_front(const SurgeData& data, const std::vector<double>& resolutions, 
                                                          model));
         Point p{study, label, scheme, mode, h, {}, NAN};
         p.result = run_scene(scene, track);
-        if (p.result.stable) {
-            double sum = 0;
-            for (std::size_t i = 0; i < data.T.size(); ++i) {
-                const auto at = std::lower_bound(times.begin(), times.end(), data.T[i]) - times.begin();
-                const auto k = std::clamp<std::ptrdiff_t>(at, 1, static_cast<std::ptrdiff_t>(times.size()) - 1);
-                const double w = (data.T[i] - times[k - 1]) / (times[k] - times[k - 1]);
-                const double Z = fronts[k - 1] + w * (fronts[k] - fronts[k - 1]);
-                sum += (Z - data.Z[i]) * (Z - data.Z[i]);
-            }
-            p.error = std::sqrt(sum / static_cast<double>(data.T.size()));
-        }
+        if (p.result.stable) p.error = rms_against(times, fronts, data);
         log_point(p);
         points.push_back(std::move(p));
     };
@@ -140,8 +147,10 @@ void surge_front(const SurgeData& data, const std::vector<double>& resolutions, 
 // line through the layers) over -rho0 g: 1 for a hydrostatic profile; and how far E_p still swings
 // after the first second. At the coursework's spacing s = h for three h, and at s = h / 2 and
 // h / 3 (more neighbours in the kernel).
-std::array<double, 2> tank_profile(const Particles& all, double spacing, double rho0, double g) {
-    std::map<long, std::pair<double, double>> layers;  // layer -> (sum of p, count)
+using Layers = std::map<long, std::pair<double, double>>;  // layer -> (sum of p, count)
+
+// Adds the particles' pressures to their layers; returns the highest particle's height [m].
+double add_to_layers(const Particles& all, double spacing, Layers& layers) {
     double top = 0;
     for (std::size_t i = 0; i < all.size(); ++i) {
         auto& layer = layers[std::lround(all.y[i] / spacing)];
@@ -149,7 +158,12 @@ std::array<double, 2> tank_profile(const Particles& all, double spacing, double 
         layer.second += 1;
         top = std::max(top, all.y[i]);
     }
-    const double H = top + spacing / 2;
+    return top;
+}
+
+// The RMS error of the layers' mean pressures against rho0 g (H - y) over rho0 g H, and the
+// interior gradient over -rho0 g.
+std::array<double, 2> profile_error(const Layers& layers, double H, double spacing, double rho0, double g) {
     double sum = 0, sy = 0, sp = 0, syy = 0, syp = 0, n = 0;
     for (const auto& [index, layer] : layers) {
         const double y = static_cast<double>(index) * spacing, mean = layer.first / layer.second;
@@ -160,6 +174,20 @@ std::array<double, 2> tank_profile(const Particles& all, double spacing, double 
     }
     const double error = std::sqrt(sum / static_cast<double>(layers.size())) / (rho0 * g * H);
     return {error, n >= 2 ? (n * syp - sy * sp) / (n * syy - sy * sy) / (-rho0 * g) : NAN};
+}
+
+std::array<double, 2> tank_profile(const Particles& all, double spacing, double rho0, double g) {
+    Layers layers;
+    const double top = add_to_layers(all, spacing, layers);
+    return profile_error(layers, top + spacing / 2, spacing, rho0, g);
+}
+
+// A tank row's last columns, the run's largest density deviation and wall time; and the point, logged.
+void end_row(Row row, const Point& p, std::vector<Row>& rows) {
+    row.push_back(number(p.result.proxies.max_density_deviation, 3));
+    row.push_back(number(p.result.wall_seconds, 3));
+    rows.push_back(std::move(row));
+    log_point(p);
 }
 
 void resting_tank(const std::vector<TankCase>& cases, AccuracyFindings& findings, std::vector<Row>& rows) {
@@ -196,11 +224,90 @@ void resting_tank(const std::vector<TankCase>& cases, AccuracyFindings& findings
         Row row = {label, number(h, 3), number(spacing, 3), std::to_string(tank.particles), number(p.error, 3)};
         for (const double gradient : tank.gradient) row.push_back(number(gradient, 3));
         row.push_back(tank.stable ? number(100 * tank.potential_swing, 2) + " %" : "-");
-        row.push_back(number(p.result.proxies.max_density_deviation, 3));
-        row.push_back(number(p.result.wall_seconds, 3));
-        rows.push_back(std::move(row));
-        log_point(p);
+        end_row(std::move(row), p, rows);
         findings.tanks.push_back(tank);
+        findings.points.push_back(std::move(p));
+    }
+}
+
+// The resting tank in the consistent model: 0.3 m wide and 0.2 m deep on walls of dummy particles,
+// water's viscosity and alpha = 0.1, in fixed steps of 0.15 of the acoustic limit; the profile's
+// error as the coursework tank's, at 1, 2 and 3 s, and over the last second: the pressures of
+// samples every 0.01 s averaged layer by layer, which averages out the acoustic breathing that the
+// start from a uniform density sets off and the artificial viscosity damps only slowly.
+void consistent_tank(const std::vector<double>& resolutions, AccuracyFindings& findings, std::vector<Row>& rows) {
+    constexpr auto times = ConsistentTankFindings::times;
+    for (const double h : resolutions) {
+        const Scene scene = load_scene("dam-break", {"--model", "consistent", "--walls", "dummy-particles", "--box",
+                                                     "0 0.3 0 0.5", "--block", "0 0.3 0 0.2", "--h", number(h, 17),
+                                                     "--noise", "0", "--mu", "0.001", "--alpha", "0.1", "--dt",
+                                                     number(1e-4 * h / 0.01, 17), "--T", number(times.back(), 17)});
+        ConsistentTankFindings tank{h};
+        tank.error.fill(NAN);
+        Layers last_second;
+        double tops = 0, samples = 0, next_sample = times.back() - 1.0;
+        const auto sample = [&](const Simulation& s) {
+            for (std::size_t k = 0; k < times.size(); ++k) {
+                if (std::abs(s.time() - times[k]) > 1e-9) continue;
+                tank.error[k] = tank_profile(s.gather(), h, scene.params.rho0, scene.params.g)[0];
+            }
+            if (s.time() >= next_sample - 1e-9) {
+                tops += add_to_layers(s.gather(), h, last_second);
+                samples += 1;
+                next_sample += 0.01;
+            }
+        };
+        Point p{"resolution: consistent tank", "tank, consistent model", scheme_names[0], "fixed", h, {}, NAN};
+        p.result = run_scene(scene, sample);
+        tank.stable = p.result.stable;
+        tank.particles = p.result.final_state.size();
+        if (tank.stable) {
+            tank.averaged_error =
+                profile_error(last_second, tops / samples + h / 2, h, scene.params.rho0, scene.params.g)[0];
+            p.error = tank.averaged_error;
+        }
+        Row row = {number(h, 3), std::to_string(tank.particles)};
+        for (const double error : tank.error) row.push_back(number(error, 3));
+        row.push_back(number(p.error, 3));
+        end_row(std::move(row), p, rows);
+        findings.consistent_tanks.push_back(tank);
+        findings.points.push_back(std::move(p));
+    }
+}
+
+// The consistent model's energy without any dissipation: a noisy drop in free space with the
+// pressure force alone (mu = alpha = 0, no walls, no gravity), whose E_k + the stored elastic
+// energy the semi-discrete model conserves exactly. At every step the energy at the whole step
+// before: the densities after step n are those of x^(n-1), and the mean of the half-step
+// velocities around it gives v^(n-1) to second order. The error is the largest |E - E(0)|.
+void consistent_energy(const std::vector<double>& steps, AccuracyFindings& findings, std::vector<Row>& rows) {
+    for (const double dt : steps) {
+        const Scene scene = load_scene("droplet", {"--model", "consistent", "--walls", "none", "--terms", "pressure",
+                                                   "--alpha", "0", "--noise", "0.2", "--c0", "20", "--T", "0.02",
+                                                   "--dt", number(dt, 17)});
+        double initial = NAN, largest = 0;
+        std::vector<double> vx, vy;
+        const auto sample = [&](const Simulation& s) {
+            const Particles all = s.gather();
+            if (s.steps_done() == 0) {
+                initial = s.energies().kinetic + s.elastic_energy();
+            } else if (s.steps_done() > 1) {
+                double kinetic = 0;
+                for (std::size_t i = 0; i < all.size(); ++i) {
+                    const double ux = 0.5 * (all.vx[i] + vx[i]), uy = 0.5 * (all.vy[i] + vy[i]);
+                    kinetic += 0.5 * s.mass() * (ux * ux + uy * uy);
+                }
+                largest = std::max(largest, std::abs(kinetic + s.elastic_energy() - initial));
+            }
+            vx = all.vx, vy = all.vy;
+        };
+        Point p{"energy: consistent model", "droplet, inviscid, consistent model", scheme_names[0], "fixed", dt, {}, NAN};
+        p.result = run_scene(scene, sample);
+        if (p.result.stable) p.error = largest;
+        log_point(p);
+        findings.consistent_energy.push_back({dt, p.error, initial});
+        rows.push_back({number(dt, 4), std::to_string(p.result.steps), number(p.error, 3),
+                        number(p.error / initial, 3), number(p.result.wall_seconds, 3)});
         findings.points.push_back(std::move(p));
     }
 }
@@ -298,6 +405,10 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
     surge_front(read_surge_front(data_dir / "martin_moyce_1952_surge_front.csv"), {0.02, 0.01, 0.005, 0.0025}, points);
     std::vector<Row> tank_rows;
     resting_tank({{0.02, 0.02}, {0.01, 0.01}, {0.005, 0.005}, {0.02, 0.01}, {0.02, 0.02 / 3}}, findings, tank_rows);
+    std::vector<Row> consistent_tank_rows;
+    consistent_tank({0.02, 0.01, 0.005}, findings, consistent_tank_rows);
+    std::vector<Row> consistent_energy_rows;
+    consistent_energy({2e-4, 1e-4, 5e-5, 2.5e-5, 1.25e-5}, findings, consistent_energy_rows);
     findings.free_fall = {free_fall_deviation(scheme_names[0]), free_fall_deviation(scheme_names[1])};  // T = 0.3 s
     findings.orders = observed_orders(points);
 
@@ -332,6 +443,20 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
                             "gradient / (-rho0 g) at 1 s", "at 3 s", "at 10 s", "E_p swing", "max density deviation",
                             "wall [s]"},
                            tank_rows) +
+            "\n";
+    page += "Resting tank in the consistent model (0.3 m wide, 0.2 m deep, walls of dummy particles, water's "
+            "viscosity, alpha = 0.1, fixed dt = 1e-4 h / 0.01 s): layer-averaged pressure against rho0 g (H - y), RMS "
+            "over the layers over rho0 g H, at 1, 2 and 3 s and of the layers' pressures averaged over samples every 0.01 s "
+            "from 2 to 3 s:\n\n" +
+            markdown_table({"h = spacing [m]", "particles", "RMS error / (rho0 g H) at 1 s", "at 2 s", "at 3 s",
+                            "averaged over 2 to 3 s", "max density deviation", "wall [s]"},
+                           consistent_tank_rows) +
+            "\n";
+    page += "Energy of the consistent model without dissipation (the droplet with 20 % noise in free space, "
+            "pressure force only, c0 = 20 m/s, to 0.02 s): the largest |E - E(0)| of E = E_k + the stored elastic "
+            "energy at whole steps:\n\n" +
+            markdown_table({"dt [s]", "steps", "largest |E - E(0)| [J/m]", "over E(0)", "wall [s]"},
+                           consistent_energy_rows) +
             "\n";
     page += "Every run (also in accuracy/accuracy.csv):\n\n" + markdown_table(header, rows);
     replace_generated(docs / "accuracy.md", "accuracy-study", page);

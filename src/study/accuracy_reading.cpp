@@ -190,6 +190,40 @@ std::string surge_and_tank_reading(const AccuracyFindings& f) {
                 "weak pressure force slows the dam-break front, the more so the finer h. `sph-vis` keeps the model by "
                 "default, as it must.\n";
     }
+    // The runs that completed, from the largest step down.
+    std::vector<AccuracyFindings::EnergyError> energy;
+    for (const auto& run : f.consistent_energy) {
+        if (std::isfinite(run.error)) energy.push_back(run);
+    }
+    if (energy.size() > 1) {
+        std::vector<double> orders;
+        for (std::size_t k = 0; k + 1 < energy.size(); ++k) {
+            orders.push_back(std::log(energy[k].error / energy[k + 1].error) / std::log(energy[k].dt / energy[k + 1].dt));
+        }
+        const auto [lo, hi] = std::minmax_element(orders.begin(), orders.end());
+        text += "- **Energy, consistent model.** Without viscosity, artificial viscosity or walls, the largest error of "
+                "E_k + the stored elastic energy falls from " + number(100 * energy.front().error / energy.front().initial, 2) +
+                " % at dt = " + number(energy.front().dt, 3) + " s to " +
+                number(100 * energy.back().error / energy.back().initial, 2) + " % at dt = " + number(energy.back().dt, 3) +
+                " s, with pairwise orders " + range(*lo, *hi) + "." +
+                (energy.size() < f.consistent_energy.size() ? " Larger steps went unstable (the table)." : "") + "\n";
+    }
+    std::string consistent;
+    for (const ConsistentTankFindings& tank : f.consistent_tanks) {
+        consistent += std::string(consistent.empty() ? "" : ", ") +
+                      (tank.stable ? number(100 * tank.averaged_error, 2) + " %" : "no result") + " at h = " +
+                      number(tank.h, 3) + " m";
+    }
+    if (!consistent.empty()) {
+        const auto& tanks = f.consistent_tanks;
+        bool falls = tanks.size() > 1;
+        for (std::size_t k = 1; k < tanks.size(); ++k) {
+            falls = falls && tanks[k].stable && tanks[k - 1].stable && tanks[k].averaged_error < tanks[k - 1].averaged_error;
+        }
+        text += "- **Resting tank, consistent model.** On walls of dummy particles its profile, averaged from 2 to 3 s, "
+                "misses ρ0 g (H − y) by " + consistent + " of ρ0 g H" + (falls ? ", falling with resolution" : "") +
+                ".\n";
+    }
     return text;
 }
 

@@ -175,7 +175,9 @@ TEST(Render, AParticleRestingOnAWallTouchesTheDrawnWall) {
             const auto pixel = image.at(c, r);
             EXPECT_GT(distance(pixel, background), 3) << "a gap at particle " << i << ", " << k << " pixels out";
             walls += distance(pixel, wall) <= 40;
-            if (distance(pixel, wall) > 40) EXPECT_LE(distance(pixel, particle), 3) << "particle " << i;
+            if (distance(pixel, wall) > 40) {
+                EXPECT_LE(distance(pixel, particle), 3) << "particle " << i;
+            }
         }
         EXPECT_GT(walls, 0) << "no wall below or beside particle " << i;
     }

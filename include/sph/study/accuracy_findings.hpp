@@ -3,6 +3,7 @@
 // them (accuracy_reading.cpp), which quotes only these measurements.
 
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,16 @@ struct TankFindings {
     bool stable = false;
 };
 
+/// The consistent model's resting tank at one resolution (h = spacing).
+struct ConsistentTankFindings {
+    double h = 0;
+    static constexpr std::array<double, 3> times = {1.0, 2.0, 3.0};  ///< [s]
+    std::array<double, 3> error{};  ///< RMS error / (rho0 g H) at each time
+    double averaged_error = NAN;    ///< of the pressures averaged over the last second
+    std::size_t particles = 0;
+    bool stable = false;
+};
+
 /// Observed order of one time study: the least-squares slope and the order between each pair of
 /// successive steps, from the largest step down.
 struct OrderFindings {
@@ -46,6 +57,12 @@ struct OrderFindings {
 struct AccuracyFindings {
     std::vector<Point> points;
     std::vector<TankFindings> tanks;
+    std::vector<ConsistentTankFindings> consistent_tanks;
+    /// The consistent model's inviscid energy error at each dt.
+    struct EnergyError {
+        double dt, error, initial;
+    };
+    std::vector<EnergyError> consistent_energy;
     std::vector<OrderFindings> orders;
     std::array<double, 2> free_fall{};  ///< largest deviation of each scheme [m]
 };
