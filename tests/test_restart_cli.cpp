@@ -61,6 +61,32 @@ INSTANTIATE_TEST_SUITE_P(Schemes, RestartSchemes,
                          ::testing::Values(Case{"coursework", "fixed"}, Case{"second-order", "adaptive"}),
                          sph::testing::scheme_case_name);
 
+TEST_F(Restart, TheConsistentModelOnDummyWallsContinuesToTheSameBitsAndIsNotTheCourseworksScene) {
+    // The water column to 0.06 s, and stopped at 0.024 s then extended: the same files. Its
+    // densities follow from the positions again, the walls' fields from the fluid.
+    const std::vector<std::string> scene = {"--case", "water-column", "--outputs", "energy", "positions", "--quiet"};
+    const auto with = [&scene](std::vector<std::string> more) {
+        more.insert(more.begin(), scene.begin(), scene.end());
+        return more;
+    };
+    const fs::path whole = dir_ / "whole", part = dir_ / "part";
+    ASSERT_EQ(sph_vis(with({"--output", whole.string(), "--T", "0.06"})).exit_code, 0);
+    Result result = sph_vis(with({"--output", part.string(), "--T", "0.024", "--checkpoint-every", "1000"}));
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    result = sph_vis(with({"--restart", part.string(), "--T", "0.06"}));
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    expect_same_outputs(whole, part);
+    // A consistent dam break's checkpoint is not one of the coursework's dam break, whose keys are the same.
+    const fs::path consistent = dir_ / "consistent";
+    result = sph_vis({"--case", "dam-break", "--model", "consistent", "--T", "0.01", "--checkpoint-every", "50",
+                      "--outputs", "energy", "--quiet", "--output", consistent.string()});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    result = sph_vis({"--case", "dam-break", "--restart", consistent.string(), "--T", "0.02", "--quiet"});
+    EXPECT_EQ(result.exit_code, 2);
+    EXPECT_NE(result.err.find("written for another scene"), std::string::npos) << result.err;
+    EXPECT_NE(result.err.find("model (consistent) is only there"), std::string::npos) << result.err;
+}
+
 TEST_F(Restart, SigtermStopsWithExit5AndACheckpointThatContinuesToTheSameBits) {
     const fs::path part = dir_ / "part";
     // A long run, stopped once its energies reach the disk.

@@ -2,6 +2,7 @@
 
 #include <boost/crc.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
@@ -293,8 +294,15 @@ std::string scene_difference(const Checkpoint& checkpoint, const Scene& scene) {
         if (k < here.size() && k < there.size() && here[k].first == there[k].first) {
             return here[k].first + " is " + there[k].second + " there, " + here[k].second + " here";
         }
-        const auto& differing = k < here.size() ? here[k] : there[k];
-        return differing.first + " (" + differing.second + ") is only " + (k < here.size() ? "here" : "there");
+        // A key that one side has more often (a point more, the consistent model's keys) shifts
+        // the rest: name that one.
+        const auto count = [](const NamedValues& values, const std::string& key) {
+            return std::count_if(values.begin(), values.end(), [&key](const auto& value) { return value.first == key; });
+        };
+        const bool only_here =
+            k >= there.size() || (k < here.size() && count(here, here[k].first) > count(there, here[k].first));
+        const auto& differing = only_here ? here[k] : there[k];
+        return differing.first + " (" + differing.second + ") is only " + (only_here ? "here" : "there");
     }
     return {};
 }
