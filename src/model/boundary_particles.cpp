@@ -6,7 +6,7 @@
 namespace sph {
 
 BoundaryParticles::BoundaryParticles(const Domain& box, double spacing, double support, bool no_slip)
-    : box_(box), support_(support), no_slip_(no_slip), layers_(static_cast<int>(std::ceil(support / spacing - 1e-9))) {
+    : no_slip_(no_slip), layers_(static_cast<int>(std::ceil(support / spacing - 1e-9))) {
     // Points of the lattice on a side: the side's start plus whole spacings, to its end (a hair
     // of tolerance, as the fluid's grid has).
     const double tolerance = 1e-9 * spacing;
@@ -23,7 +23,7 @@ BoundaryParticles::BoundaryParticles(const Domain& box, double spacing, double s
                 y_.push_back(y);
             }
         }
-        add_side(std::move(side));
+        sides_.push_back(std::move(side));
     };
     // The bottom and top walls span the corners; the left and right walls lie between them.
     add_points({{}, {}, true, box.y0, true}, box.x0 - overhang, box.x1 + overhang, true,
@@ -39,10 +39,6 @@ BoundaryParticles::BoundaryParticles(const Domain& box, double spacing, double s
                         &pressure_term_}) {
         field->assign(n, 0.0);
     }
-}
-
-void BoundaryParticles::add_side(Side side) {
-    sides_.push_back(std::move(side));
 }
 
 void BoundaryParticles::add_to_densities(Particles& fluid, const WendlandKernel& kernel, double mass) {

@@ -11,7 +11,7 @@ FluidModel::FluidModel(const Scene& scene)
       g_(scene.terms.has(Term::gravity) ? scene.params.g : 0.0),
       kernels_(scene.params.h),
       wendland_(support_radius(scene)),
-      tait_(scene.consistent.c0, scene.params.rho0, scene.consistent.background_pressure),
+      tait_(tait_equation_of(scene)),
       spacing_(particle_spacing(scene)) {
     if (scene.walls == WallMode::dummy_particles) {
         boundary_.emplace(scene.box, spacing_, support_radius(scene), scene.consistent.wall_slip == WallSlip::no_slip);

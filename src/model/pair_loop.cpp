@@ -128,8 +128,9 @@ private:
             }
             if constexpr (WithWalls) {
                 const WallPairs& wall = walls->pairs;
+                // A wall partner is visited as a fluid one whose own sums are not kept, from the walls' fields.
                 for (std::size_t k = wall.first[i]; k < wall.first[i + 1]; ++k) {
-                    visit_wall(terms, sum, own, walls->fields, xi, yi, wall.partner[k], inverse_h, terms_index);
+                    visit<false>(terms, sum, sums, own, walls->fields, xi, yi, wall.partner[k], inverse_h, terms_index);
                 }
             }
             Force force;
@@ -169,22 +170,6 @@ private:
                      std::get<I>(other), pair),
              ...);
         }
-    }
-
-    // The terms of a wall partner w into i's sums; the wall's own are not kept.
-    template <std::size_t... I>
-    static void visit_wall(const std::tuple<Ts...>& terms, std::tuple<typename Ts::Sum...>& on_i,
-                           const std::tuple<typename Ts::Own...>& own, const PairFields& wall, double xi, double yi,
-                           std::uint32_t w, double inverse_h, std::index_sequence<I...>) {
-        const double dx = xi - wall.x[w];
-        const double dy = yi - wall.y[w];
-        const double r2 = dx * dx + dy * dy;
-        const PairGeometry pair{dx, dy, r2, std::sqrt(r2) * inverse_h};
-        const std::tuple<typename Ts::Own...> other{std::get<I>(terms).own(w, wall)...};
-        std::tuple<typename Ts::Sum...> discarded{};
-        (add<Ts>(std::get<I>(terms), std::get<I>(on_i), std::get<I>(discarded), std::get<I>(own), std::get<I>(other),
-                 pair),
-         ...);
     }
 
     // No pair term: each particle on its own.

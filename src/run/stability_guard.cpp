@@ -134,7 +134,7 @@ double elastic_energy(const Particles& particles, const std::vector<std::uint8_t
     ExactSum elastic;
     const double rho0 = scene.params.rho0;
     if (scene.model == Model::consistent) {
-        const TaitEquation equation(resolved_sound_speed(scene), rho0, scene.consistent.background_pressure);
+        const TaitEquation equation = tait_equation_of(scene);
         for (std::size_t k = 0; k < particles.size(); ++k) {
             if (owned[k]) elastic.add(equation.elastic_energy(particles.rho[k]));
         }

@@ -53,8 +53,6 @@ public:
     const WallPairs& pairs() const { return pairs_; }
     /// The walls as the pair terms read them (terms.hpp): the fields extrapolate() set.
     PairFields fields(double mass) const;
-    /// The wall particles' pressures of the last extrapolation [Pa].
-    const std::vector<double>& pressure() const { return p_; }
 
 private:
     // One side's particles, sorted along it: the partners of a fluid particle are a range of it.
@@ -65,10 +63,6 @@ private:
         double line;                       // the side's line (x or y) [m]
         bool low;                          // bottom or left
     };
-    void add_side(Side side);
-
-    Domain box_;
-    double support_;
     bool no_slip_;
     int layers_;
     std::vector<double> x_, y_;

@@ -111,4 +111,9 @@ struct TaitEquation {
     double elastic_energy(double rho) const;
 };
 
+/// The consistent model's equation for a scene whose c0 is resolved (with_resolved_sound_speed).
+inline TaitEquation tait_equation_of(const Scene& scene) {
+    return {scene.consistent.c0, scene.params.rho0, scene.consistent.background_pressure};
+}
+
 }  // namespace sph
