@@ -79,9 +79,14 @@ TEST(AccuracyReading, QuotesTheConsistentModelsTankEnergyAndFront) {
         << text;
     EXPECT_NE(text.find("Larger steps went unstable"), std::string::npos) << text;
     EXPECT_NE(text.find("has 0.13 at h = 0.02 m and 0.29 at h = 0.0025 m."), std::string::npos) << text;
-    // A tank error that does not fall is not said to.
+    // A tank error that does not fall is not said to; one that grows all along is.
     f.consistent_tanks[2].averaged_error = 0.05;
-    EXPECT_EQ(accuracy_reading(f).find("of ρ0 g H, falling with resolution"), std::string::npos);
+    const std::string neither = accuracy_reading(f);
+    EXPECT_EQ(neither.find("of ρ0 g H, falling with resolution"), std::string::npos) << neither;
+    EXPECT_EQ(neither.find("of ρ0 g H, growing with resolution"), std::string::npos) << neither;
+    f.consistent_tanks[1].averaged_error = 0.045;
+    const std::string growing = accuracy_reading(f);
+    EXPECT_NE(growing.find("5 % at h = 0.005 m of ρ0 g H, growing with resolution."), std::string::npos) << growing;
 }
 
 }  // namespace

@@ -59,36 +59,42 @@ TEST(BoundaryParticles, ATankAtRestHoldsTheHydrostaticPressure) {
     // 0.3 m wide, 0.2 m deep, at water's viscosity; alpha = 0.1 damps the start's acoustic
     // breathing within 2 s. Each row of particles (below the surface's two, where the kernel is cut
     // off) averages rho0 g (H - y), H the surface: the top row's height plus half a spacing.
-    SerialComm comm;
-    Simulation run(with_dummy_walls({"--box", "0", "0.3", "0", "0.5", "--block", "0", "0.3", "0", "0.2", "--noise",
-                                     "0", "--mu", "0.001", "--alpha", "0.1", "--T", "2"}),
-                   comm);
-    while (!run.finished()) run.step();
-    const Particles& p = run.particles();
-    double top = 0.0, fastest = 0.0;
-    for (std::size_t k = 0; k < p.size(); ++k) {
-        top = std::max(top, p.y[k]);
-        fastest = std::max(fastest, std::hypot(p.vx[k], p.vy[k]));
+    // Measured, the worst row: 1.6 % of rho0 g H with continuity density and delta = 0.1, 1.8 % with
+    // summation. With the summation's mass the continuity's was 4 %, and without the diffusion's
+    // hydrostatic part as well, 10 %.
+    for (const std::string density : {"continuity", "summation"}) {
+        SCOPED_TRACE(density);
+        SerialComm comm;
+        Simulation run(with_dummy_walls({"--box", "0", "0.3", "0", "0.5", "--block", "0", "0.3", "0", "0.2", "--noise",
+                                         "0", "--mu", "0.001", "--alpha", "0.1", "--T", "2", "--density", density}),
+                       comm);
+        while (!run.finished()) run.step();
+        const Particles& p = run.particles();
+        double top = 0.0, fastest = 0.0;
+        for (std::size_t k = 0; k < p.size(); ++k) {
+            top = std::max(top, p.y[k]);
+            fastest = std::max(fastest, std::hypot(p.vx[k], p.vy[k]));
+        }
+        const double s = 0.01, rho0 = 1000.0, g = 9.81, depth = top + 0.5 * s;
+        std::map<long, std::pair<double, int>> rows;
+        for (std::size_t k = 0; k < p.size(); ++k) {
+            auto& row = rows[std::lround(p.y[k] / s)];
+            row.first += p.p[k];
+            ++row.second;
+        }
+        int compared = 0;
+        for (const auto& [row, sum] : rows) {
+            const double y = static_cast<double>(row) * s;
+            if (y > depth - 2.5 * s) continue;
+            EXPECT_NEAR(sum.first / sum.second, rho0 * g * (depth - y), 0.025 * rho0 * g * depth) << "y " << y;
+            ++compared;
+        }
+        EXPECT_GE(compared, 16);
+        // At rest: far below the speed of a fall from the surface.
+        EXPECT_LT(fastest, 0.02 * std::sqrt(2.0 * g * depth));
+        // The walls held the fluid: nothing reached the backstop half a spacing inside the box.
+        for (std::size_t k = 0; k < p.size(); ++k) EXPECT_GT(p.y[k], 0.5 * s + 1e-9);
     }
-    const double s = 0.01, rho0 = 1000.0, g = 9.81, depth = top + 0.5 * s;
-    std::map<long, std::pair<double, int>> rows;
-    for (std::size_t k = 0; k < p.size(); ++k) {
-        auto& row = rows[std::lround(p.y[k] / s)];
-        row.first += p.p[k];
-        ++row.second;
-    }
-    int compared = 0;
-    for (const auto& [row, sum] : rows) {
-        const double y = static_cast<double>(row) * s;
-        if (y > depth - 2.5 * s) continue;
-        EXPECT_NEAR(sum.first / sum.second, rho0 * g * (depth - y), 0.03 * rho0 * g * depth) << "y " << y;
-        ++compared;
-    }
-    EXPECT_GE(compared, 16);
-    // At rest: far below the speed of a fall from the surface.
-    EXPECT_LT(fastest, 0.02 * std::sqrt(2.0 * g * depth));
-    // The walls held the fluid: nothing reached the backstop half a spacing inside the box.
-    for (std::size_t k = 0; k < p.size(); ++k) EXPECT_GT(p.y[k], 0.5 * s + 1e-9);
 }
 
 double mean_x_velocity(const Simulation& run) {

@@ -97,8 +97,8 @@ TEST(CheckpointFile, EveryCutEveryFlippedBitAndAnotherVersionAreRefused) {
         EXPECT_NE(refusal(damaged), "accepted") << at;
     }
     std::string other_version = bytes;
-    other_version[19] = 2;  // the version's low byte follows the 19-byte magic
-    EXPECT_EQ(refusal(other_version), "checkpoint version 2; this sph-vis reads version 1");
+    other_version[19] = 3;  // the version's low byte follows the 19-byte magic
+    EXPECT_EQ(refusal(other_version), "checkpoint version 3; this sph-vis reads version 2");
     EXPECT_EQ(refusal("PNG and such"), "not an sph-vis checkpoint");
 }
 

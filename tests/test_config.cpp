@@ -217,6 +217,31 @@ TEST(Config, TheConsistentModelsKeysAreRefusedInTheCourseworkModelAndOutOfRange)
               std::string::npos);
 }
 
+TEST(Config, TheDensityDiffusionNeedsContinuityDensity) {
+    const auto scene_of = [](std::vector<std::string> extra) {
+        std::vector<std::string> args = {"--case", "dam-break", "--model", "consistent"};
+        args.insert(args.end(), extra.begin(), extra.end());
+        return load_run_config(args).scene.consistent;
+    };
+    EXPECT_EQ(scene_of({}).density, DensityMode::continuity);
+    EXPECT_EQ(scene_of({}).delta, 0.1);
+    // Summation has no diffusion unless one is asked for, which is then refused.
+    EXPECT_EQ(scene_of({"--density", "summation"}).delta, 0.0);
+    EXPECT_EQ(scene_of({"--density", "summation", "--delta", "0"}).delta, 0.0);
+    EXPECT_EQ(error_of({"--case", "dam-break", "--model", "consistent", "--density", "summation", "--delta", "0.1"}),
+              "command line: --delta: delta = 0.1 diffuses the continuity equation's density; density = summation has "
+              "none (give delta = 0, or density = continuity)");
+    EXPECT_NE(error_of({"--case", "dam-break", "--model", "consistent", "--delta", "2"}).find("0 <= delta <= 1"),
+              std::string::npos);
+    EXPECT_NE(error_of({"--case", "dam-break", "--model", "consistent", "--density", "kernel"})
+                  .find("one of continuity or summation"),
+              std::string::npos);
+    EXPECT_NE(error_of({"--case", "dam-break", "--delta", "0.1"}).find("'delta' belongs to model = consistent"),
+              std::string::npos);
+    EXPECT_NE(error_of({"--case", "dam-break", "--density", "summation"}).find("'density' belongs to model = consistent"),
+              std::string::npos);
+}
+
 TEST(Config, WallsOfDummyParticlesBelongToTheConsistentModel) {
     EXPECT_NE(error_of({"--case", "dam-break", "--walls", "dummy-particles"})
                   .find("walls = dummy-particles belongs to model = consistent"),

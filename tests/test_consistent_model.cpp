@@ -12,6 +12,7 @@
 #include "sph/io/run_config.hpp"
 #include "sph/model/consistent_model.hpp"
 #include "sph/run/simulation.hpp"
+#include "sph/study/study.hpp"
 
 namespace sph {
 namespace {
@@ -73,12 +74,16 @@ TEST(ConsistentModel, TaitsStoredEnergyIsTheIntegralOfPressureOverDensitySquared
 }
 
 TEST(ConsistentModel, ABulkOnTheLatticeStartsAtRho0) {
-    // A block far from every wall, no gravity: a particle with a full neighbourhood has rho0, a
-    // corner particle (a quarter of the neighbourhood and the row's) far less.
+    // A block far from every wall, no gravity. By the kernel sum, a particle with a full
+    // neighbourhood has rho0; by continuity every particle starts there, the block's edges too.
     SerialComm comm;
-    const Simulation run(consistent("dam-break", {"--block", "0.3", "0.6", "0.3", "0.6", "--noise", "0",
-                                                  "--terms", "pressure", "--walls", "none"}),
-                         comm);
+    const std::vector<std::string> block = {"--block", "0.3", "0.6", "0.3", "0.6", "--noise", "0",
+                                            "--terms", "pressure", "--walls", "none"};
+    std::vector<std::string> summation = block;
+    summation.insert(summation.end(), {"--density", "summation"});
+    const Simulation continuity(consistent("dam-break", block), comm);
+    for (const double rho : continuity.particles().rho) EXPECT_EQ(rho, 1000.0);
+    const Simulation run(consistent("dam-break", summation), comm);
     const Particles& p = run.particles();
     int inner = 0;
     for (std::size_t k = 0; k < p.size(); ++k) {
@@ -108,12 +113,14 @@ Momenta momenta_of(const Simulation& run) {
 }
 
 TEST(ConsistentModel, ThePairTermsConserveMomentumAndTheCentralOnesAngularMomentum) {
-    // A noisy drop thrown and spun in free space. Every pair gives its particles opposite forces,
+    // A noisy drop thrown and spun in free space, whose summation density is uneven (the
+    // continuity density starts it at rest). Every pair gives its particles opposite forces,
     // so the momentum keeps its value; the pressure and the artificial viscosity act along the
     // line of the pair, so the angular momentum too (the laminar viscosity acts along v_ij and does not).
     for (const std::string terms : {"pressure", "pressure viscosity"}) {
         SerialComm comm;
-        Simulation run(consistent("droplet", {"--walls", "none", "--terms", terms, "--mu", "0.05", "--alpha", "0.5",
+        Simulation run(consistent("droplet", {"--density", "summation", "--walls", "none", "--terms", terms, "--mu",
+                                              "0.05", "--alpha", "0.5",
                                               "--noise", "0.3", "--velocity", "0.3", "0.2", "--c0", "20",
                                               "--T", "0.02"}),
                        comm);
@@ -130,49 +137,12 @@ TEST(ConsistentModel, ThePairTermsConserveMomentumAndTheCentralOnesAngularMoment
     }
 }
 
-// The largest |E - E(0)| over an inviscid run of a noisy drop in free space, E = E_k + the stored
-// elastic energy at whole steps (E(0) = 12.955 J/m, all elastic):
-// after step n the densities are those of x^(n-1), and the mean of the half-step velocities
-// around it gives v^(n-1) to second order.
-struct EnergyError {
-    double largest, initial;
-};
-EnergyError largest_energy_error(double dt) {
-    SerialComm comm;
-    Simulation run(consistent("droplet", {"--walls", "none", "--terms", "pressure", "--alpha", "0", "--noise", "0.2",
-                                          "--c0", "20", "--T", "0.02", "--dt", std::to_string(dt)}),
-                   comm);
-    const auto velocities = [&run] {
-        std::map<std::int64_t, std::array<double, 2>> by_id;
-        const Particles& p = run.particles();
-        for (std::size_t k = 0; k < p.size(); ++k) by_id[p.id[k]] = {p.vx[k], p.vy[k]};
-        return by_id;
-    };
-    const double initial = run.energies().kinetic + run.elastic_energy();
-    double largest = 0.0;
-    auto before = velocities();
-    bool first = true;
-    while (!run.finished()) {
-        run.step();
-        auto now = velocities();
-        if (!first) {
-            double kinetic = 0.0;
-            for (const auto& [id, v] : now) {
-                const auto& w = before.at(id);
-                kinetic += 0.5 * run.mass() * (std::pow(0.5 * (v[0] + w[0]), 2) + std::pow(0.5 * (v[1] + w[1]), 2));
-            }
-            largest = std::max(largest, std::abs(kinetic + run.elastic_energy() - initial));
-        }
-        first = false;
-        before = std::move(now);
-    }
-    return {largest, initial};
-}
-
 TEST(ConsistentModel, AnInviscidRunConservesEnergyToSecondOrderInDt) {
-    const double coarse = largest_energy_error(1e-4).largest, middle = largest_energy_error(5e-5).largest;
-    const EnergyError finest = largest_energy_error(2.5e-5);
-    const double fine = finest.largest;
+    // The run of docs/accuracy.md (study::inviscid_energy_error): a noisy drop in free space.
+    const double coarse = study::inviscid_energy_error(1e-4).largest_error;
+    const double middle = study::inviscid_energy_error(5e-5).largest_error;
+    const study::InviscidEnergy finest = study::inviscid_energy_error(2.5e-5);
+    const double fine = finest.largest_error;
     // Halving dt divides the error by about 4 (measured: 0.057, 0.0144, 0.0036 J/m, of an
     // elastic energy of 13 J/m that the noisy start stores and the run turns into motion).
     EXPECT_LT(fine, 5e-4 * finest.initial);
@@ -180,6 +150,91 @@ TEST(ConsistentModel, AnInviscidRunConservesEnergyToSecondOrderInDt) {
     EXPECT_GT(middle / fine, 3.4) << middle << " " << fine;
     EXPECT_LT(coarse / middle, 4.6) << coarse << " " << middle;
     EXPECT_LT(middle / fine, 4.6) << middle << " " << fine;
+}
+
+// One particle's state after a step: positions and velocities after it, the density of its start
+// (Simulation::particles) and the density offset after it.
+struct ParticleState {
+    double x, y, vx, vy, rho, offset;
+};
+std::map<std::int64_t, ParticleState> by_id(const Simulation& run) {
+    std::map<std::int64_t, ParticleState> states;
+    const Particles& p = run.particles();
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        states[p.id[k]] = {p.x[k], p.y[k], p.vx[k], p.vy[k], p.rho[k], p.rho_offset[k]};
+    }
+    return states;
+}
+
+TEST(ConsistentModel, TheContinuityDensityChangesAtTheRateOfTheContinuityEquation) {
+    // Without the diffusion, a particle's density changes over a step by the continuity equation's
+    // rate sum_j m v_ij . grad_i W integrated along the straight paths of the step. By brute force
+    // over every pair, with the midpoint rule: agreement to O(dt^2) of the change. The dam break at
+    // 0.1 s is collapsing; particles that the walls' clamp moved, and their partners, are left out.
+    SerialComm comm;
+    Simulation run(consistent("dam-break", {"--delta", "0", "--T", "1"}), comm);
+    while (run.time() < 0.1) run.step();
+    const auto start = by_id(run);
+    run.step();
+    const auto end = by_id(run);  // x^(n+1), v^(n+1/2), rho^n
+    run.step();
+    const auto next = by_id(run);  // rho^(n+1)
+    const double dt = run.params().dt, mass = run.mass();
+    const WendlandKernel kernel(support_radius(run.scene()));
+    const Domain& box = run.scene().box;
+    const double line = run.params().h;  // the clamp's lines lie h inside the box
+    const auto clamped = [&](const ParticleState& s) {
+        return s.x == box.x0 + line || s.x == box.x1 - line || s.y == box.y0 + line || s.y == box.y1 - line;
+    };
+    int compared = 0;
+    double largest_change = 0.0, largest_error = 0.0;
+    for (const auto& [id, after] : end) {
+        const ParticleState& before = start.at(id);
+        const double xi = 0.5 * (before.x + after.x), yi = 0.5 * (before.y + after.y);
+        double rate = 0.0;
+        bool near_clamp = clamped(after);
+        for (const auto& [other, there] : end) {
+            if (other == id) continue;
+            const ParticleState& was = start.at(other);
+            const double dx = xi - 0.5 * (was.x + there.x), dy = yi - 0.5 * (was.y + there.y);
+            const double r = std::hypot(dx, dy);
+            if (r >= kernel.h) continue;
+            near_clamp = near_clamp || clamped(there);
+            const double q = r / kernel.h;
+            rate -= mass * kernel.gradient_coefficient * std::pow(1.0 - q, 3) *
+                    ((after.vx - there.vx) * dx + (after.vy - there.vy) * dy);
+        }
+        if (near_clamp) continue;
+        const double change = next.at(id).rho - after.rho;
+        largest_change = std::max(largest_change, std::abs(change));
+        largest_error = std::max(largest_error, std::abs(change - rate * dt));
+        ++compared;
+    }
+    EXPECT_GT(compared, 200);
+    EXPECT_GT(largest_change, 1e-3);  // kg/m^3 in a step: the column is moving
+    // Measured: 2.1e-7 of a largest change of 0.41 kg/m^3 (265 particles compared).
+    EXPECT_LT(largest_error, 1e-5 * largest_change) << largest_error << " of " << largest_change;
+}
+
+TEST(ConsistentModel, TheDensityDiffusionMovesDensityAndKeepsTheVolume) {
+    // The delta term gives j exactly the opposite of what it gives i, weighted by the volumes:
+    // sum_i (m / rho_i) drho_i/dt = 0. Over one step of the collapsing dam break (clamp walls, so
+    // that every pair is of the fluid), the change of the offsets.
+    SerialComm comm;
+    Simulation run(consistent("dam-break", {"--T", "1"}), comm);
+    while (run.time() < 0.1) run.step();
+    const auto start = by_id(run);
+    run.step();
+    const auto end = by_id(run);  // rho^n, offsets after step n
+    double volume_change = 0.0, moved = 0.0;
+    for (const auto& [id, after] : end) {
+        const double change = run.mass() / after.rho * (after.offset - start.at(id).offset);
+        volume_change += change;
+        moved += std::abs(change);
+    }
+    EXPECT_GT(moved, 1e-9);
+    // Measured: 5.0e-18 of 1.4e-3 m^2 moved.
+    EXPECT_LT(std::abs(volume_change), 1e-12 * moved) << volume_change << " of " << moved;
 }
 
 TEST(ConsistentModel, TheSoundSpeedIsTenTimesTheFallsSpeed) {

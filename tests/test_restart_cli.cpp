@@ -144,7 +144,7 @@ TEST_F(Restart, ACheckpointThatCannotBeContinuedIsOneLineExit2AndTouchesNothing)
         {good, {"--case", "dam-break", "--T", "0.01"}, "T = 0.01 s: before the time of the checkpoint, t = 0.05 s"},
         {good.substr(0, good.size() / 3), {"--case", "dam-break"}, "cut short"},
         {flipped, {"--case", "dam-break"}, "corrupt"},
-        {other_version, {"--case", "dam-break"}, "checkpoint version 9; this sph-vis reads version 1"},
+        {other_version, {"--case", "dam-break"}, "checkpoint version 9; this sph-vis reads version 2"},
     };
     for (const Refused& c : cases) {
         write(c.bytes);

@@ -5,7 +5,7 @@
 namespace sph {
 
 void Particles::resize(std::size_t n) {
-    for (auto* field : {&x, &y, &vx, &vy, &rho, &p, &ax, &ay}) field->resize(n);
+    for (auto* field : {&x, &y, &vx, &vy, &rho, &p, &ax, &ay, &rho_offset}) field->resize(n);
     id.resize(n);
 }
 
@@ -17,7 +17,7 @@ void Particles::remove(const std::vector<std::uint8_t>& gone) {
         }
         field.resize(kept);
     };
-    for (auto* field : {&x, &y, &vx, &vy, &rho, &p, &ax, &ay}) close_up(*field);
+    for (auto* field : {&x, &y, &vx, &vy, &rho, &p, &ax, &ay, &rho_offset}) close_up(*field);
     close_up(id);
 }
 
@@ -38,7 +38,8 @@ void Particles::permute(const std::vector<std::uint32_t>& order, std::vector<dou
     for (auto [field, carry] : {std::pair{&rho, carried.density_and_pressure},
                                 {&p, carried.density_and_pressure},
                                 {&ax, carried.accelerations},
-                                {&ay, carried.accelerations}}) {
+                                {&ay, carried.accelerations},
+                                {&rho_offset, carried.density_offset}}) {
         if (carry) {
             reorder(*field, scratch);
         } else {

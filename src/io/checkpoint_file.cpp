@@ -66,7 +66,7 @@ ExactSum read_sum(ByteReader& in) {
 
 void write_state(ByteWriter& out, const Snapshot& s) {
     const Particles& p = s.particles;
-    for (const auto* field : {&p.x, &p.y, &p.vx, &p.vy, &p.ax, &p.ay}) out.f64s(*field);
+    for (const auto* field : {&p.x, &p.y, &p.vx, &p.vy, &p.ax, &p.ay, &p.rho_offset}) out.f64s(*field);
     out.i64s(p.id);
     out.f64(s.mass);
     const StepClock& clock = s.stepping.clock;
@@ -105,10 +105,10 @@ void write_state(ByteWriter& out, const Snapshot& s) {
 Snapshot read_state(ByteReader& in) {
     Snapshot s;
     Particles& p = s.particles;
-    for (auto* field : {&p.x, &p.y, &p.vx, &p.vy, &p.ax, &p.ay}) *field = in.f64s();
+    for (auto* field : {&p.x, &p.y, &p.vx, &p.vy, &p.ax, &p.ay, &p.rho_offset}) *field = in.f64s();
     p.id = in.i64s();
     const std::size_t n = p.x.size();
-    for (const auto* field : {&p.y, &p.vx, &p.vy, &p.ax, &p.ay}) {
+    for (const auto* field : {&p.y, &p.vx, &p.vy, &p.ax, &p.ay, &p.rho_offset}) {
         if (field->size() != n) throw std::runtime_error("its particle fields differ in length");
     }
     if (p.id.size() != n) throw std::runtime_error("its particle fields differ in length");
@@ -185,6 +185,9 @@ NamedValues scene_fingerprint(const Scene& scene) {
         keys.emplace_back("c0", shortest_number(scene.consistent.c0));
         keys.emplace_back("alpha", shortest_number(scene.consistent.alpha));
         keys.emplace_back("background-pressure", shortest_number(scene.consistent.background_pressure));
+        keys.emplace_back("wall-slip", std::string(to_string(scene.consistent.wall_slip)));
+        keys.emplace_back("density", std::string(to_string(scene.consistent.density)));
+        keys.emplace_back("delta", shortest_number(scene.consistent.delta));
     }
     std::string terms;
     for (const auto& [term, word] : Names<Term>::words) {

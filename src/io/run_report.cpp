@@ -64,6 +64,9 @@ void RunReport::write(const RunView& run, const char* outcome) {
         report["consistent_model"] = {{"c0", scene.consistent.c0},
                                       {"alpha", scene.consistent.alpha},
                                       {"background_pressure", scene.consistent.background_pressure},
+                                      {"wall_slip", std::string(to_string(scene.consistent.wall_slip))},
+                                      {"density", std::string(to_string(scene.consistent.density))},
+                                      {"delta", scene.consistent.delta},
                                       {"smoothing_length", smoothing_length(scene)},
                                       {"support_radius", support_radius(scene)}};
     }

@@ -41,6 +41,8 @@ const NumberKey number_keys[] = {
     {"alpha", "consistent model: Monaghan's artificial viscosity; 0: none", [](Scene& s) -> double& { return s.consistent.alpha; }},
     {"background-pressure", "consistent model: pressure added to Tait's [Pa]",
      [](Scene& s) -> double& { return s.consistent.background_pressure; }},
+    {"delta", "consistent model: delta-SPH density diffusion, with density = continuity; 0: none",
+     [](Scene& s) -> double& { return s.consistent.delta; }},
 };
 // clang-format on
 
@@ -77,6 +79,9 @@ OptionTable make_scene_keys() {
     keys.push_back({"walls", OptionSpec::value, "WALLS", word_list<WallMode>() + default_word(defaults.walls)});
     keys.push_back({"wall-slip", OptionSpec::value, "SLIP",
                     "walls = dummy-particles: " + word_list<WallSlip>() + default_word(defaults.consistent.wall_slip)});
+    keys.push_back({"density", OptionSpec::value, "DENSITY",
+                    "consistent model: " + word_list<DensityMode>() + " (delta 0 unless given)" +
+                        default_word(defaults.consistent.density)});
     keys.push_back({"terms", OptionSpec::words, "TERM...",
                     "force terms, any of: " + word_list<Term>(" ", " ") + " (all)"});
     keys.push_back({"point", OptionSpec::words, "X Y", "a particle [m]; a coordinate may be the word h (repeatable)"});
@@ -262,7 +267,7 @@ Scene read_scene(const Settings& settings, const std::filesystem::path& file) {
     }
     read_word(settings, "model", scene.model);
     if (scene.model == Model::coursework) {
-        for (const char* key : {"c0", "alpha", "background-pressure", "wall-slip"}) {
+        for (const char* key : {"c0", "alpha", "background-pressure", "wall-slip", "density", "delta"}) {
             if (const Token* token = single(settings, key)) {
                 throw ConfigError(token->origin + ": key '" + key + "' belongs to model = consistent; this scene's "
                                   "model is coursework (give model = consistent, or drop the key)");
@@ -271,6 +276,11 @@ Scene read_scene(const Settings& settings, const std::filesystem::path& file) {
     }
     read_word(settings, "walls", scene.walls);
     read_word(settings, "wall-slip", scene.consistent.wall_slip);
+    read_word(settings, "density", scene.consistent.density);
+    // The diffusion acts on the continuity equation's density: summation has nothing for it to smooth.
+    if (scene.consistent.density == DensityMode::summation && single(settings, "delta") == nullptr) {
+        scene.consistent.delta = 0.0;
+    }
     read_word(settings, "dt-mode", scene.stepping.mode);
     read_word(settings, "scheme", scene.stepping.scheme);
     read_set(settings, "terms", scene.terms);

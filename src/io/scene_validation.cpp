@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "sph/io/config_error.hpp"
+#include "sph/io/number_format.hpp"
 #include "sph/model/initial_conditions.hpp"
 
 namespace sph {
@@ -48,7 +49,8 @@ void validate_scene(const Scene& scene, const KeyOrigin& where) {
                                      {"dt-max", scene.stepping.dt_max},
                                      {"c0", scene.consistent.c0},
                                      {"alpha", scene.consistent.alpha},
-                                     {"background-pressure", scene.consistent.background_pressure}}) {
+                                     {"background-pressure", scene.consistent.background_pressure},
+                                     {"delta", scene.consistent.delta}}) {
         require(std::isfinite(value), key, value, "a finite number");
     }
     if (scene.walls == WallMode::dummy_particles && scene.model != Model::consistent) {
@@ -84,6 +86,13 @@ void validate_scene(const Scene& scene, const KeyOrigin& where) {
     require(scene.consistent.alpha >= 0, "alpha", scene.consistent.alpha, "alpha >= 0");
     require(scene.consistent.background_pressure >= 0, "background-pressure", scene.consistent.background_pressure,
             "a pressure >= 0 [Pa]");
+    require(scene.consistent.delta >= 0 && scene.consistent.delta <= 1, "delta", scene.consistent.delta,
+            "0 <= delta <= 1 (0.1 is the usual)");
+    if (scene.consistent.delta > 0 && scene.consistent.density == DensityMode::summation) {
+        throw ConfigError(where("delta") + ": delta = " + shortest_number(scene.consistent.delta) +
+                          " diffuses the continuity equation's density; density = summation has none (give delta = 0, "
+                          "or density = continuity)");
+    }
     require(scene.particles.spacing == 0 || scene.particles.spacing >= 1e-6, "spacing", scene.particles.spacing,
             "spacing >= 1e-6 [m], or 0 for h");
     require(scene.particles.noise >= 0 && scene.particles.noise < 0.5, "noise", scene.particles.noise,

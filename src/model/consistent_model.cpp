@@ -20,21 +20,38 @@ double resolved_sound_speed(const Scene& scene) {
     return std::max(10.0 * std::max(fall, thrown), 1.0);
 }
 
-double lattice_mass(const WendlandKernel& kernel, double spacing, double rho0) {
-    // Every lattice point within the support, the centre's own term included; summed from the
-    // outside in, so that the small terms are not lost against the large.
+namespace {
+
+// The sum of term(dx, dy) over every lattice point within the support, the centre included;
+// summed from the outside in, so that the small terms are not lost against the large.
+template <typename Term>
+double lattice_sum(const WendlandKernel& kernel, double spacing, const Term& term) {
     const long reach = static_cast<long>(std::ceil(kernel.h / spacing));
     double sum = 0.0;
     for (long ring = reach; ring >= 0; --ring) {
         for (long i = -ring; i <= ring; ++i) {
             for (long j = -ring; j <= ring; ++j) {
                 if (std::max(std::abs(i), std::abs(j)) != ring) continue;
-                const double dx = static_cast<double>(i) * spacing, dy = static_cast<double>(j) * spacing;
-                sum += kernel.density_shape(dx * dx + dy * dy);
+                sum += term(static_cast<double>(i) * spacing, static_cast<double>(j) * spacing);
             }
         }
     }
-    return rho0 / (kernel.density_coefficient * sum);
+    return sum;
+}
+
+}  // namespace
+
+double lattice_mass(const WendlandKernel& kernel, double spacing, double rho0) {
+    return rho0 / (kernel.density_coefficient *
+                   lattice_sum(kernel, spacing, [&](double dx, double dy) { return kernel.density_shape(dx * dx + dy * dy); }));
+}
+
+double gradient_lattice_mass(const WendlandKernel& kernel, double spacing, double rho0) {
+    return rho0 / (kernel.gradient_coefficient * lattice_sum(kernel, spacing, [&](double dx, double dy) {
+                       const double r2 = dx * dx + dy * dy;
+                       return r2 < kernel.h2 ? WendlandKernel::gradient_shape(std::sqrt(r2) * kernel.inverse_h) * dy * dy
+                                             : 0.0;
+                   }));
 }
 
 double TaitEquation::elastic_energy(double rho) const {

@@ -23,7 +23,8 @@ struct TermList {};
 /// the consistent model's of consistent_terms.hpp. Adding a term is one evaluator there, its place
 /// here and, if the `terms` key names it, its word in names.hpp.
 using CourseworkTerms = TermList<PressureForce, ViscousForce, GravityForce>;
-using ConsistentTerms = TermList<SymmetricPressureForce, ArtificialViscosity, LaminarViscosity, GravityForce>;
+using ConsistentTerms =
+    TermList<SymmetricPressureForce, ArtificialViscosity, LaminarViscosity, GravityForce, DensityDiffusion>;
 
 template <typename... Evaluators>
 constexpr std::uint32_t bits_of(TermList<Evaluators...>) {
@@ -31,15 +32,21 @@ constexpr std::uint32_t bits_of(TermList<Evaluators...>) {
 }
 static_assert(bits_of(CourseworkTerms{}) == all_of<Term>().bits(), "every Term needs exactly one coursework evaluator");
 constexpr std::uint32_t artificial_viscosity_bit = 1u << ArtificialViscosity::bit;
-static_assert(bits_of(ConsistentTerms{}) == (all_of<Term>().bits() | artificial_viscosity_bit),
-              "every Term and the artificial viscosity need exactly one consistent evaluator");
+constexpr std::uint32_t density_diffusion_bit = 1u << DensityDiffusion::bit;
+static_assert(bits_of(ConsistentTerms{}) == (all_of<Term>().bits() | artificial_viscosity_bit | density_diffusion_bit),
+              "every Term, the artificial viscosity and the density diffusion need exactly one consistent evaluator");
+
+template <typename T>
+constexpr bool changes_density = requires { T::changes_density; };
 
 }  // namespace
 
 class Accelerations::Pass {
 public:
     virtual ~Pass() = default;
-    virtual void run(Particles& particles, const RowBands& bands, const PairFields& fields, const WallInputs* walls) = 0;
+    /// `density_rate`: where the density's rate goes, one per particle, for a pass that has one.
+    virtual void run(Particles& particles, const RowBands& bands, const PairFields& fields, const WallInputs* walls,
+                     double* density_rate) = 0;
 };
 
 namespace {
@@ -52,10 +59,11 @@ class PassOf final : public Accelerations::Pass {
 public:
     PassOf(const Scene& scene, const Kernels& kernels) : kernels_(kernels), terms_(Ts({scene, scene.params, kernels_})...) {}
 
-    void run(Particles& particles, const RowBands& bands, const PairFields& fields, const WallInputs* walls) override {
+    void run(Particles& particles, const RowBands& bands, const PairFields& fields, const WallInputs* walls,
+             double* density_rate) override {
         constexpr bool any_pairwise = (false || ... || Ts::pairwise);
         if constexpr (any_pairwise) {
-            pair_pass(particles, bands, fields, walls, std::index_sequence_for<Ts...>{});
+            pair_pass(particles, bands, fields, walls, density_rate, std::index_sequence_for<Ts...>{});
         } else {
             body_pass(particles, fields, std::index_sequence_for<Ts...>{});
         }
@@ -68,16 +76,16 @@ private:
 
     template <std::size_t... I>
     void pair_pass(Particles& particles, const RowBands& bands, const PairFields& fields, const WallInputs* walls,
-                   std::index_sequence<I...>) {
+                   double* density_rate, std::index_sequence<I...>) {
         const auto n = static_cast<std::uint32_t>(particles.size());
         const std::tuple<typename Ts::Sum*...> sums{prepare<Ts>(std::get<I>(sums_), n)...};
         // The loop with walls and the one without are separate, so that the latter tests nothing.
         bands.for_each([&](std::size_t b) {
             const RowBand* below = b > 0 ? &bands[b - 1] : nullptr;
             if (walls) {
-                band_pass<true>(particles, below, bands[b], sums, fields, walls, std::index_sequence<I...>{});
+                band_pass<true>(particles, below, bands[b], sums, fields, walls, density_rate, std::index_sequence<I...>{});
             } else {
-                band_pass<false>(particles, below, bands[b], sums, fields, walls, std::index_sequence<I...>{});
+                band_pass<false>(particles, below, bands[b], sums, fields, walls, density_rate, std::index_sequence<I...>{});
             }
         });
     }
@@ -87,7 +95,7 @@ private:
     template <bool WithWalls, std::size_t... I>
     void band_pass(Particles& particles, const RowBand* below, const RowBand& band,
                    const std::tuple<typename Ts::Sum*...>& sums, const PairFields& fields, const WallInputs* walls,
-                   std::index_sequence<I...> terms_index) const {
+                   double* __restrict density_rate, std::index_sequence<I...> terms_index) const {
         (clear<Ts>(std::get<I>(sums), band.slots), ...);
         // Local copies of the terms and the arrays: GCC 12 then keeps more of them in registers.
         const std::tuple<Ts...> terms = terms_;
@@ -137,6 +145,7 @@ private:
             (std::get<I>(terms).apply(std::get<I>(sum), std::get<I>(own), f.rho[i], i, force), ...);
             ax[i] = force.x / f.rho[i];
             ay[i] = force.y / f.rho[i];
+            if constexpr ((false || ... || changes_density<Ts>)) density_rate[i] = force.density;
         };
         const std::uint32_t last_row = band.last_row_slot;
         for (std::uint32_t i = base; i < last_row; ++i) particle(i, std::false_type{});
@@ -259,7 +268,8 @@ constexpr auto pass_for = factories<List>(std::make_integer_sequence<std::uint32
 std::unique_ptr<Accelerations::Pass> pass_of(const Scene& scene) {
     const Kernels kernels(support_radius(scene));
     if (scene.model == Model::coursework) return pass_for<CourseworkTerms>[scene.terms.bits()](scene, kernels);
-    const std::uint32_t mask = scene.terms.bits() | (scene.consistent.alpha > 0 ? artificial_viscosity_bit : 0u);
+    const std::uint32_t mask = scene.terms.bits() | (scene.consistent.alpha > 0 ? artificial_viscosity_bit : 0u) |
+                               (diffuses_density(scene) ? density_diffusion_bit : 0u);
     return pass_for<ConsistentTerms>[mask](scene, kernels);
 }
 
@@ -276,7 +286,7 @@ void Accelerations::compute(Particles& particles, const RowBands& bands, const P
     const PairFields fields{particles.x.data(),   particles.y.data(),   viscous_vx,
                             viscous_vy,           particles.p.data(),   particles.rho.data(),
                             inputs.volume.data(), inputs.pressure_term.data(), inputs.mass};
-    pass_->run(particles, bands, fields, walls);
+    pass_->run(particles, bands, fields, walls, inputs.density_rate);
 }
 
 }  // namespace sph

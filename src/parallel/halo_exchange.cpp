@@ -1,63 +1,72 @@
 #include "sph/parallel/halo_exchange.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <map>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 
 #include "sph/parallel/records.hpp"
 
 namespace sph {
 namespace {
 
-// What crosses between ranks for a particle that moves or is copied as halo.
+// What crosses between ranks for a particle that moves or is copied as halo; the state fields
+// the run carries (HaloExchange's constructor) follow it, one double each.
 struct MovingParticle {
     double x, y, vx, vy;
     std::int64_t id;
 };
 
-// The second-order scheme's prediction also needs the last step's acceleration.
-struct AcceleratedParticle {
-    MovingParticle motion;
-    double ax, ay;
-};
-
-// What rank 0 gathers for observers that need the whole set.
+// What rank 0 gathers for observers that need the whole set; a whole state has the carried fields after it.
 struct GatheredParticle {
     double x, y, vx, vy, rho, p;
     std::int64_t id;
 };
 
-template <typename Record>
-Record record_of(const Particles& p, std::size_t i) {
-    const MovingParticle motion{p.x[i], p.y[i], p.vx[i], p.vy[i], p.id[i]};
-    if constexpr (std::is_same_v<Record, MovingParticle>) {
-        return motion;
-    } else {
-        return {motion, p.ax[i], p.ay[i]};
+// Records of a fixed part and `extras` doubles from the fields `extras` names, packed with no padding.
+template <typename Fixed>
+void append_with_extras(Bytes& bytes, const Fixed& fixed, const Particles& p, std::size_t i,
+                        const std::vector<CarriedField>& extras) {
+    append_record(bytes, fixed);
+    for (const CarriedField field : extras) append_record(bytes, (p.*field)[i]);
+}
+
+// Calls take(fixed, values) for every record of `bytes`, values pointing at its extras.
+template <typename Fixed, typename Take>
+void for_each_with_extras(const Bytes& bytes, std::size_t extras, const Take& take) {
+    const std::size_t stride = sizeof(Fixed) + extras * sizeof(double);
+    std::vector<double> values(extras);
+    for (std::size_t at = 0; at + stride <= bytes.size(); at += stride) {
+        Fixed fixed;
+        std::memcpy(&fixed, bytes.data() + at, sizeof fixed);
+        if (extras > 0) std::memcpy(values.data(), bytes.data() + at + sizeof fixed, extras * sizeof(double));
+        take(fixed, values.data());
     }
 }
 
-void append_particle(Particles& p, const MovingParticle& m, double ax = 0.0, double ay = 0.0) {
-    p.x.push_back(m.x);
-    p.y.push_back(m.y);
-    p.vx.push_back(m.vx);
-    p.vy.push_back(m.vy);
-    p.ax.push_back(ax);
-    p.ay.push_back(ay);
-    p.id.push_back(m.id);
-    for (auto* field : {&p.rho, &p.p}) field->push_back(0.0);
-}
-
-void append_particle(Particles& p, const AcceleratedParticle& m) {
-    append_particle(p, m.motion, m.ax, m.ay);
+// Writes a record's motion, id (and density and pressure, when it has them) and carried fields into slot k.
+template <typename Record>
+void place_record(Particles& p, std::size_t k, const Record& r, const std::vector<CarriedField>& fields,
+                  const double* values) {
+    p.x[k] = r.x;
+    p.y[k] = r.y;
+    p.vx[k] = r.vx;
+    p.vy[k] = r.vy;
+    p.id[k] = r.id;
+    if constexpr (requires { r.rho; }) {
+        p.rho[k] = r.rho;
+        p.p[k] = r.p;
+    }
+    for (std::size_t e = 0; e < fields.size(); ++e) (p.*fields[e])[k] = values[e];
 }
 
 }  // namespace
 
-HaloExchange::HaloExchange(Comm& comm, bool carry_accelerations)
-    : comm_(comm), carry_accelerations_(carry_accelerations) {}
+HaloExchange::HaloExchange(Comm& comm, bool carry_accelerations, bool carry_density_offset) : comm_(comm) {
+    if (carry_accelerations) carried_ = {&Particles::ax, &Particles::ay};
+    if (carry_density_offset) carried_.push_back(&Particles::rho_offset);
+}
 
 void HaloExchange::own_all(std::size_t slots) {
     owned_.assign(slots, 1);
@@ -78,16 +87,6 @@ void HaloExchange::exchange_particles(Particles& particles, const BlockDecomposi
                                       bool reach_every_rank) {
     if (comm_.size() == 1) return;
     const bool every_rank = reach_every_rank || arbitrary_owners_;
-    if (carry_accelerations_) {
-        exchange_as<AcceleratedParticle>(particles, blocks, grid, every_rank);
-    } else {
-        exchange_as<MovingParticle>(particles, blocks, grid, every_rank);
-    }
-}
-
-template <typename Record>
-void HaloExchange::exchange_as(Particles& particles, const BlockDecomposition& blocks, const CellGrid& grid,
-                               bool every_rank) {
     // Receivers tell owned from halo by the cell, with the same cuts as everyone.
     const int self = comm_.rank();
     const std::vector<int>& neighbours = blocks.neighbours(self);
@@ -95,9 +94,10 @@ void HaloExchange::exchange_as(Particles& particles, const BlockDecomposition& b
     // Ranks beyond the neighbours: after the cuts moved or a state was shared out anew, or a
     // particle that crossed a whole block in one step.
     std::map<int, Bytes> to_far_rank;
-    const auto send = [&](int rank, const Record& record) {
+    const auto send = [&](int rank, const MovingParticle& motion, std::size_t k) {
         const auto near = std::find(neighbours.begin(), neighbours.end(), rank);
-        append_record(near != neighbours.end() ? to_neighbour[near - neighbours.begin()] : to_far_rank[rank], record);
+        append_with_extras(near != neighbours.end() ? to_neighbour[near - neighbours.begin()] : to_far_rank[rank],
+                           motion, particles, k, carried_);
     };
     keep_.assign(particles.size(), 0);
     // Cells strictly inside this rank's block: their particles stay and nobody needs them.
@@ -111,17 +111,17 @@ void HaloExchange::exchange_as(Particles& particles, const BlockDecomposition& b
             continue;
         }
         const int owner = blocks.owner(column, row);
-        const Record record = record_of<Record>(particles, k);
+        const MovingParticle motion{particles.x[k], particles.y[k], particles.vx[k], particles.vy[k], particles.id[k]};
         if (owner == self) {
             keep_[k] = 1;
         } else {
-            send(owner, record);
+            send(owner, motion, k);
         }
         for (const int r : blocks.halo_ranks(column, row)) {
             if (r == self) {
                 keep_[k] = 1;  // leaving, but this rank still needs it as halo
             } else {
-                send(r, record);
+                send(r, motion, k);
             }
         }
     }
@@ -144,11 +144,13 @@ void HaloExchange::exchange_as(Particles& particles, const BlockDecomposition& b
         count_sent(to_neighbour, false);
         incoming = comm_.exchange_with_neighbours(neighbours, to_neighbour);
     }
+    // Fields not carried are sized; the stages that compute them come before any use.
     for (const Bytes& from : incoming) {
-        for (const auto& m : records_of<Record>(from)) {
-            append_particle(particles, m);
+        for_each_with_extras<MovingParticle>(from, carried_.size(), [&](const MovingParticle& m, const double* extra) {
+            particles.resize(particles.size() + 1);
+            place_record(particles, particles.size() - 1, m, carried_, extra);
             keep_.push_back(1);
-        }
+        });
     }
 }
 
@@ -232,88 +234,46 @@ void HaloExchange::exchange_field(std::vector<double>& field) {
     }
 }
 
-namespace {
-
-// The whole state a restart needs also has the accelerations (the second-order scheme's).
-struct GatheredState {
-    GatheredParticle particle;
-    double ax, ay;
-};
-
-template <typename Record>
-Record gathered_record(const Particles& p, std::size_t i) {
-    const GatheredParticle g{p.x[i], p.y[i], p.vx[i], p.vy[i], p.rho[i], p.p[i], p.id[i]};
-    if constexpr (std::is_same_v<Record, GatheredParticle>) {
-        return g;
-    } else {
-        return {g, p.ax[i], p.ay[i]};
-    }
-}
-
-template <typename Record>
-std::int64_t gathered_id(const Record& record) {
-    if constexpr (std::is_same_v<Record, GatheredParticle>) {
-        return record.id;
-    } else {
-        return record.particle.id;
-    }
-}
-
-template <typename Record>
-void place_gathered(Particles& into, const Record& record) {
-    const GatheredParticle* g = nullptr;
-    if constexpr (std::is_same_v<Record, GatheredParticle>) {
-        g = &record;
-    } else {
-        g = &record.particle;
-    }
-    const auto slot = static_cast<std::size_t>(g->id);
-    into.x[slot] = g->x;
-    into.y[slot] = g->y;
-    into.vx[slot] = g->vx;
-    into.vy[slot] = g->vy;
-    into.rho[slot] = g->rho;
-    into.p[slot] = g->p;
-    into.id[slot] = g->id;
-    if constexpr (!std::is_same_v<Record, GatheredParticle>) {
-        into.ax[slot] = record.ax;
-        into.ay[slot] = record.ay;
-    }
-}
-
-}  // namespace
-
 // Placed by id into `id_range` slots, then closed up over the ids that are gone (particles a
 // run excluded): id order in one pass, with no sort.
-template <typename Record>
-Particles HaloExchange::gather_as(const Particles& particles, std::size_t global_count, std::size_t id_range) const {
+Particles HaloExchange::gather(const Particles& particles, std::size_t global_count, std::size_t id_range,
+                               bool with_state) const {
+    const std::vector<CarriedField> none;
+    const std::vector<CarriedField>& extras = with_state ? carried_ : none;
     Particles gathered;
     std::vector<std::uint8_t> present;
     std::size_t count = 0;
-    const auto place = [&](const Record& record) {
-        place_gathered(gathered, record);
-        present[static_cast<std::size_t>(gathered_id(record))] = 1;
+    const auto place = [&](const GatheredParticle& g, const double* extra) {
+        const auto slot = static_cast<std::size_t>(g.id);
+        place_record(gathered, slot, g, extras, extra);
+        present[slot] = 1;
         ++count;
     };
     const auto start = [&] {
         gathered.resize(id_range);
         present.assign(id_range, 0);
     };
+    const auto record = [&particles](std::size_t i) {
+        return GatheredParticle{particles.x[i],   particles.y[i], particles.vx[i], particles.vy[i],
+                                particles.rho[i], particles.p[i], particles.id[i]};
+    };
     if (comm_.size() == 1) {  // no bytes to pack for a rank that gathers from itself
         start();
-        for (std::size_t i = 0; i < particles.size(); ++i) place(gathered_record<Record>(particles, i));
-    } else {
-        std::vector<Record> mine;
-        mine.reserve(owned_count_);
+        std::vector<double> extra(extras.size());
         for (std::size_t i = 0; i < particles.size(); ++i) {
-            if (owned_[i]) mine.push_back(gathered_record<Record>(particles, i));
+            for (std::size_t e = 0; e < extras.size(); ++e) extra[e] = (particles.*extras[e])[i];
+            place(record(i), extra.data());
         }
-        const auto all = gather_records<Record>(comm_, mine);
+    } else {
+        Bytes mine;
+        mine.reserve(owned_count_ * (sizeof(GatheredParticle) + extras.size() * sizeof(double)));
+        for (std::size_t i = 0; i < particles.size(); ++i) {
+            if (owned_[i]) append_with_extras(mine, record(i), particles, i, extras);
+        }
+        const std::vector<Bytes> all = comm_.gather_to_root(std::move(mine));
         if (comm_.rank() != 0) return gathered;
         start();
-        for (const auto& from : all) {
-            for (const Record& record : from) place(record);
-        }
+        for (const Bytes& from : all) for_each_with_extras<GatheredParticle>(from, extras.size(), place);
     }
     if (count != global_count) {
         throw std::logic_error("gathered " + std::to_string(count) + " particles of " + std::to_string(global_count));
@@ -324,12 +284,6 @@ Particles HaloExchange::gather_as(const Particles& particles, std::size_t global
         gathered.remove(gone);
     }
     return gathered;
-}
-
-Particles HaloExchange::gather(const Particles& particles, std::size_t global_count, std::size_t id_range,
-                               bool with_accelerations) const {
-    return with_accelerations ? gather_as<GatheredState>(particles, global_count, id_range)
-                              : gather_as<GatheredParticle>(particles, global_count, id_range);
 }
 
 }  // namespace sph

@@ -16,7 +16,7 @@ Simulation::Simulation(const Scene& scene, Comm& comm, const Threading& threadin
       grid_(support_radius(scene), scene.box),
       bands_(threading),
       balancer_(comm, grid_.domain_columns(), grid_.domain_rows()),
-      halo_(comm, scene.stepping.scheme == Scheme::second_order),
+      halo_(comm, scene.stepping.scheme == Scheme::second_order, carries_density(scene)),
       accelerations_(scene_),
       walls_(walls_of(scene)),
       controller_(scene),
@@ -47,7 +47,7 @@ Simulation::Simulation(const Scene& scene, Comm& comm, const Threading& threadin
         particles_.vy.push_back(scene_.particles.velocity[1]);
         particles_.id.push_back(static_cast<std::int64_t>(id));
     }
-    for (auto* field : {&particles_.rho, &particles_.p, &particles_.ax, &particles_.ay}) {
+    for (auto* field : {&particles_.rho, &particles_.p, &particles_.ax, &particles_.ay, &particles_.rho_offset}) {
         field->assign(particles_.size(), 0.0);
     }
     halo_.own_all(particles_.size());
@@ -63,6 +63,8 @@ Simulation::Simulation(const Scene& scene, Comm& comm, const Threading& threadin
         // The consistent model's mass gives the resting bulk rho0 (consistent_model.hpp).
         mass_ = *lattice_mass;
         prepare_neighbours(mass_);
+        model_.start_at_rest_density(particles_);
+        model_.pressures(particles_, mass_, bands_.threading());
     } else {
         // Mass rescaling: densities with m = 1, then m = N rho0 / sum rho over the owned particles,
         // summed exactly so that the result does not depend on the order or the number of ranks.
@@ -162,7 +164,10 @@ void Simulation::prepare_neighbours(double mass, bool balance) {
         auto timer = timers_.time(stage_.bin);
         // Densities and pressures are computed next; accelerations by the forces, but the
         // second-order scheme's prediction reads the step before's.
-        grid_.bin(particles_, halo_.kept_slots(), {.density_and_pressure = false, .accelerations = predict_velocities_},
+        grid_.bin(particles_, halo_.kept_slots(),
+                  {.density_and_pressure = false,
+                   .accelerations = predict_velocities_,
+                   .density_offset = carries_density(scene_)},
                   bands_.threading());
         halo_.plan(particles_.size(), grid_, balancer_.blocks());
     }
@@ -233,6 +238,7 @@ void Simulation::integrate(double dt) {
     {
         auto timer = timers_.time(stage_.integrate);
         kick(particles_, kick_dt, bands_.threading());
+        model_.advance_densities(particles_, dt, bands_.threading());
     }
     {
         auto timer = timers_.time(stage_.walls);
@@ -267,7 +273,9 @@ void Simulation::exclude_escaped() {
         }
         excluded_.id.push_back(particles_.id[k]);
     }
-    for (auto* field : {&excluded_.rho, &excluded_.p, &excluded_.ax, &excluded_.ay}) field->assign(excluded_.size(), 0.0);
+    for (auto* field : {&excluded_.rho, &excluded_.p, &excluded_.ax, &excluded_.ay, &excluded_.rho_offset}) {
+        field->assign(excluded_.size(), 0.0);
+    }
     std::int64_t total[] = {count};
     comm_.sum_all(total);
     excluded_last_step_ = static_cast<long>(total[0]);
@@ -305,7 +313,7 @@ void Simulation::keep_good_state() {
     const bool one_rank = comm_.size() == 1;
     copy_owned(particles_, one_rank ? nullptr : &halo_.owned_slots(), halo_.owned_count(),
                predict_velocities_ ? &previous_ax_ : nullptr, predict_velocities_ ? &previous_ay_ : nullptr,
-               good_.particles, bands_.threading());
+               carries_density(scene_) ? &particles_.rho_offset : nullptr, good_.particles, bands_.threading());
     good_.particle_count = global_count_;
     good_.mass = mass_;
     good_.stepping = controller_.state();
@@ -340,7 +348,7 @@ void Simulation::restore(const Snapshot& state) {
 
 Snapshot Simulation::whole_state() const {
     Snapshot whole;
-    whole.particles = halo_.gather(particles_, global_count_, id_range_, predict_velocities_);
+    whole.particles = halo_.gather(particles_, global_count_, id_range_, /*with_state=*/true);
     whole.particle_count = global_count_;
     whole.mass = mass_;
     whole.stepping = controller_.state();
@@ -369,6 +377,7 @@ void Simulation::resume(const Snapshot& whole) {
         share.id.push_back(all.id[k]);
         share.ax.push_back(predict_velocities_ ? all.ax[k] : 0.0);
         share.ay.push_back(predict_velocities_ ? all.ay[k] : 0.0);
+        share.rho_offset.push_back(all.rho_offset[k]);
     }
     share.rho.assign(share.size(), 0.0);
     share.p.assign(share.size(), 0.0);

@@ -5,8 +5,8 @@
 namespace sph {
 
 void copy_owned(const Particles& from, const std::vector<std::uint8_t>* owned, std::size_t owned_count,
-                const std::vector<double>* ax, const std::vector<double>* ay, Particles& into,
-                const Threading& threading) {
+                const std::vector<double>* ax, const std::vector<double>* ay, const std::vector<double>* rho_offset,
+                Particles& into, const Threading& threading) {
     if (owned == nullptr) {
         // Every step keeps the state: at 10^6 particles, 40 to 56 MB, shared among the threads.
         into.resize(from.size());
@@ -23,6 +23,7 @@ void copy_owned(const Particles& from, const std::vector<std::uint8_t>* owned, s
                 copy(*ax, into.ax);
                 copy(*ay, into.ay);
             }
+            if (rho_offset != nullptr) copy(*rho_offset, into.rho_offset);
         });
         return;
     }
@@ -39,6 +40,7 @@ void copy_owned(const Particles& from, const std::vector<std::uint8_t>* owned, s
             into.ax[k] = (*ax)[i];
             into.ay[k] = (*ay)[i];
         }
+        if (rho_offset != nullptr) into.rho_offset[k] = (*rho_offset)[i];
         ++k;
     }
 }

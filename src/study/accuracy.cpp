@@ -12,6 +12,7 @@
 
 #include "sph/render/chart.hpp"
 #include "sph/study/accuracy_findings.hpp"
+#include "sph/study/accuracy_parts.hpp"
 #include "sph/study/study.hpp"
 
 namespace sph::study {
@@ -22,12 +23,6 @@ namespace fs = std::filesystem;
 std::vector<std::string> with(std::vector<std::string> overrides, const std::vector<std::string>& more) {
     overrides.insert(overrides.end(), more.begin(), more.end());
     return overrides;
-}
-
-void log_point(const Point& p) {
-    std::fprintf(stderr, "  %-22s %-13s %-9s %-12s %-9.4g error %-10.4g %8.2f s %s\n", p.study.c_str(), p.scheme.c_str(),
-                 p.mode.c_str(), p.scene.c_str(), p.resolution, p.error, p.result.wall_seconds,
-                 p.result.stable ? "" : p.result.failure.substr(0, 60).c_str());
 }
 
 // Time convergence: RMS position error at T against a run with the smallest dt / 64.
@@ -147,49 +142,6 @@ void surge_front(const SurgeData& data, const std::vector<double>& resolutions, 
 // line through the layers) over -rho0 g: 1 for a hydrostatic profile; and how far E_p still swings
 // after the first second. At the coursework's spacing s = h for three h, and at s = h / 2 and
 // h / 3 (more neighbours in the kernel).
-using Layers = std::map<long, std::pair<double, double>>;  // layer -> (sum of p, count)
-
-// Adds the particles' pressures to their layers; returns the highest particle's height [m].
-double add_to_layers(const Particles& all, double spacing, Layers& layers) {
-    double top = 0;
-    for (std::size_t i = 0; i < all.size(); ++i) {
-        auto& layer = layers[std::lround(all.y[i] / spacing)];
-        layer.first += all.p[i];
-        layer.second += 1;
-        top = std::max(top, all.y[i]);
-    }
-    return top;
-}
-
-// The RMS error of the layers' mean pressures against rho0 g (H - y) over rho0 g H, and the
-// interior gradient over -rho0 g.
-std::array<double, 2> profile_error(const Layers& layers, double H, double spacing, double rho0, double g) {
-    double sum = 0, sy = 0, sp = 0, syy = 0, syp = 0, n = 0;
-    for (const auto& [index, layer] : layers) {
-        const double y = static_cast<double>(index) * spacing, mean = layer.first / layer.second;
-        sum += std::pow(mean - rho0 * g * (H - y), 2);
-        // The interior: away from the floor and the free surface by two layers.
-        if (y < 2.5 * spacing || y > H - 2.5 * spacing) continue;
-        sy += y, sp += mean, syy += y * y, syp += y * mean, n += 1;
-    }
-    const double error = std::sqrt(sum / static_cast<double>(layers.size())) / (rho0 * g * H);
-    return {error, n >= 2 ? (n * syp - sy * sp) / (n * syy - sy * sy) / (-rho0 * g) : NAN};
-}
-
-std::array<double, 2> tank_profile(const Particles& all, double spacing, double rho0, double g) {
-    Layers layers;
-    const double top = add_to_layers(all, spacing, layers);
-    return profile_error(layers, top + spacing / 2, spacing, rho0, g);
-}
-
-// A tank row's last columns, the run's largest density deviation and wall time; and the point, logged.
-void end_row(Row row, const Point& p, std::vector<Row>& rows) {
-    row.push_back(number(p.result.proxies.max_density_deviation, 3));
-    row.push_back(number(p.result.wall_seconds, 3));
-    rows.push_back(std::move(row));
-    log_point(p);
-}
-
 void resting_tank(const std::vector<TankCase>& cases, AccuracyFindings& findings, std::vector<Row>& rows) {
     constexpr auto times = TankFindings::times;
     for (const TankCase& layout : cases) {
@@ -226,88 +178,6 @@ void resting_tank(const std::vector<TankCase>& cases, AccuracyFindings& findings
         row.push_back(tank.stable ? number(100 * tank.potential_swing, 2) + " %" : "-");
         end_row(std::move(row), p, rows);
         findings.tanks.push_back(tank);
-        findings.points.push_back(std::move(p));
-    }
-}
-
-// The resting tank in the consistent model: 0.3 m wide and 0.2 m deep on walls of dummy particles,
-// water's viscosity and alpha = 0.1, in fixed steps of 0.15 of the acoustic limit; the profile's
-// error as the coursework tank's, at 1, 2 and 3 s, and over the last second: the pressures of
-// samples every 0.01 s averaged layer by layer, which averages out the acoustic breathing that the
-// start from a uniform density sets off and the artificial viscosity damps only slowly.
-void consistent_tank(const std::vector<double>& resolutions, AccuracyFindings& findings, std::vector<Row>& rows) {
-    constexpr auto times = ConsistentTankFindings::times;
-    for (const double h : resolutions) {
-        const Scene scene = load_scene("dam-break", {"--model", "consistent", "--walls", "dummy-particles", "--box",
-                                                     "0 0.3 0 0.5", "--block", "0 0.3 0 0.2", "--h", number(h, 17),
-                                                     "--noise", "0", "--mu", "0.001", "--alpha", "0.1", "--dt",
-                                                     number(1e-4 * h / 0.01, 17), "--T", number(times.back(), 17)});
-        ConsistentTankFindings tank{h};
-        tank.error.fill(NAN);
-        Layers last_second;
-        double tops = 0, samples = 0, next_sample = times.back() - 1.0;
-        const auto sample = [&](const Simulation& s) {
-            for (std::size_t k = 0; k < times.size(); ++k) {
-                if (std::abs(s.time() - times[k]) > 1e-9) continue;
-                tank.error[k] = tank_profile(s.gather(), h, scene.params.rho0, scene.params.g)[0];
-            }
-            if (s.time() >= next_sample - 1e-9) {
-                tops += add_to_layers(s.gather(), h, last_second);
-                samples += 1;
-                next_sample += 0.01;
-            }
-        };
-        Point p{"resolution: consistent tank", "tank, consistent model", scheme_names[0], "fixed", h, {}, NAN};
-        p.result = run_scene(scene, sample);
-        tank.stable = p.result.stable;
-        tank.particles = p.result.final_state.size();
-        if (tank.stable) {
-            tank.averaged_error =
-                profile_error(last_second, tops / samples + h / 2, h, scene.params.rho0, scene.params.g)[0];
-            p.error = tank.averaged_error;
-        }
-        Row row = {number(h, 3), std::to_string(tank.particles)};
-        for (const double error : tank.error) row.push_back(number(error, 3));
-        row.push_back(number(p.error, 3));
-        end_row(std::move(row), p, rows);
-        findings.consistent_tanks.push_back(tank);
-        findings.points.push_back(std::move(p));
-    }
-}
-
-// The consistent model's energy without any dissipation: a noisy drop in free space with the
-// pressure force alone (mu = alpha = 0, no walls, no gravity), whose E_k + the stored elastic
-// energy the semi-discrete model conserves exactly. At every step the energy at the whole step
-// before: the densities after step n are those of x^(n-1), and the mean of the half-step
-// velocities around it gives v^(n-1) to second order. The error is the largest |E - E(0)|.
-void consistent_energy(const std::vector<double>& steps, AccuracyFindings& findings, std::vector<Row>& rows) {
-    for (const double dt : steps) {
-        const Scene scene = load_scene("droplet", {"--model", "consistent", "--walls", "none", "--terms", "pressure",
-                                                   "--alpha", "0", "--noise", "0.2", "--c0", "20", "--T", "0.02",
-                                                   "--dt", number(dt, 17)});
-        double initial = NAN, largest = 0;
-        std::vector<double> vx, vy;
-        const auto sample = [&](const Simulation& s) {
-            const Particles all = s.gather();
-            if (s.steps_done() == 0) {
-                initial = s.energies().kinetic + s.elastic_energy();
-            } else if (s.steps_done() > 1) {
-                double kinetic = 0;
-                for (std::size_t i = 0; i < all.size(); ++i) {
-                    const double ux = 0.5 * (all.vx[i] + vx[i]), uy = 0.5 * (all.vy[i] + vy[i]);
-                    kinetic += 0.5 * s.mass() * (ux * ux + uy * uy);
-                }
-                largest = std::max(largest, std::abs(kinetic + s.elastic_energy() - initial));
-            }
-            vx = all.vx, vy = all.vy;
-        };
-        Point p{"energy: consistent model", "droplet, inviscid, consistent model", scheme_names[0], "fixed", dt, {}, NAN};
-        p.result = run_scene(scene, sample);
-        if (p.result.stable) p.error = largest;
-        log_point(p);
-        findings.consistent_energy.push_back({dt, p.error, initial});
-        rows.push_back({number(dt, 4), std::to_string(p.result.steps), number(p.error, 3),
-                        number(p.error / initial, 3), number(p.result.wall_seconds, 3)});
         findings.points.push_back(std::move(p));
     }
 }
@@ -444,8 +314,8 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
                             "wall [s]"},
                            tank_rows) +
             "\n";
-    page += "Resting tank in the consistent model (0.3 m wide, 0.2 m deep, walls of dummy particles, water's "
-            "viscosity, alpha = 0.1, fixed dt = 1e-4 h / 0.01 s): layer-averaged pressure against rho0 g (H - y), RMS "
+    page += "Resting tank in the consistent model (0.3 m wide, 0.2 m deep, walls of dummy particles, continuity "
+            "density with delta = 0.1, water's viscosity, alpha = 0.1, fixed dt = 1e-4 h / 0.01 s): layer-averaged pressure against rho0 g (H - y), RMS "
             "over the layers over rho0 g H, at 1, 2 and 3 s and of the layers' pressures averaged over samples every 0.01 s "
             "from 2 to 3 s:\n\n" +
             markdown_table({"h = spacing [m]", "particles", "RMS error / (rho0 g H) at 1 s", "at 2 s", "at 3 s",
@@ -453,7 +323,7 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
                            consistent_tank_rows) +
             "\n";
     page += "Energy of the consistent model without dissipation (the droplet with 20 % noise in free space, "
-            "pressure force only, c0 = 20 m/s, to 0.02 s): the largest |E - E(0)| of E = E_k + the stored elastic "
+            "summation density, pressure force only, c0 = 20 m/s, to 0.02 s): the largest |E - E(0)| of E = E_k + the stored elastic "
             "energy at whole steps:\n\n" +
             markdown_table({"dt [s]", "steps", "largest |E - E(0)| [J/m]", "over E(0)", "wall [s]"},
                            consistent_energy_rows) +

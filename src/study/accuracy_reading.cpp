@@ -201,7 +201,8 @@ std::string surge_and_tank_reading(const AccuracyFindings& f) {
             orders.push_back(std::log(energy[k].error / energy[k + 1].error) / std::log(energy[k].dt / energy[k + 1].dt));
         }
         const auto [lo, hi] = std::minmax_element(orders.begin(), orders.end());
-        text += "- **Energy, consistent model.** Without viscosity, artificial viscosity or walls, the largest error of "
+        text += "- **Energy, consistent model.** Without viscosity, artificial viscosity or walls, in summation density "
+                "(whose noisy start stores energy; continuity density starts the drop at rest), the largest error of "
                 "E_k + the stored elastic energy falls from " + number(100 * energy.front().error / energy.front().initial, 2) +
                 " % at dt = " + number(energy.front().dt, 3) + " s to " +
                 number(100 * energy.back().error / energy.back().initial, 2) + " % at dt = " + number(energy.back().dt, 3) +
@@ -216,13 +217,15 @@ std::string surge_and_tank_reading(const AccuracyFindings& f) {
     }
     if (!consistent.empty()) {
         const auto& tanks = f.consistent_tanks;
-        bool falls = tanks.size() > 1;
+        bool falls = tanks.size() > 1, grows = tanks.size() > 1;
         for (std::size_t k = 1; k < tanks.size(); ++k) {
-            falls = falls && tanks[k].stable && tanks[k - 1].stable && tanks[k].averaged_error < tanks[k - 1].averaged_error;
+            const bool both = tanks[k].stable && tanks[k - 1].stable;
+            falls = falls && both && tanks[k].averaged_error < tanks[k - 1].averaged_error;
+            grows = grows && both && tanks[k].averaged_error > tanks[k - 1].averaged_error;
         }
-        text += "- **Resting tank, consistent model.** On walls of dummy particles its profile, averaged from 2 to 3 s, "
-                "misses ρ0 g (H − y) by " + consistent + " of ρ0 g H" + (falls ? ", falling with resolution" : "") +
-                ".\n";
+        text += "- **Resting tank, consistent model.** On walls of dummy particles, with continuity density and "
+                "δ = 0.1, its profile, averaged from 2 to 3 s, misses ρ0 g (H − y) by " + consistent + " of ρ0 g H" +
+                (falls ? ", falling with resolution" : grows ? ", growing with resolution" : "") + ".\n";
     }
     return text;
 }

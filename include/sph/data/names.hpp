@@ -39,6 +39,11 @@ struct Names<WallSlip> {
         {{WallSlip::free_slip, "free-slip"}, {WallSlip::no_slip, "no-slip"}}};
 };
 template <>
+struct Names<DensityMode> {
+    static constexpr std::array<Word<DensityMode>, 2> words{
+        {{DensityMode::continuity, "continuity"}, {DensityMode::summation, "summation"}}};
+};
+template <>
 struct Names<DtMode> {
     static constexpr std::array<Word<DtMode>, 2> words{{{DtMode::fixed, "fixed"}, {DtMode::adaptive, "adaptive"}}};
 };

@@ -18,6 +18,8 @@ namespace sph {
 struct Carried {
     bool density_and_pressure = true;
     bool accelerations = true;
+    /// Only a run of continuity density has the field (Particles::rho_offset) to carry.
+    bool density_offset = false;
 };
 
 /// The smallest and largest coordinates of a set of particles [m]; lowest above highest when the
@@ -43,6 +45,9 @@ struct Particles {
     std::vector<double> rho;     ///< density [kg/m^3]
     std::vector<double> p;       ///< pressure [Pa]
     std::vector<double> ax, ay;  ///< acceleration [m/s^2]
+    /// Continuity density (DensityMode::continuity): rho minus the kernel sum [kg/m^3], the part
+    /// of the density the particle carries (fluid_model.hpp); 0 otherwise.
+    std::vector<double> rho_offset;
     std::vector<std::int64_t> id;
 
     std::size_t size() const { return x.size(); }

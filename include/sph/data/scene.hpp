@@ -31,6 +31,15 @@ enum class WallSlip {
     no_slip,    ///< the fluid's velocity mirrored in the walls (Adami, Hu & Adams 2012, eq. 22)
 };
 
+/// How the consistent model knows a particle's density.
+enum class DensityMode {
+    /// The continuity equation, whose diffusive term delta can smooth it (delta-SPH): every particle
+    /// starts at rho0, a particle of the free surface too.
+    continuity,
+    /// The kernel sum of the particles around, short of rho0 at a free surface (pressure held at 0 there).
+    summation,
+};
+
 /// Which physics the step computes.
 enum class Model {
     coursework,  ///< model.md, to the bit: the default
@@ -47,6 +56,10 @@ struct ConsistentParams {
     /// Added to every pressure [Pa]: a positive one keeps the particles of a confined flow apart.
     double background_pressure = 0.0;
     WallSlip wall_slip = WallSlip::free_slip;
+    DensityMode density = DensityMode::continuity;
+    /// The delta-SPH density diffusion (Molteni & Colagrossi 2009) [-]; 0 constructs none. Only with
+    /// continuity density; the scene reader sets 0 for density = summation unless delta is given.
+    double delta = 0.1;
 };
 
 /// round(T / dt): the number of steps a run takes.

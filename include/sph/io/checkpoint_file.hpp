@@ -25,7 +25,7 @@
 
 namespace sph {
 
-constexpr std::uint32_t checkpoint_version = 1;
+constexpr std::uint32_t checkpoint_version = 2;  // 2: the density offsets of continuity density
 
 struct Checkpoint {
     /// The scene as resolved, key by key (scene_fingerprint).

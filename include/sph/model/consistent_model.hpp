@@ -35,6 +35,16 @@ inline double support_radius(const Scene& scene) {
     return scene.model == Model::consistent ? 2.0 * smoothing_length(scene) : scene.params.h;
 }
 
+/// Whether the particles carry a density of their own: the consistent model's continuity density
+/// (Particles::rho_offset, fluid_model.hpp).
+inline bool carries_density(const Scene& scene) {
+    return scene.model == Model::consistent && scene.consistent.density == DensityMode::continuity;
+}
+/// Whether the step diffuses that density (delta-SPH, consistent_terms.hpp).
+inline bool diffuses_density(const Scene& scene) {
+    return carries_density(scene) && scene.consistent.delta > 0;
+}
+
 /// The consistent model's speed of sound [m/s]: the scene's c0, or, when 0, ten times the largest
 /// speed the scene can reach by falling (from its highest particle to the floor's wall line) or
 /// is thrown with, so that the density varies by about 1 % (Monaghan 1994: Mach 0.1); at least
@@ -81,6 +91,13 @@ struct WendlandKernel {
 /// spacing s the density rho0 by the kernel sum: rho0 / sum over the lattice of W. Independent of
 /// the scene's particles, so the resting bulk starts at rho0 and the free surface lower.
 double lattice_mass(const WendlandKernel& kernel, double spacing, double rho0);
+/// The mass per particle [kg per m of depth] for which the symmetric pressure force of a linear
+/// pressure on that lattice is the exact gradient: rho0 / (C sum over the lattice of (1 - q)^3 y^2).
+/// It is 2.7 % above rho0 s^2 and 3.8 % above lattice_mass at 1.3 spacings per smoothing length
+/// (the lattice's quadrature of the kernel and of its gradient's moment differ). Continuity density
+/// starts every particle at rho0 whatever the mass, so there the mass is chosen for the forces:
+/// with lattice_mass, a resting tank's pressure grows 4 % faster with depth than rho0 g.
+double gradient_lattice_mass(const WendlandKernel& kernel, double spacing, double rho0);
 
 /// Tait's equation of state (Batchelor 1967; Monaghan 1994, eq. 3.4) with gamma = 7:
 ///   p = B ((rho / rho0)^7 - 1) + p_b,   B = c0^2 rho0 / 7,

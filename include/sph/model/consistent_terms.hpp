@@ -81,6 +81,53 @@ private:
     double smoothing_, softening_, strength_, scale_;
 };
 
+/// The delta-SPH density diffusion (Molteni & Colagrossi 2009, "A simple procedure to improve the
+/// pressure evaluation in hydrodynamic context using the SPH", Comput. Phys. Commun. 180, 861-872,
+/// eq. 9): drho_i/dt gains delta l c0 sum_j psi_ij . grad_i W V_j with psi_ij = 2 (rho_j - rho_i)
+/// r_ji / (r^2 + 0.01 l^2), l the smoothing length. With grad_i W = -C (1 - q)^3 r_ij that is
+/// 2 delta l c0 C sum_j (rho_j - rho_i) (1 - q)^3 r^2 / (r^2 + 0.01 l^2) V_j: a diffusion of the
+/// density that damps the acoustic noise of the continuity equation's pressure and conserves mass.
+/// Under gravity the difference is taken from the hydrostatic one (Fourtakas, Dominguez, Vacondio
+/// & Rogers 2019, Comput. Fluids 190, 346-361, eq. 8, to first order in rho0 g dy / B:
+/// rho0 g (y_i - y_j) / c0^2): without it, the particles of a free surface, whose neighbours all lie
+/// below and are denser, gain density a resting tank has not (measured: its deepest rows' pressure
+/// 10 % low after 2 s).
+class DensityDiffusion {
+public:
+    static constexpr unsigned bit = term_count + 1;  // not a word of `terms`: set by the scene's delta
+    static constexpr bool pairwise = true;
+    static constexpr bool changes_density = true;
+    explicit DensityDiffusion(const TermContext& context)
+        : softening_(0.01 * 0.25 * context.kernels.h * context.kernels.h),
+          hydrostatic_(context.scene.terms.has(Term::gravity)
+                           ? context.params.rho0 * context.params.g /
+                                 (resolved_sound_speed(context.scene) * resolved_sound_speed(context.scene))
+                           : 0.0),
+          scale_(2.0 * context.scene.consistent.delta * 0.5 * context.kernels.h * resolved_sound_speed(context.scene) *
+                 WendlandKernel(context.kernels.h).gradient_coefficient) {}
+
+    struct Sum {
+        double value = 0.0;
+    };
+    struct Own {
+        double rho, volume;
+    };
+    Own own(std::uint32_t i, const PairFields& f) const { return {f.rho[i], f.volume[i]}; }
+    void add(Sum& on_i, Sum& on_j, const Own& i, const Own& j, const PairGeometry& g) const {
+        const double shape = WendlandKernel::gradient_shape(g.q) * g.r2 / (g.r2 + softening_);
+        // j's is the exact negation: dy and the density difference change sign.
+        const double difference = (j.rho - i.rho - hydrostatic_ * g.dy) * shape;
+        on_i.value += difference * j.volume;
+        on_j.value -= difference * i.volume;
+    }
+    void apply(const Sum& sum, const Own&, double, std::uint32_t, Force& force) const {
+        force.density += scale_ * sum.value;
+    }
+
+private:
+    double softening_, hydrostatic_, scale_;
+};
+
 /// The laminar viscosity of the physical mu (Morris, Fox & Zhu 1997, eq. 8):
 /// a_i = sum_j m (mu_i + mu_j) r_ij . grad_i W / (rho_i rho_j (r^2 + 0.01 l^2)) v_ij, which with
 /// a constant mu is the force density -2 mu sum_j (m / rho_j) C (1 - q)^3 r^2 / (r^2 + 0.01 l^2) v_ij.

@@ -22,16 +22,26 @@ public:
     /// For `scene` with its speed of sound resolved (with_resolved_sound_speed).
     explicit FluidModel(const Scene& scene);
 
-    /// The consistent model's mass, from the lattice (lattice_mass); none in the coursework model,
+    /// The consistent model's mass, from the lattice (lattice_mass, or gradient_lattice_mass with
+    /// continuity density); none in the coursework model,
     /// whose mass the densities at m = 1 set (model.md, "Before the first step").
     std::optional<double> lattice_mass() const;
 
     /// Step 1 for particles in the grid's order: densities, with the walls' terms, and the pairs.
+    /// With continuity density, each particle's density is the kernel sum plus its rho_offset.
     void densities(Particles& particles, const CellGrid& grid, RowBands& bands, double mass);
     /// Step 2: pressures from the densities, and the volumes (and m p / rho^2) the terms read.
     void pressures(Particles& particles, double mass, const Threading& threading);
 
-    PairInputs pair_inputs(double mass) const { return {volume_, pressure_term_, mass}; }
+    /// Continuity density, after the first densities: every particle starts at rho0, carrying
+    /// what its kernel sum lacks (a particle of the free surface, most).
+    void start_at_rest_density(Particles& particles) const;
+    /// After the forces of a step of dt [s]: the density diffusion's change of each particle's own part.
+    void advance_densities(Particles& particles, double dt, const Threading& threading) const;
+
+    PairInputs pair_inputs(double mass) {
+        return {volume_, pressure_term_, mass, diffuses_ ? density_rate_.data() : nullptr};
+    }
     /// The walls' fields for this step's forces, extrapolated from the fluid's pressures and the
     /// velocities (vx, vy) the viscous terms use; null without walls of dummy particles.
     const WallInputs* wall_inputs(const Particles& particles, const double* vx, const double* vy, double mass);
@@ -45,7 +55,8 @@ private:
     double spacing_;
     std::optional<BoundaryParticles> boundary_;  // walls = dummy-particles
     std::optional<WallInputs> walls_;
-    std::vector<double> volume_, pressure_term_;
+    bool carries_density_, diffuses_;
+    std::vector<double> volume_, pressure_term_, density_rate_;
 };
 
 }  // namespace sph

@@ -14,11 +14,13 @@
 namespace sph {
 
 /// What the pair terms read beside the particles' own fields: the volumes m / rho_j, the
-/// consistent model's m p / rho^2 (empty in the coursework model) and the mass.
+/// consistent model's m p / rho^2 (empty in the coursework model) and the mass; and where the
+/// density diffusion writes the density's rate [kg/m^3/s], one per particle (null without it).
 struct PairInputs {
     const std::vector<double>& volume;
     const std::vector<double>& pressure_term;
     double mass;
+    double* density_rate = nullptr;
 };
 
 /// Walls of dummy particles (boundary_particles.hpp): each fluid particle's wall partners and the

@@ -13,6 +13,7 @@
 //   Own own(i, fields) const;          what it reads of a particle once, for the pairs it is in
 //   void add(Sum& on_i, Sum& on_j, const Own& i, const Own& j, const PairGeometry&) const;  pair terms
 //   void apply(const Sum&, const Own&, rho_i, i, Force&) const;          the force on i
+//   static constexpr bool changes_density;  if present: it adds to Force::density, which the loop writes
 // `add` must give particle j exactly what a sum over j's own neighbours would add for i: the
 // pair's geometry seen from j is (-dx, -dy), whose products are the negated products, bit for bit.
 // Forces are added in the order of the model's list (pair_loop.cpp), whatever order the scene lists them in.
@@ -61,9 +62,11 @@ inline VelocityAndVolume velocity_and_volume(std::uint32_t i, const PairFields& 
     return {f.vx[i], f.vy[i], f.volume[i]};
 }
 
-/// A force density on one particle [N/m^3]: a_i = force / rho_i.
+/// A force density on one particle [N/m^3]: a_i = force / rho_i; and the rate its density changes
+/// by beyond the kernel sum's own change [kg/m^3/s] (the delta-SPH diffusion's, consistent_terms.hpp).
 struct Force {
     double x = 0.0, y = 0.0;
+    double density = 0.0;
 };
 
 /// Step 3: F^p_i = -sum_j (m / rho_j) (p_i + p_j) / 2 grad phi_p(r_ij).

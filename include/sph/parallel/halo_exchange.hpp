@@ -16,6 +16,9 @@
 
 namespace sph {
 
+/// A field of the particles' state that crosses between ranks with them.
+using CarriedField = std::vector<double> Particles::*;
+
 /// What this rank sent in the exchanges of particles and fields.
 struct ExchangeTraffic {
     long exchanges = 0;
@@ -29,7 +32,8 @@ class HaloExchange {
 public:
     /// `carry_accelerations`: the particles' accelerations cross with them (the second-order
     /// scheme's prediction needs last step's; otherwise they would be 40 % more bytes for nothing).
-    HaloExchange(Comm& comm, bool carry_accelerations);
+    /// `carry_density_offset`: so does Particles::rho_offset (continuity density).
+    HaloExchange(Comm& comm, bool carry_accelerations, bool carry_density_offset = false);
 
     /// Every slot of a store of `slots` particles is owned: before the first exchange, or after
     /// a state of owned particles was put back. Such owners are arbitrary: the next exchange
@@ -68,22 +72,18 @@ public:
     const std::vector<std::uint8_t>* counted_slots() const { return comm_.size() == 1 ? nullptr : &owned_; }
 
     /// Every rank's owned particles, `global_count` of them with ids below `id_range`, in id
-    /// order, on rank 0; empty on the others; accelerations only `with_accelerations` (zero
+    /// order, on rank 0; empty on the others; the carried fields only `with_state` (zero
     /// otherwise). Collective.
     Particles gather(const Particles& particles, std::size_t global_count, std::size_t id_range,
-                     bool with_accelerations = false) const;
+                     bool with_state = false) const;
 
     const ExchangeTraffic& traffic() const { return traffic_; }
 
 private:
     void count_sent(const std::vector<Bytes>& messages, bool to_all_ranks);
-    template <typename Record>
-    Particles gather_as(const Particles& particles, std::size_t global_count, std::size_t id_range) const;
-    template <typename Record>
-    void exchange_as(Particles& particles, const BlockDecomposition& blocks, const CellGrid& grid, bool every_rank);
 
     Comm& comm_;
-    bool carry_accelerations_;
+    std::vector<CarriedField> carried_;  // the state's fields that cross besides motion and id
     std::vector<std::uint8_t> owned_, keep_;
     std::size_t owned_count_ = 0;
     // The field exchange's partners: the blocks around this one when the store was binned.

@@ -17,9 +17,10 @@ namespace sph {
 
 struct Snapshot {
     /// This rank's owned particles, in any order: positions, velocities, ids and, in the
-    /// second-order scheme, the step before's accelerations, which its viscous prediction needs.
-    /// Densities and pressures are not kept (their arrays are only sized): they follow from the
-    /// positions, and Simulation::restore computes them again, to the same bits.
+    /// second-order scheme, the step before's accelerations, which its viscous prediction needs;
+    /// with continuity density, the densities' own parts (rho_offset). Densities and pressures are
+    /// not kept (their arrays are only sized): they follow from those, and Simulation::restore
+    /// computes them again, to the same bits.
     Particles particles;
     std::size_t particle_count = 0;  ///< over every rank (fewer than at the start after exclusions)
     double mass = 0.0;             ///< [kg per m of depth]
@@ -32,11 +33,11 @@ struct Snapshot {
 };
 
 /// Copies the positions, velocities and ids of the slots `owned` marks (all when null) of `from`
-/// into `into`, reusing its memory, with the accelerations (ax, ay) when given (the slots of
-/// `from`); the other arrays of `into` are only sized, not written. With every slot, the copy is
-/// shared among threads as `threading` allows.
+/// into `into`, reusing its memory, with the accelerations (ax, ay) and the density offsets when
+/// given (the slots of `from`); the other arrays of `into` are only sized, not written. With every
+/// slot, the copy is shared among threads as `threading` allows.
 void copy_owned(const Particles& from, const std::vector<std::uint8_t>* owned, std::size_t owned_count,
-                const std::vector<double>* ax, const std::vector<double>* ay, Particles& into,
-                const Threading& threading = {});
+                const std::vector<double>* ax, const std::vector<double>* ay, const std::vector<double>* rho_offset,
+                Particles& into, const Threading& threading = {});
 
 }  // namespace sph

@@ -3,6 +3,7 @@
 // accuracy tests): running a scene in this process, convergence orders, tables (CSV, markdown)
 // and the generated part of a docs page.
 
+#include <cmath>
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -42,6 +43,18 @@ double rms_distance(const Particles& a, const Particles& b);
 /// |y_n - (y0 - g dt^2 n^2 / 2)| over the steps [m]. Leap-frog with its half first kick is exact
 /// for a constant acceleration, so this is round-off.
 double free_fall_deviation(const std::string& scheme, double T = 0.3);
+
+/// The consistent model's energy without any dissipation: a drop with 20 % noise in free space with
+/// the pressure force alone (mu = alpha = 0, no walls, no gravity, c0 = 20 m/s, to T = 0.02 s), in
+/// summation density, whose uneven start stores elastic energy (continuity density starts every
+/// particle at rho0, at rest; its step conserves the same energy, with constant offsets). E_k +
+/// the stored elastic energy, which the semi-discrete model conserves exactly, at every whole step.
+struct InviscidEnergy {
+    double largest_error = NAN;  ///< the largest |E - E(0)| [J per m of depth]; NAN when unstable
+    double initial = NAN;        ///< E(0) [J per m of depth]
+    RunResult result;
+};
+InviscidEnergy inviscid_energy_error(double dt);
 
 /// Least-squares slope of log(error) against log(step): the observed order of convergence.
 double observed_order(const std::vector<double>& steps, const std::vector<double>& errors);
