@@ -43,6 +43,7 @@ add_library(sph_render
   src/png_file.cpp
   src/visual_outputs.cpp
   src/visual_pipeline.cpp
+  src/scene_style.cpp
   src/vtk_files.cpp
   src/vtp_series.cpp
 )

@@ -52,8 +52,6 @@ while read -r file; do
     for scheme in coursework second-order; do
       tag=$(echo "$scene" | tr / _)-$dt_mode-$scheme
       run "$tag-1" 1 --case "$file" --dt-mode "$dt_mode" --scheme "$scheme" --outputs energy positions
-      # Walls of dummy particles run on one rank only, for now (README, "What it does").
-      grep -q '^walls *= *dummy-particles' "$file" && continue
       for ranks in 2 3 4; do
         run "$tag-$ranks" "$ranks" --case "$file" --T "$short" --dt-mode "$dt_mode" --scheme "$scheme" \
           --outputs energy positions

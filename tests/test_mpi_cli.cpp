@@ -27,7 +27,8 @@ class IdenticalOnAnyNumberOfRanks : public MpiCli, public ::testing::WithParamIn
 TEST_P(IdenticalOnAnyNumberOfRanks, EnergyPositionAndDiagnosticsFiles) {
     const std::string scene = GetParam();
     const bool large = scene == "dam-break" || scene == "block-drop" || scene == "droplet";
-    const std::string T = large ? "0.3" : "0.5";
+    // The water column: the consistent model on walls of dummy particles, 2,000 steps.
+    const std::string T = scene == "water-column" ? "0.1" : large ? "0.3" : "0.5";
     for (int ranks = 1; ranks <= 4; ++ranks) {
         const fs::path out = dir_ / std::to_string(ranks);
         const Result result = run_on(ranks, {"--case", scene, "--T", T, "--outputs", "energy", "positions",
@@ -46,7 +47,7 @@ TEST_P(IdenticalOnAnyNumberOfRanks, EnergyPositionAndDiagnosticsFiles) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, IdenticalOnAnyNumberOfRanks,
                          ::testing::Values("one-particle", "two-particles", "three-particles", "four-particles",
-                                           "dam-break", "block-drop", "droplet"),
+                                           "dam-break", "block-drop", "droplet", "water-column"),
                          [](const auto& info) {
                              std::string name = info.param;
                              std::replace(name.begin(), name.end(), '-', '_');

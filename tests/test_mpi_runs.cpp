@@ -1,6 +1,6 @@
 // Whole runs on the ranks this program was started on (CTest runs it on 1 to 4), against a
 // one-rank run of the same scene inside each process: the same bits after every step, with
-// threads on every rank, in both models, and after a restored state.
+// threads on every rank, in both models, on walls of dummy particles, and after a restored state.
 // Collective tests: EXPECT, never ASSERT, wherever a return would leave other ranks waiting.
 #include <gtest/gtest.h>
 
@@ -64,21 +64,18 @@ TEST(Mpi, TheConsistentModelKeepsTheBitsOfOneRankWithThreads) {
     }
 }
 
-TEST(Mpi, WallsOfDummyParticlesRunOnOneRankAndAreRefusedOnMore) {
-    const Scene chosen = scene("dam-break", {"--model", "consistent", "--walls", "dummy-particles", "--T", "0.01"});
-    if (world->size() == 1) {
-        Simulation run(chosen, *world);
-        run.step();
-        EXPECT_EQ(run.steps_done(), 1);
-        return;
-    }
-    try {
-        Simulation run(chosen, *world);
-        ADD_FAILURE() << "accepted on " << world->size() << " ranks";
-    } catch (const BadInitialState& refused) {
-        if (world->rank() == 0) {
-            EXPECT_NE(std::string(refused.what()).find("runs on one rank"), std::string::npos);
-        }
+TEST(Mpi, WallsOfDummyParticlesKeepTheBitsOfOneRank) {
+    // A wall particle's pressure comes from fluid up to a support away, beyond the halo of a rank
+    // whose particles it pushes: the rank that owns its cell sends it. The dam break collapsing
+    // on the floor, whose walls every cut crosses, both slips, both schemes, with threads.
+    SerialComm serial;
+    const Threading threads{.threads = 2, .minimum_share = 1};
+    for (const auto& [slip, scheme] : {std::pair{"free-slip", "coursework"}, {"no-slip", "second-order"}}) {
+        const Scene chosen = scene("dam-break", {"--model", "consistent", "--walls", "dummy-particles", "--wall-slip",
+                                                 slip, "--mu", "0.001", "--T", "0.1", "--scheme", scheme});
+        Simulation parallel(chosen, *world, threads);
+        Simulation reference(chosen, serial);
+        expect_the_bits_of(parallel, reference, std::string("dam-break, dummy walls, ") + slip + ", " + scheme);
     }
 }
 

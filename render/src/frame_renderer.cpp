@@ -41,6 +41,19 @@ constexpr const char* disc_shader =
     "//VTK::Color::Impl\n"
     "if (dot(offsetVCVSOutput.xy, offsetVCVSOutput.xy) > 1.0) { discard; }\n";
 
+// The box the frame shows: the scene's, or the one round the walls' particles, a particle's
+// diameter h beyond their centres.
+Domain framed_box(const FrameStyle& style) {
+    Domain box = style.box;
+    for (const auto& [x, y] : style.wall_particles) {
+        box.x0 = std::min(box.x0, x - style.h);
+        box.x1 = std::max(box.x1, x + style.h);
+        box.y0 = std::min(box.y0, y - style.h);
+        box.y1 = std::max(box.y1, y + style.h);
+    }
+    return box;
+}
+
 }  // namespace
 
 double field_value(const Particles& particles, std::size_t i, ColorField field) {
@@ -63,6 +76,10 @@ struct FrameRenderer::Pipeline {
     vtkNew<vtkPointGaussianMapper> discs;
     vtkNew<vtkPolyDataMapper> dots;  // for discs a pixel across: see the constructor
     vtkNew<vtkActor> particles;
+    vtkNew<vtkPolyData> wall_cloud;  // walls of dummy particles: fixed, set once
+    vtkNew<vtkPointGaussianMapper> wall_discs;
+    vtkNew<vtkPolyDataMapper> wall_dots;
+    vtkNew<vtkActor> wall_particles;
     vtkNew<vtkPolyData> wall_band;
     vtkNew<vtkPolyDataMapper> wall_mapper;
     vtkNew<vtkActor> walls;
@@ -85,8 +102,9 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     p.values->SetName(std::string(to_string(style.field)).c_str());
     p.cloud->GetPointData()->SetScalars(p.values);
 
-    // Camera: parallel projection, the box where the layout puts it.
-    const Domain& box = style.box;
+    // Camera: parallel projection, the box where the layout puts it; with walls of dummy
+    // particles, the box round their layers, whose outer discs' edge the walls' band then meets.
+    const Domain box = framed_box(style);
     layout_ = lay_out_frame(style.width, style.height, box);
     const FrameLayout& layout = layout_;
     const double world_per_pixel = 1.0 / layout.pixels_per_metre;
@@ -105,17 +123,20 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     // time at 102,400 particles (25 against 52 ms rendered and read back, sph-bench-output):
     // llvmpipe rasterises a point for less than a splat's triangle.
     const double radius = std::max(0.5 * style.h, world_per_pixel);
-    vtkPolyDataMapper* particle_mapper = p.discs;
-    if (0.5 * style.h < world_per_pixel) {
-        particle_mapper = p.dots;
-        p.particles->GetProperty()->SetPointSize(2.0f);
-        p.particles->GetProperty()->LightingOff();
-    } else {
-        p.discs->SetSplatShaderCode(disc_shader);
-        p.discs->SetTriangleScale(1.0f);
-        p.discs->EmissiveOff();
-        p.discs->SetScaleFactor(radius);
-    }
+    const bool as_dots = 0.5 * style.h < world_per_pixel;
+    const auto draw_as_discs = [&](vtkPointGaussianMapper* discs, vtkPolyDataMapper* dots, vtkActor* actor) {
+        if (as_dots) {
+            actor->GetProperty()->SetPointSize(2.0f);
+            actor->GetProperty()->LightingOff();
+            return static_cast<vtkPolyDataMapper*>(dots);
+        }
+        discs->SetSplatShaderCode(disc_shader);
+        discs->SetTriangleScale(1.0f);
+        discs->EmissiveOff();
+        discs->SetScaleFactor(radius);
+        return static_cast<vtkPolyDataMapper*>(discs);
+    };
+    vtkPolyDataMapper* particle_mapper = draw_as_discs(p.discs, p.dots, p.particles);
     particle_mapper->SetInputData(p.cloud);
     particle_mapper->SetLookupTable(p.table);
     particle_mapper->SetScalarRange(p.table->GetRange());
@@ -138,6 +159,26 @@ FrameRenderer::FrameRenderer(const FrameStyle& style) : pipeline_(std::make_uniq
     p.renderer->SetUseFXAA(style.antialias);
 
     p.renderer->AddActor(p.walls);
+    if (!style.wall_particles.empty()) {
+        vtkNew<vtkPoints> points;
+        vtkNew<vtkCellArray> vertices;
+        for (const auto& [x, y] : style.wall_particles) {
+            const vtkIdType id = points->InsertNextPoint(x, y, 0.0);
+            vertices->InsertNextCell(1, &id);
+        }
+        p.wall_cloud->SetPoints(points);
+        p.wall_cloud->SetVerts(vertices);
+        vtkPolyDataMapper* mapper = draw_as_discs(p.wall_discs, p.wall_dots, p.wall_particles);
+        mapper->SetInputData(p.wall_cloud);
+        mapper->ScalarVisibilityOff();
+        p.wall_particles->SetMapper(mapper);
+        p.wall_particles->GetProperty()->SetColor(wall_particle_colour[0], wall_particle_colour[1],
+                                                  wall_particle_colour[2]);
+        p.wall_particles->GetProperty()->SetAmbient(1.0);
+        p.wall_particles->GetProperty()->SetDiffuse(0.0);
+        p.wall_particles->GetProperty()->SetSpecular(0.0);
+        p.renderer->AddActor(p.wall_particles);
+    }
     p.renderer->AddActor(p.particles);
     if (layout.decorated) add_decorations(layout);
 

@@ -35,10 +35,8 @@ BoundaryParticles::BoundaryParticles(const Domain& box, double spacing, double s
     add_points({{}, {}, false, box.x1, false}, box.y0 + spacing, box.y1, false,
                [&](double along, double depth) { return std::pair{box.x1 + depth, along}; });
     const std::size_t n = x_.size();
-    for (auto* field : {&weight_, &pressure_sum_, &weight_vx_, &weight_vy_, &vx_, &vy_, &p_, &rho_, &volume_,
-                        &pressure_term_}) {
-        field->assign(n, 0.0);
-    }
+    sums_.assign(sum_width * n, 0.0);
+    for (auto* field : {&vx_, &vy_, &p_, &rho_, &volume_, &pressure_term_}) field->assign(n, 0.0);
 }
 
 void BoundaryParticles::add_to_densities(Particles& fluid, const WendlandKernel& kernel, double mass) {
@@ -72,32 +70,38 @@ void BoundaryParticles::add_to_densities(Particles& fluid, const WendlandKernel&
     pairs_.first[n] = pairs_.partner.size();
 }
 
-void BoundaryParticles::extrapolate(const Particles& fluid, const double* vx, const double* vy,
-                                    const WendlandKernel& kernel, const TaitEquation& equation, double g,
-                                    double mass) {
-    for (auto* field : {&weight_, &pressure_sum_, &weight_vx_, &weight_vy_}) std::fill(field->begin(), field->end(), 0.0);
-    // Scattered from the fluid in its slot order: the same sums in the same order on any threads.
+void BoundaryParticles::sum_fluid(const Particles& fluid, const double* vx, const double* vy,
+                                  const WendlandKernel& kernel, double g) {
+    std::fill(sums_.begin(), sums_.end(), 0.0);
+    // Scattered from the fluid in its slot order, the global (cell, id) order on any rank: the
+    // same sums in the same order on any threads, and on the rank that owns the wall's cell.
     for (std::size_t i = 0; i + 1 < pairs_.first.size(); ++i) {
         for (std::size_t k = pairs_.first[i]; k < pairs_.first[i + 1]; ++k) {
             const std::uint32_t w = pairs_.partner[k];
             const double dx = x_[w] - fluid.x[i], dy = y_[w] - fluid.y[i];
             // The kernel's constant cancels in the ratios.
             const double weight = kernel.density_shape(dx * dx + dy * dy);
-            weight_[w] += weight;
+            double* sum = &sums_[sum_width * w];
+            sum[0] += weight;
             // (g - a_w) . r_wf rho_f with g = (0, -g) and walls at rest.
-            pressure_sum_[w] += (fluid.p[i] - g * dy * fluid.rho[i]) * weight;
-            weight_vx_[w] += vx[i] * weight;
-            weight_vy_[w] += vy[i] * weight;
+            sum[1] += (fluid.p[i] - g * dy * fluid.rho[i]) * weight;
+            sum[2] += vx[i] * weight;
+            sum[3] += vy[i] * weight;
         }
     }
+}
+
+void BoundaryParticles::set_fields(const TaitEquation& equation, double mass) {
     for (std::size_t w = 0; w < x_.size(); ++w) {
-        const bool wetted = weight_[w] > 0.0;
+        const double* sum = &sums_[sum_width * w];
+        const double weight = sum[0];
+        const bool wetted = weight > 0.0;
         // Held at 0 from below as the fluid's equation holds its pressures.
-        p_[w] = wetted ? std::max(pressure_sum_[w] / weight_[w], 0.0) : 0.0;
+        p_[w] = wetted ? std::max(sum[1] / weight, 0.0) : 0.0;
         rho_[w] = equation.density(p_[w]);
         // No-slip: the velocity that makes the mean of the wall's and the fluid's vanish at the wall.
-        vx_[w] = no_slip_ && wetted ? -weight_vx_[w] / weight_[w] : 0.0;
-        vy_[w] = no_slip_ && wetted ? -weight_vy_[w] / weight_[w] : 0.0;
+        vx_[w] = no_slip_ && wetted ? -sum[2] / weight : 0.0;
+        vy_[w] = no_slip_ && wetted ? -sum[3] / weight : 0.0;
         // Free slip: a zero volume removes the walls from the laminar viscosity, which reads it.
         volume_[w] = no_slip_ ? mass / rho_[w] : 0.0;
         pressure_term_[w] = mass * p_[w] / (rho_[w] * rho_[w]);
@@ -107,6 +111,11 @@ void BoundaryParticles::extrapolate(const Particles& fluid, const double* vx, co
 PairFields BoundaryParticles::fields(double mass) const {
     return {x_.data(), y_.data(), vx_.data(), vy_.data(), p_.data(), rho_.data(), volume_.data(), pressure_term_.data(),
             mass};
+}
+
+BoundaryParticles boundary_particles_of(const Scene& scene) {
+    return BoundaryParticles(scene.box, particle_spacing(scene), support_radius(scene),
+                             scene.consistent.wall_slip == WallSlip::no_slip);
 }
 
 }  // namespace sph

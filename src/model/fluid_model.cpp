@@ -16,7 +16,7 @@ FluidModel::FluidModel(const Scene& scene)
       carries_density_(carries_density(scene)),
       diffuses_(diffuses_density(scene)) {
     if (scene.walls == WallMode::dummy_particles) {
-        boundary_.emplace(scene.box, spacing_, support_radius(scene), scene.consistent.wall_slip == WallSlip::no_slip);
+        boundary_.emplace(boundary_particles_of(scene));
     }
 }
 
@@ -71,9 +71,12 @@ void FluidModel::pressures(Particles& particles, double mass, const Threading& t
     if (diffuses_) density_rate_.resize(particles.size());
 }
 
-const WallInputs* FluidModel::wall_inputs(const Particles& particles, const double* vx, const double* vy, double mass) {
+const WallInputs* FluidModel::wall_inputs(const Particles& particles, const double* vx, const double* vy, double mass,
+                                          const ShareWallSums& share) {
     if (!boundary_) return nullptr;
-    boundary_->extrapolate(particles, vx, vy, wendland_, tait_, g_, mass);
+    boundary_->sum_fluid(particles, vx, vy, wendland_, g_);
+    if (share) share(boundary_->fluid_sums(), BoundaryParticles::sum_width);
+    boundary_->set_fields(tait_, mass);
     walls_.emplace(WallInputs{boundary_->pairs(), boundary_->fields(mass)});
     return &*walls_;
 }

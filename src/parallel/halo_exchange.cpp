@@ -234,6 +234,44 @@ void HaloExchange::exchange_field(std::vector<double>& field) {
     }
 }
 
+void HaloExchange::exchange_cell_values(const BlockDecomposition& blocks, const std::vector<std::array<int, 2>>& cells,
+                                        std::vector<double>& values, std::size_t width) {
+    if (comm_.size() == 1) return;
+    const int self = comm_.rank();
+    const std::vector<int>& neighbours = blocks.neighbours(self);
+    const auto index_of = [&](int rank) {
+        return static_cast<std::size_t>(std::find(neighbours.begin(), neighbours.end(), rank) - neighbours.begin());
+    };
+    // Both sides walk the items in index order: the k-th values a rank gets from a neighbour are
+    // those of the k-th item it expects from it.
+    std::vector<Bytes> outgoing(neighbours.size());
+    std::vector<std::vector<std::size_t>> expected(neighbours.size());
+    for (std::size_t k = 0; k < cells.size(); ++k) {
+        const auto [column, row] = cells[k];
+        const int owner = blocks.owner(column, row);
+        const RankSet needing = blocks.halo_ranks(column, row);
+        if (owner == self) {
+            for (const int r : needing) {
+                for (std::size_t v = 0; v < width; ++v) append_record(outgoing[index_of(r)], values[width * k + v]);
+            }
+        } else if (std::find(needing.begin(), needing.end(), self) != needing.end()) {
+            expected[index_of(owner)].push_back(k);
+        }
+    }
+    count_sent(outgoing, false);
+    const auto received = comm_.exchange_with_neighbours(neighbours, outgoing);
+    for (std::size_t n = 0; n < neighbours.size(); ++n) {
+        const auto incoming = records_of<double>(received[n]);
+        if (incoming.size() != width * expected[n].size()) {
+            throw std::logic_error("values of cells from rank " + std::to_string(neighbours[n]) + " do not match its cells");
+        }
+        for (std::size_t e = 0; e < expected[n].size(); ++e) {
+            std::copy_n(incoming.begin() + static_cast<std::ptrdiff_t>(width * e), width,
+                        values.begin() + static_cast<std::ptrdiff_t>(width * expected[n][e]));
+        }
+    }
+}
+
 // Placed by id into `id_range` slots, then closed up over the ids that are gone (particles a
 // run excluded): id order in one pass, with no sort.
 Particles HaloExchange::gather(const Particles& particles, std::size_t global_count, std::size_t id_range,

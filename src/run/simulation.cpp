@@ -53,11 +53,11 @@ Simulation::Simulation(const Scene& scene, Comm& comm, const Threading& threadin
     halo_.own_all(particles_.size());
     balancer_.place(particles_, halo_.owned_slots(), grid_);
 
-    if (scene_.walls == WallMode::dummy_particles && comm_.size() > 1) {
-        throw BadInitialState(comm_.rank() == 0 ? "walls = dummy-particles runs on one rank (with --threads) for "
-                                                  "now; this run has " +
-                                                      std::to_string(comm_.size()) + " ranks"
-                                                : "");
+    if (const BoundaryParticles* walls = model_.walls(); walls != nullptr && comm_.size() > 1) {
+        // A wall particle outside the box belongs to the cell at the box's edge next to it.
+        for (std::size_t k = 0; k < walls->size(); ++k) {
+            wall_cells_.push_back({grid_.column_of(walls->x()[k]), grid_.row_of(walls->y()[k])});
+        }
     }
     if (const auto lattice_mass = model_.lattice_mass()) {
         // The consistent model's mass gives the resting bulk rho0 (consistent_model.hpp).
@@ -189,8 +189,17 @@ void Simulation::prepare_neighbours(double mass, bool balance) {
 
 void Simulation::compute_forces() {
     auto timer = timers_.time(stage_.forces);
+    // A wall particle's fluid may lie beyond the halo of a rank whose particles it acts on: the
+    // rank that owns its cell has all of it and sends the sums.
+    FluidModel::ShareWallSums share;
+    if (!wall_cells_.empty()) {
+        share = [this](std::vector<double>& sums, std::size_t width) {
+            halo_.exchange_cell_values(balancer_.blocks(), wall_cells_, sums, width);
+        };
+    }
     if (!predict_velocities_) {
-        const WallInputs* walls = model_.wall_inputs(particles_, particles_.vx.data(), particles_.vy.data(), mass_);
+        const WallInputs* walls =
+            model_.wall_inputs(particles_, particles_.vx.data(), particles_.vy.data(), mass_, share);
         accelerations_.compute(particles_, bands_, model_.pair_inputs(mass_), walls);
         return;
     }
@@ -209,7 +218,7 @@ void Simulation::compute_forces() {
         predicted_vx_[i] = particles_.vx[i] + half * previous_ax_[i];
         predicted_vy_[i] = particles_.vy[i] + half * previous_ay_[i];
     }
-    const WallInputs* walls = model_.wall_inputs(particles_, predicted_vx_.data(), predicted_vy_.data(), mass_);
+    const WallInputs* walls = model_.wall_inputs(particles_, predicted_vx_.data(), predicted_vy_.data(), mass_, share);
     accelerations_.compute(particles_, bands_, model_.pair_inputs(mass_), predicted_vx_.data(), predicted_vy_.data(),
                            walls);
 }

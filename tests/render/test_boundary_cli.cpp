@@ -34,7 +34,7 @@ TEST_F(RenderCli, WallsOfDummyParticlesAreTheSeriesThirdPart) {
     vtkPolyData* walls = reader->GetOutput();
     // The particles the run's walls are made of, point for point.
     const sph::Scene scene = sph::load_run_config({"--case", "water-column"}).scene;
-    const sph::BoundaryParticles expected(scene.box, sph::particle_spacing(scene), sph::support_radius(scene), false);
+    const sph::BoundaryParticles expected = sph::boundary_particles_of(scene);
     ASSERT_EQ(walls->GetNumberOfPoints(), static_cast<vtkIdType>(expected.size()));
     EXPECT_EQ(walls->GetNumberOfVerts(), static_cast<vtkIdType>(expected.size()));
     for (vtkIdType k = 0; k < walls->GetNumberOfPoints(); ++k) {

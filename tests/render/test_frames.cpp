@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <tuple>
 
+#include "sph/model/boundary_particles.hpp"
 #include "sph/render/colour_map.hpp"
 #include "sph/render/frame_renderer.hpp"
 #include "sph/render/nice_scale.hpp"
@@ -40,11 +41,8 @@ TEST(Render, FrameMatchesItsBaseline) {
     EXPECT_LE(difference->GetThresholdedError(), 10.0) << "compare " << file << " with " << baseline;
 }
 
-TEST(Render, ParticlesHaveTheirColourMapColourAndWallsAndBackgroundAreInPlace) {
-    FrameRenderer renderer(four_style);
-    const Image image = read_png(render_four(renderer));
-    ASSERT_EQ(image.width, 400);
-    ASSERT_EQ(image.height, 400);
+// Each of the four particles has its colour map's colour at its centre.
+void expect_four_in_their_colours(const FrameRenderer& renderer, const Image& image) {
     const Particles p = four_particles();
     for (std::size_t i = 0; i < p.size(); ++i) {
         double rgb[3];
@@ -52,6 +50,14 @@ TEST(Render, ParticlesHaveTheirColourMapColourAndWallsAndBackgroundAreInPlace) {
         const auto [column, row] = renderer.pixel_of(p.x[i], p.y[i]);
         EXPECT_LE(distance(image.at(column, row), to_bytes(rgb)), 3) << "particle " << i;
     }
+}
+
+TEST(Render, ParticlesHaveTheirColourMapColourAndWallsAndBackgroundAreInPlace) {
+    FrameRenderer renderer(four_style);
+    const Image image = read_png(render_four(renderer));
+    ASSERT_EQ(image.width, 400);
+    ASSERT_EQ(image.height, 400);
+    expect_four_in_their_colours(renderer, image);
     const auto background = to_bytes(FrameRenderer::background.data());
     const auto wall = to_bytes(FrameRenderer::wall_colour.data());
     for (const auto& [x, y] : {std::pair{0.5, 0.05}, {0.9, 0.9}, {0.1, 0.6}}) {
@@ -67,6 +73,29 @@ TEST(Render, ParticlesHaveTheirColourMapColourAndWallsAndBackgroundAreInPlace) {
     }
     const auto [outside_column, outside_row] = renderer.pixel_of(-0.02, 0.5);
     EXPECT_LE(distance(image.at(outside_column, outside_row), background), 3) << "outside the box";
+}
+
+TEST(Render, WallsOfDummyParticlesAreGreyDiscsRoundTheBoxInsideTheWallsBand) {
+    // Three layers of the spacing h on and outside the unit box's sides (boundary_particles.hpp):
+    // the frame shows them, and the walls' band lies outside their outer discs.
+    FrameStyle style = four_style;
+    const BoundaryParticles walls(style.box, style.h, 2.6 * style.h, false);
+    for (std::size_t k = 0; k < walls.size(); ++k) style.wall_particles.push_back({walls.x()[k], walls.y()[k]});
+    FrameRenderer renderer(style);
+    const Image image = read_png(render_four(renderer));
+    const auto grey = to_bytes(FrameRenderer::wall_particle_colour.data());
+    for (std::size_t k = 0; k < walls.size(); k += 7) {
+        const auto [column, row] = renderer.pixel_of(walls.x()[k], walls.y()[k]);
+        EXPECT_LE(distance(image.at(column, row), grey), 3) << "wall particle at " << walls.x()[k] << ", " << walls.y()[k];
+    }
+    // The outermost layer lies two spacings outside the box; its discs reach half a spacing beyond.
+    const auto wall = to_bytes(FrameRenderer::wall_colour.data());
+    const auto [band_column, band_row] = renderer.pixel_of(-2.5 * style.h - 1.0 / renderer.layout().pixels_per_metre, 0.5);
+    EXPECT_LE(distance(image.at(band_column, band_row), wall), 40) << "the walls' band";
+    expect_four_in_their_colours(renderer, image);
+    const auto [inside_column, inside_row] = renderer.pixel_of(0.5, 0.05 + 0.5 * style.h);
+    EXPECT_LE(distance(image.at(inside_column, inside_row), to_bytes(FrameRenderer::background.data())), 3)
+        << "the fluid's side of the wall surface";
 }
 
 TEST(Render, ParticlesSmallerThanAPixelAreDrawnAPixelOrTwoAcross) {

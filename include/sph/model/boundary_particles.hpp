@@ -45,13 +45,19 @@ public:
     void add_to_densities(Particles& fluid, const WendlandKernel& kernel, double mass);
 
     /// The walls' pressure, density and velocity from the fluid around them (Adami eqs. 22, 27,
-    /// 28), for the pair terms: `fluid` with the pressures of this step, `vx`, `vy` the velocities
-    /// the viscous terms use, g [m/s^2] towards -y. Walls with no fluid near have pressure 0.
-    void extrapolate(const Particles& fluid, const double* vx, const double* vy, const WendlandKernel& kernel,
-                     const TaitEquation& equation, double g, double mass);
+    /// 28), for the pair terms, in two halves. First the sums over the fluid within the support of
+    /// each wall particle: `fluid` with the pressures of this step, `vx`, `vy` the velocities the
+    /// viscous terms use, g [m/s^2] towards -y. On more than one rank, a wall particle's sums are
+    /// complete on the rank that owns its cell (wall_cell) and go from there to its neighbours.
+    void sum_fluid(const Particles& fluid, const double* vx, const double* vy, const WendlandKernel& kernel, double g);
+    /// The sums, sum_width per wall particle: its weight, pressure and weighted velocities.
+    std::vector<double>& fluid_sums() { return sums_; }
+    static constexpr std::size_t sum_width = 4;
+    /// Then the fields from the sums. Walls with no fluid near have pressure 0.
+    void set_fields(const TaitEquation& equation, double mass);
 
     const WallPairs& pairs() const { return pairs_; }
-    /// The walls as the pair terms read them (terms.hpp): the fields extrapolate() set.
+    /// The walls as the pair terms read them (terms.hpp): the fields set_fields() set.
     PairFields fields(double mass) const;
 
 private:
@@ -69,8 +75,11 @@ private:
     std::vector<Side> sides_;
     WallPairs pairs_;
     // Extrapolated each step.
-    std::vector<double> weight_, pressure_sum_, weight_vx_, weight_vy_;
+    std::vector<double> sums_;  // sum_width per wall particle
     std::vector<double> vx_, vy_, p_, rho_, volume_, pressure_term_;
 };
+
+/// The walls of a scene with walls = dummy-particles: its box, spacing, support and wall-slip.
+BoundaryParticles boundary_particles_of(const Scene& scene);
 
 }  // namespace sph

@@ -3,6 +3,7 @@
 // the coursework model (model.md) or the consistent model (consistent_model.hpp) runs. The
 // simulation calls it in the same stages for both.
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -42,9 +43,15 @@ public:
     PairInputs pair_inputs(double mass) {
         return {volume_, pressure_term_, mass, diffuses_ ? density_rate_.data() : nullptr};
     }
+    /// Completes each wall particle's fluid sums (BoundaryParticles::fluid_sums, `width` values
+    /// each) from the rank that owns its cell; empty on one rank.
+    using ShareWallSums = std::function<void(std::vector<double>& sums, std::size_t width)>;
     /// The walls' fields for this step's forces, extrapolated from the fluid's pressures and the
     /// velocities (vx, vy) the viscous terms use; null without walls of dummy particles.
-    const WallInputs* wall_inputs(const Particles& particles, const double* vx, const double* vy, double mass);
+    const WallInputs* wall_inputs(const Particles& particles, const double* vx, const double* vy, double mass,
+                                  const ShareWallSums& share = {});
+    /// Walls of dummy particles, or null.
+    const BoundaryParticles* walls() const { return boundary_ ? &*boundary_ : nullptr; }
 
 private:
     Model model_;

@@ -5,6 +5,7 @@
 // rank the slots whose values go out and come in, in the same global (cell, id) order on both
 // sides, so that a field (the densities) crosses with no ids. On one rank all of it is a no-op.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -63,6 +64,11 @@ public:
     bool leaves_neighbourhood(const ParticleExtent& owned, const CellGrid& grid) const;
     /// Halo copies receive their owners' values of `field`: one message each way per neighbour.
     void exchange_field(std::vector<double>& field);
+    /// The same for items that lie in cells but are not particles (walls of dummy particles):
+    /// item k in cell cells[k] has `width` values from values[width k] on, complete on the rank
+    /// that owns its cell, which sends them to the ranks that have the cell as halo. Collective.
+    void exchange_cell_values(const BlockDecomposition& blocks, const std::vector<std::array<int, 2>>& cells,
+                              std::vector<double>& values, std::size_t width);
 
     bool owned(std::size_t slot) const { return owned_[slot] != 0; }
     /// Per slot, 1 where owned.

@@ -180,6 +180,7 @@ private:
     Scene scene_;
     Comm& comm_;
     FluidModel model_;  // steps 1 and 2 of the scene's model
+    std::vector<std::array<int, 2>> wall_cells_;  // walls of dummy particles on more than one rank
     CellGrid grid_;
     RowBands bands_;  // the pair passes' shares of the cells, with the pairs the density pass found
     LoadBalancer balancer_;

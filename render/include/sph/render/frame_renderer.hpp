@@ -1,7 +1,8 @@
 #pragma once
 // One offscreen VTK pipeline for the frames of a run: built once, fed new arrays every frame.
 // Fixed camera on the whole box (any aspect) as the frame layout places it, the walls drawn where
-// the particles' discs meet them, particles as filled discs of radius h/2 (at least a pixel; points
+// the particles' discs meet them (or round the layers of walls of dummy particles, drawn as grey
+// discs), particles as filled discs of radius h/2 (at least a pixel; points
 // two pixels across below that), coloured by one field over a range fixed for the run (values
 // beyond it in colours of their own, and counted), a colour bar with its title, units and round
 // ticks, the scene's name and the simulated time above the box.
@@ -10,6 +11,7 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sph/data/particles.hpp"
 #include "sph/data/scene.hpp"
@@ -30,6 +32,9 @@ struct FrameStyle {
     Domain box;                                ///< drawn as the walls; the camera frames it
     ColorMap map = ColorMap::viridis;
     bool antialias = false;                    ///< FXAA: smooth disc edges, at a cost (README)
+    /// Walls of dummy particles (boundary_particles.hpp), drawn as grey discs of the particles'
+    /// size; the frame then shows their layers round the box, the walls' band outside them.
+    std::vector<std::array<double, 2>> wall_particles = {};
 };
 
 /// How many particles of a frame lay outside its colour range, and the extremes of its values.
@@ -63,6 +68,7 @@ public:
     /// Background and wall colours, RGB in [0, 1].
     static constexpr std::array<double, 3> background = {1.0, 1.0, 1.0};
     static constexpr std::array<double, 3> wall_colour = {0.15, 0.15, 0.15};
+    static constexpr std::array<double, 3> wall_particle_colour = {0.62, 0.62, 0.62};
 
 private:
     void add_decorations(const FrameLayout& layout);  // caption, colour bar and their texts
