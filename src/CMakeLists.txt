@@ -104,5 +104,6 @@ if(SPH_WITH_VTK)
   set_target_properties(sph-study PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   install(TARGETS sph-study)
   install(FILES ${PROJECT_SOURCE_DIR}/tests/data/martin_moyce_1952_surge_front.csv
+                ${PROJECT_SOURCE_DIR}/tests/data/martin_moyce_1952_column_height.csv
     DESTINATION ${CMAKE_INSTALL_DATADIR}/sph-vis/data)
 endif()

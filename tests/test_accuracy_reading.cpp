@@ -69,7 +69,19 @@ TEST(AccuracyReading, QuotesTheConsistentModelsTankEnergyAndFront) {
     fine.error = 0.29;
     f.points.push_back(coarse);
     f.points.push_back(fine);
+    // The column's height in the same runs.
+    for (auto [point, error] : {std::pair{coarse, 0.21}, {fine, 0.04}}) {
+        point.study = column_height_study_of(consistent_surge_study);
+        point.error = error;
+        f.points.push_back(point);
+    }
+    Point coursework_height{column_height_study_of(surge_study), "column, mu = 1", "coursework", "fixed", 0.01, {}, 0.33};
+    f.points.push_back(coursework_height);
     const std::string text = accuracy_reading(f);
+    EXPECT_NE(text.find("The RMS error of H / 2a over their points is 0.33 with the coursework's μ = 1 Pa s; the "
+                        "consistent model has 0.21 at h = 0.02 m and 0.04 at h = 0.0025 m, falling with resolution."),
+              std::string::npos)
+        << text;
     EXPECT_NE(text.find("misses ρ0 g (H − y) by 4.3 % at h = 0.02 m, 3.2 % at h = 0.01 m, 2.3 % at h = 0.005 m of ρ0 g H, "
                         "falling with resolution"),
               std::string::npos)

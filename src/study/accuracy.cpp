@@ -46,16 +46,18 @@ void time_convergence(const std::string& scene_name, double T, const std::vector
     }
 }
 
-struct SurgeData {
+// Measured points of a curve: (time, value), in the units of the file's header.
+struct Measurements {
     std::vector<double> T, Z;
 };
 
-SurgeData read_surge_front(const fs::path& file) {
+// A file's "time,value" rows; comments (#) and the header line are skipped.
+Measurements read_measurements(const fs::path& file) {
     std::ifstream in(file);
     if (!in) throw std::runtime_error(file.string() + ": cannot be read");
-    SurgeData data;
+    Measurements data;
     for (std::string line; std::getline(in, line);) {
-        if (line.empty() || line[0] == '#' || line[0] == 'T') continue;
+        if (line.empty() || line[0] == '#') continue;
         double T = 0, Z = 0;
         char comma = 0;
         std::istringstream fields(line);
@@ -64,7 +66,7 @@ SurgeData read_surge_front(const fs::path& file) {
             data.Z.push_back(Z);
         }
     }
-    if (data.T.empty()) throw std::runtime_error(file.string() + ": no T,Z rows");
+    if (data.T.empty()) throw std::runtime_error(file.string() + ": no time,value rows");
     return data;
 }
 
@@ -76,9 +78,12 @@ SurgeData read_surge_front(const fs::path& file) {
 // column at spacing h never spreads: its horizontal neighbours stay at q = 1, outside the kernel.
 // The consistent model's walls of dummy particles put the wall surface half a spacing inside the
 // box, where the clamp's wall line puts the fluid's edge: the front is x_max there too.
+// By the same count the column's height at the wall is y_max, over the particles within a / 8 of
+// the first column (a band of fixed width, so that it holds more columns as h falls), against
+// their residual height H / 2a at tau = t sqrt(g / a).
 // The RMS difference of a curve (times, values), interpolated linearly, from measured points:
 // those within the curve's times.
-double rms_against(const std::vector<double>& times, const std::vector<double>& values, const SurgeData& data) {
+double rms_against(const std::vector<double>& times, const std::vector<double>& values, const Measurements& data) {
     double sum = 0;
     std::size_t count = 0;
     for (std::size_t i = 0; i < data.T.size(); ++i) {
@@ -93,19 +98,27 @@ double rms_against(const std::vector<double>& times, const std::vector<double>& 
     return std::sqrt(sum / static_cast<double>(count));
 }
 
-void surge_front(const SurgeData& data, const std::vector<double>& resolutions, std::vector<Point>& points) {
+void surge_front(const Measurements& data, const Measurements& heights, const std::vector<double>& resolutions,
+                 std::vector<Point>& points) {
     const double a = 0.1, g = 9.81;
-    const double time_scale = std::sqrt(2 * g / a);
+    const double time_scale = std::sqrt(2 * g / a), height_time_scale = std::sqrt(g / a);
     const double T = std::ceil(data.T.back() / time_scale * 1000) / 1000;
     const auto measure = [&](const std::string& study, const std::string& label, const char* scheme, const char* mode,
                              double h, const std::vector<std::string>& model) {
         // Fixed mode keeps the coursework's acoustic number (dt = 1e-4 at h = 0.01).
         const double dt = std::string(mode) == "fixed" ? 1e-4 * h / 0.01 : 1e-3;
-        std::vector<double> times, fronts;
+        std::vector<double> times, fronts, height_times, column;
         const auto track = [&](const Simulation& s) {
             const Particles all = s.gather();
             times.push_back(s.time() * time_scale);
             fronts.push_back(*std::max_element(all.x.begin(), all.x.end()) / a);
+            const double band = *std::min_element(all.x.begin(), all.x.end()) + a / 8;
+            double top = 0;
+            for (std::size_t i = 0; i < all.size(); ++i) {
+                if (all.x[i] <= band) top = std::max(top, all.y[i]);
+            }
+            height_times.push_back(s.time() * height_time_scale);
+            column.push_back(top / (2 * a));
         };
         const Scene scene = load_scene("dam-break", with({"--block", "0 0.1 0 0.2", "--h", number(h, 17), "--dt",
                                                           number(dt, 17), "--T", number(T, 17), "--dt-mode", mode,
@@ -113,9 +126,16 @@ void surge_front(const SurgeData& data, const std::vector<double>& resolutions, 
                                                          model));
         Point p{study, label, scheme, mode, h, {}, NAN};
         p.result = run_scene(scene, track);
-        if (p.result.stable) p.error = rms_against(times, fronts, data);
+        Point height = p;
+        height.study = column_height_study_of(study);
+        if (p.result.stable) {
+            p.error = rms_against(times, fronts, data);
+            height.error = rms_against(height_times, column, heights);
+        }
         log_point(p);
+        log_point(height);
         points.push_back(std::move(p));
+        points.push_back(std::move(height));
     };
     // The coursework's fluid (mu = 1 Pa s) with both schemes, and water's viscosity (1e-3 Pa s).
     const std::pair<const char*, const char*> variants[] = {
@@ -123,7 +143,7 @@ void surge_front(const SurgeData& data, const std::vector<double>& resolutions, 
     for (const auto& [scheme, mu] : variants) {
         for (const char* mode : {"fixed", "adaptive"}) {
             for (const double h : resolutions) {
-                measure("resolution: surge front", std::string("column, mu = ") + mu, scheme, mode, h, {"--mu", mu});
+                measure(surge_study, std::string("column, mu = ") + mu, scheme, mode, h, {"--mu", mu});
             }
         }
     }
@@ -272,7 +292,8 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
     time_convergence("four-particles", 0.4, steps, points);
     time_convergence("dam-break", 0.1, steps, points);
     std::fprintf(stderr, "resolution convergence\n");
-    surge_front(read_surge_front(data_dir / "martin_moyce_1952_surge_front.csv"), {0.02, 0.01, 0.005, 0.0025}, points);
+    surge_front(read_measurements(data_dir / "martin_moyce_1952_surge_front.csv"),
+                read_measurements(data_dir / "martin_moyce_1952_column_height.csv"), {0.02, 0.01, 0.005, 0.0025}, points);
     std::vector<Row> tank_rows;
     resting_tank({{0.02, 0.02}, {0.01, 0.01}, {0.005, 0.005}, {0.02, 0.01}, {0.02, 0.02 / 3}}, findings, tank_rows);
     std::vector<Row> consistent_tank_rows;
@@ -297,6 +318,8 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
                             docs / "accuracy" / "time_convergence.png");
     draw_error_against_time(points, "resolution: surge", "surge front against Martin & Moyce (1952)",
                             "RMS error of x_front / a", docs / "accuracy" / "surge_front.png");
+    draw_error_against_time(points, "resolution: column", "column height against Martin & Moyce (1952)",
+                            "RMS error of H / 2a", docs / "accuracy" / "column_height.png");
 
     std::string page = accuracy_reading(findings) + "\n" + machine_note() + "\n\n";
     page += "Free fall of one particle to t = 0.3 s (before its bounce), largest |y - (y0 - g dt^2 n^2 / 2)|: coursework " +
@@ -305,7 +328,8 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
             "each two successive steps, from the largest:\n\n" +
             markdown_table({"scene", "scheme", "observed order", "pairwise orders", "runs"}, order_rows(findings.orders)) +
             "\n";
-    page += "![time convergence](accuracy/time_convergence.png)\n\n![surge front](accuracy/surge_front.png)\n\n";
+    page += "![time convergence](accuracy/time_convergence.png)\n\n![surge front](accuracy/surge_front.png)\n\n"
+            "![column height](accuracy/column_height.png)\n\n";
     page += "Resting tank (adaptive steps), sampled at 1, 3 and 10 s: layer-averaged pressure against rho0 g (H - y) "
             "at 10 s, the interior pressure gradient over -rho0 g at each time, the swing of E_p from 1 s to 10 s "
             "((max - min) / (2 mean)), and the largest density deviation of the run:\n\n" +

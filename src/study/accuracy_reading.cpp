@@ -124,8 +124,8 @@ std::string fixed_against_adaptive_reading(const AccuracyFindings& f) {
     }
     // The surge front at its finest resolution: what adaptive steps save against the coursework's
     // fixed acoustic number, for the error against the measurements.
-    const Point* fine_fixed = find(f.points, "resolution: surge front", "coursework", "fixed", 0.0025);
-    const Point* fine_adaptive = find(f.points, "resolution: surge front", "coursework", "adaptive", 0.0025);
+    const Point* fine_fixed = find(f.points, surge_study, "coursework", "fixed", 0.0025);
+    const Point* fine_adaptive = find(f.points, surge_study, "coursework", "adaptive", 0.0025);
     if (fine_fixed && fine_adaptive && fine_adaptive->result.steps > 0) {
         text += " In the surge front at h = 0.0025 m, adaptive steps (acoustic number up to " +
                 number(fine_adaptive->result.record.largest_number(0), 2) + ") take " +
@@ -139,10 +139,10 @@ std::string fixed_against_adaptive_reading(const AccuracyFindings& f) {
 
 std::string surge_and_tank_reading(const AccuracyFindings& f) {
     std::string text;
-    const auto [lo, hi] = error_range(f.points, "resolution: surge front", "column, mu = 1");
-    const auto [water_lo, water_hi] = error_range(f.points, "resolution: surge front", "column, mu = 0.001");
-    const Point* coarse = find(f.points, "resolution: surge front", "coursework", "fixed", 0.02);
-    const Point* fine = find(f.points, "resolution: surge front", "coursework", "fixed", 0.0025);
+    const auto [lo, hi] = error_range(f.points, surge_study, "column, mu = 1");
+    const auto [water_lo, water_hi] = error_range(f.points, surge_study, "column, mu = 0.001");
+    const Point* coarse = find(f.points, surge_study, "coursework", "fixed", 0.02);
+    const Point* fine = find(f.points, surge_study, "coursework", "fixed", 0.0025);
     if (std::isfinite(lo)) {
         text += "- **Surge front against Martin & Moyce (1952).** The RMS error of x_front / a over their points is " +
                 range(lo, hi) + " with the coursework's μ = 1 Pa s";
@@ -163,6 +163,18 @@ std::string surge_and_tank_reading(const AccuracyFindings& f) {
                     " at h = 0.0025 m" + (falls ? ", falling with resolution" : "") + ".";
         }
         text += "\n";
+    }
+    const std::string heights = column_height_study_of(surge_study);
+    const auto [height_lo, height_hi] = error_range(f.points, heights, "column, mu = 1");
+    const Point* height_coarse = find(f.points, column_height_study_of(consistent_surge_study), scheme_names[1], "fixed", 0.02);
+    const Point* height_fine = find(f.points, column_height_study_of(consistent_surge_study), scheme_names[1], "fixed", 0.0025);
+    if (std::isfinite(height_lo) && height_coarse && height_fine) {
+        const bool falls = std::isfinite(height_coarse->error) && std::isfinite(height_fine->error) &&
+                           height_fine->error < height_coarse->error;
+        text += "- **Column height at the wall against Martin & Moyce (1952).** The RMS error of H / 2a over their "
+                "points is " + range(height_lo, height_hi) + " with the coursework's μ = 1 Pa s; the consistent "
+                "model has " + error_of(height_coarse) + " at h = 0.02 m and " + error_of(height_fine) +
+                " at h = 0.0025 m" + (falls ? ", falling with resolution" : "") + ".\n";
     }
     double gradient_lo = INFINITY, gradient_hi = -INFINITY, error_lo = INFINITY, error_hi = -INFINITY;
     std::string denser;

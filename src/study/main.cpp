@@ -49,7 +49,8 @@ const sph::OptionTable study_options{
      {"output", sph::OptionSpec::value, "DIR", "where the reports go (output/study)"},
      {"docs", sph::OptionSpec::flag, "", "rewrite the tracked reports in the source tree's docs/ instead"},
      {"data", sph::OptionSpec::value, "DIR",
-      "accuracy: the folder with martin_moyce_1952_surge_front.csv (the installed one, else the source tree's "
+      "accuracy: the folder with martin_moyce_1952_surge_front.csv and _column_height.csv (the installed one, else "
+      "the source tree's "
       "tests/data/)"}}};
 
 StudyConfig load_study_config(const std::vector<std::string>& args) {

@@ -20,7 +20,12 @@ struct Point {
 
 inline const char* const scheme_names[] = {"coursework", "second-order"};
 /// The surge front of the consistent model, a study of its own beside the coursework model's.
+inline const char* const surge_study = "resolution: surge front";
 inline const char* const consistent_surge_study = "resolution: surge front, consistent model";
+/// The column's height at the wall in the same runs: "resolution: column height[, consistent model]".
+inline std::string column_height_study_of(const std::string& surge) {
+    return "resolution: column height" + surge.substr(std::string(surge_study).size());
+}
 
 /// A resting tank's pressure profile at the times it is sampled.
 struct TankCase {
