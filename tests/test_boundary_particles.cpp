@@ -56,12 +56,13 @@ TEST(BoundaryParticles, WithTheFluidsLatticeTheyFillTheSupportOfEveryParticleNea
 }
 
 TEST(BoundaryParticles, ATankAtRestHoldsTheHydrostaticPressure) {
-    // 0.3 m wide, 0.2 m deep, at water's viscosity; alpha = 0.1 damps the start's acoustic
-    // breathing within 2 s. Each row of particles (below the surface's two, where the kernel is cut
+    // 0.3 m wide, 0.2 m deep, at water's viscosity. Continuity density starts it hydrostatic
+    // (initial_densities); summation density from the lattice, whose acoustic breathing alpha = 0.1
+    // damps within 2 s. Each row of particles (below the surface's two, where the kernel is cut
     // off) averages rho0 g (H - y), H the surface: the top row's height plus half a spacing.
-    // Measured, the worst row: 1.6 % of rho0 g H with continuity density and delta = 0.1, 1.8 % with
-    // summation. With the summation's mass the continuity's was 4 %, and without the diffusion's
-    // hydrostatic part as well, 10 %.
+    // Measured, the worst row: 1.0 % of rho0 g H with continuity density and delta = 0.1, 1.8 % with
+    // summation. Started at rho0 the continuity's was 1.6 %; with the summation's mass 4 %, and
+    // without the diffusion's hydrostatic part as well, 10 %.
     for (const std::string density : {"continuity", "summation"}) {
         SCOPED_TRACE(density);
         SerialComm comm;

@@ -96,6 +96,31 @@ TEST(ConsistentModel, ABulkOnTheLatticeStartsAtRho0) {
     EXPECT_GT(inner, 300);
 }
 
+TEST(ConsistentModel, AFluidOnTheFloorStartsHydrostaticAndOneInTheAirAtRest) {
+    // A pool 0.1 m deep on the floor and a block in the air above it, the gap between them
+    // larger than the spacing: the pool's particles start at rho0 g (H - y), H its top row plus half
+    // a spacing, the block's at rho0 (and p = 0).
+    SerialComm comm;
+    const Scene scene = consistent("dam-break", {"--walls", "dummy-particles", "--box", "0 0.3 0 0.5", "--block",
+                                                 "0 0.3 0 0.1", "--block", "0.1 0.2 0.2 0.3", "--noise", "0"});
+    const Simulation run(scene, comm);
+    const Particles& p = run.particles();
+    const double rho0 = 1000.0, g = 9.81, surface = 0.1 + 0.005;
+    int pool = 0, block = 0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        if (p.y[k] < 0.15) {
+            ++pool;
+            EXPECT_NEAR(p.p[k], rho0 * g * (surface - p.y[k]), 1e-9 * rho0 * g * surface) << p.x[k] << " " << p.y[k];
+        } else {
+            ++block;
+            EXPECT_EQ(p.rho[k], rho0);
+            EXPECT_EQ(p.p[k], 0.0);
+        }
+    }
+    EXPECT_EQ(pool, 29 * 10);    // x = 0.01 to 0.29 (the block's right side is the wall), y = 0.01 to 0.1
+    EXPECT_EQ(block, 11 * 11);   // 0.1 to 0.2 by 0.2 to 0.3, both ends
+}
+
 // Sum of m v and of m (x v_y - y v_x) over the particles.
 struct Momenta {
     double x = 0.0, y = 0.0, angular = 0.0, scale = 0.0;

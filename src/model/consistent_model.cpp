@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
 
 #include "sph/model/initial_conditions.hpp"
 #include "sph/model/integrator.hpp"
@@ -63,6 +66,34 @@ double TaitEquation::elastic_energy(double rho) const {
     return (stiffness * std::expm1((gamma - 1.0) * std::log(x)) / (gamma - 1.0) +
             (stiffness - background) * (1.0 - x) / x) *
            inverse_rho0;
+}
+
+std::vector<double> initial_densities(const Scene& scene) {
+    const std::vector<Point> positions = initial_positions(scene);
+    const double rho0 = scene.params.rho0;
+    std::vector<double> densities(positions.size(), rho0);
+    const double g = scene.terms.has(Term::gravity) ? scene.params.g : 0.0;
+    if (g <= 0) return densities;  // nothing holds a fluid up against gravity towards +y here
+    const double spacing = particle_spacing(scene), gap = 1.5 * spacing;
+    const double floor = scene.box.y0 + walls_of(scene).h;
+    const TaitEquation equation = tait_equation_of(scene);
+    // The lattice's columns, each from the bottom up.
+    std::map<long, std::vector<std::pair<double, std::size_t>>> columns;
+    for (std::size_t id = 0; id < positions.size(); ++id) {
+        columns[std::lround((positions[id][0] - scene.box.x0) / spacing)].push_back({positions[id][1], id});
+    }
+    for (auto& [column, particles] : columns) {
+        std::sort(particles.begin(), particles.end());
+        if (particles.front().first > floor + gap) continue;
+        std::size_t top = 0;
+        while (top + 1 < particles.size() && particles[top + 1].first - particles[top].first <= gap) ++top;
+        const double surface = particles[top].first + 0.5 * spacing;
+        for (std::size_t k = 0; k <= top; ++k) {
+            const auto [y, id] = particles[k];
+            densities[id] = equation.density(rho0 * g * (surface - y) + equation.background);
+        }
+    }
+    return densities;
 }
 
 }  // namespace sph

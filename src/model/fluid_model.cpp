@@ -45,11 +45,12 @@ void FluidModel::densities(Particles& particles, const CellGrid& grid, RowBands&
     });
 }
 
-void FluidModel::start_at_rest_density(Particles& particles) const {
+void FluidModel::start_densities(Particles& particles, const std::vector<double>& by_id) const {
     if (!carries_density_) return;
     for (std::size_t i = 0; i < particles.size(); ++i) {
-        particles.rho_offset[i] = rho0_ - particles.rho[i];
-        particles.rho[i] = rho0_;
+        const double start = by_id[static_cast<std::size_t>(particles.id[i])];
+        particles.rho_offset[i] = start - particles.rho[i];
+        particles.rho[i] = start;
     }
 }
 

@@ -63,7 +63,7 @@ Simulation::Simulation(const Scene& scene, Comm& comm, const Threading& threadin
         // The consistent model's mass gives the resting bulk rho0 (consistent_model.hpp).
         mass_ = *lattice_mass;
         prepare_neighbours(mass_);
-        model_.start_at_rest_density(particles_);
+        if (carries_density(scene_)) model_.start_densities(particles_, initial_densities(scene_));
         model_.pressures(particles_, mass_, bands_.threading());
     } else {
         // Mass rescaling: densities with m = 1, then m = N rho0 / sum rho over the owned particles,

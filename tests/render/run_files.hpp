@@ -4,7 +4,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstddef>
 #include <filesystem>
+#include <iterator>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -22,6 +24,11 @@ inline std::size_t count_files(const fs::path& dir, const std::regex& pattern) {
     for (const auto& entry : fs::directory_iterator(dir))
         n += std::regex_match(entry.path().filename().string(), pattern);
     return n;
+}
+
+// How many times `pattern` occurs in `text` (a .pvd's entries of one part).
+inline std::ptrdiff_t count_matches(const std::string& text, const std::regex& pattern) {
+    return std::distance(std::sregex_iterator(text.begin(), text.end(), pattern), std::sregex_iterator());
 }
 
 // Whether process `pid` still runs (a zombie has ended: only its parent has not collected it).

@@ -27,7 +27,7 @@ TEST_F(RenderCli, WallsOfDummyParticlesAreTheSeriesThirdPart) {
     // Steps 0, 10, ..., 40: each time lists the particles, the box and the walls' particles.
     const std::string pvd = read_file(out / "particles.pvd");
     const std::regex wall_particles(R"(part="2" file="boundary.vtp")");
-    EXPECT_EQ(std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), wall_particles), std::sregex_iterator()), 5);
+    EXPECT_EQ(sph::testing::count_matches(pvd, wall_particles), 5);
     vtkNew<vtkXMLPolyDataReader> reader;
     reader->SetFileName((out / "boundary.vtp").c_str());
     reader->Update();

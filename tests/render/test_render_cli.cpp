@@ -62,7 +62,7 @@ TEST_F(RenderCli, TwoRanksWriteFramesSeriesAndPlot) {
     // The walls are the series' part 1 at every time: the band from the box's sides to h/2 inside.
     const std::string pvd = read_file(out / "particles.pvd");
     const std::regex wall_entry(R"(part="1" file="box.vtp")");
-    EXPECT_EQ(std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), wall_entry), std::sregex_iterator()), 11);
+    EXPECT_EQ(sph::testing::count_matches(pvd, wall_entry), 11);
     vtkNew<vtkXMLPolyDataReader> walls;
     walls->SetFileName((out / "box.vtp").c_str());
     walls->Update();

@@ -34,9 +34,9 @@ public:
     /// Step 2: pressures from the densities, and the volumes (and m p / rho^2) the terms read.
     void pressures(Particles& particles, double mass, const Threading& threading);
 
-    /// Continuity density, after the first densities: every particle starts at rho0, carrying
-    /// what its kernel sum lacks (a particle of the free surface, most).
-    void start_at_rest_density(Particles& particles) const;
+    /// Continuity density, after the first densities: every particle starts at its density of
+    /// `by_id` (initial_densities), carrying what its kernel sum lacks or has beyond it.
+    void start_densities(Particles& particles, const std::vector<double>& by_id) const;
     /// After the forces of a step of dt [s]: the density diffusion's change of each particle's own part.
     void advance_densities(Particles& particles, double dt, const Threading& threading) const;
 
