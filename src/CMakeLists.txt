@@ -26,6 +26,7 @@ add_library(sph_core
   run/observer.cpp
   run/run_tally.cpp
   run/simulation.cpp
+  run/simulation_state.cpp
   run/snapshot.cpp
   run/stability_guard.cpp
   run/stage_timers.cpp

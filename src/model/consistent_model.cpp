@@ -68,8 +68,7 @@ double TaitEquation::elastic_energy(double rho) const {
            inverse_rho0;
 }
 
-std::vector<double> initial_densities(const Scene& scene) {
-    const std::vector<Point> positions = initial_positions(scene);
+std::vector<double> initial_densities(const Scene& scene, const std::vector<Point>& positions) {
     const double rho0 = scene.params.rho0;
     std::vector<double> densities(positions.size(), rho0);
     const double g = scene.terms.has(Term::gravity) ? scene.params.g : 0.0;

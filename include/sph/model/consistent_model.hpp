@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sph/data/scene.hpp"
+#include "sph/model/initial_conditions.hpp"
 #include "sph/model/kernels.hpp"
 
 namespace sph {
@@ -135,12 +136,12 @@ inline TaitEquation tait_equation_of(const Scene& scene) {
 }
 
 /// The densities the particles of a scene whose c0 is resolved start at with continuity density,
-/// in initial_positions' order (the ids): a fluid held up by the floor starts at rest, as a
+/// for its `positions` (initial_positions, in id order): a fluid held up by the floor starts at rest, as a
 /// column behind a dam gate does. Under gravity, a particle of a column of particles that stands
 /// on the floor (the lattice's column within half a spacing of its x, each particle within 1.5
 /// spacings of the one below, the lowest within 1.5 of the floor's wall line) starts at Tait's
 /// density of the hydrostatic pressure rho0 g (H - y) (plus p_b), H the column's top plus half a
 /// spacing; any other particle (of a falling block, a drop) at rho0.
-std::vector<double> initial_densities(const Scene& scene);
+std::vector<double> initial_densities(const Scene& scene, const std::vector<Point>& positions);
 
 }  // namespace sph

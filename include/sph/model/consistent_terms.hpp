@@ -97,14 +97,7 @@ public:
     static constexpr unsigned bit = term_count + 1;  // not a word of `terms`: set by the scene's delta
     static constexpr bool pairwise = true;
     static constexpr bool changes_density = true;
-    explicit DensityDiffusion(const TermContext& context)
-        : softening_(0.01 * 0.25 * context.kernels.h * context.kernels.h),
-          hydrostatic_(context.scene.terms.has(Term::gravity)
-                           ? context.params.rho0 * context.params.g /
-                                 (resolved_sound_speed(context.scene) * resolved_sound_speed(context.scene))
-                           : 0.0),
-          scale_(2.0 * context.scene.consistent.delta * 0.5 * context.kernels.h * resolved_sound_speed(context.scene) *
-                 WendlandKernel(context.kernels.h).gradient_coefficient) {}
+    explicit DensityDiffusion(const TermContext& context) : DensityDiffusion(context, resolved_sound_speed(context.scene)) {}
 
     struct Sum {
         double value = 0.0;
@@ -125,6 +118,12 @@ public:
     }
 
 private:
+    DensityDiffusion(const TermContext& context, double c0)
+        : softening_(0.01 * 0.25 * context.kernels.h * context.kernels.h),
+          hydrostatic_(context.scene.terms.has(Term::gravity) ? context.params.rho0 * context.params.g / (c0 * c0) : 0.0),
+          scale_(2.0 * context.scene.consistent.delta * 0.5 * context.kernels.h * c0 *
+                 WendlandKernel(context.kernels.h).gradient_coefficient) {}
+
     double softening_, hydrostatic_, scale_;
 };
 
