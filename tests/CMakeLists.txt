@@ -90,8 +90,10 @@ if(SPH_WITH_MPI)
   foreach(ranks 1 2 3 4)
     add_test(NAME mpi_ranks_${ranks}
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe $<TARGET_FILE:sph_mpi_tests>)
+    # 20 s alone; the ranks' barriers slow it most when other jobs share the cores (300 s was
+    # exceeded on 4 ranks beside two busy processes), and a timeout is for a hang.
     set_tests_properties(mpi_ranks_${ranks} PROPERTIES
-      LABELS mpi TIMEOUT 300
+      LABELS mpi TIMEOUT 900
       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;HWLOC_COMPONENTS=-gl")
   endforeach()
 

@@ -139,6 +139,7 @@ TEST(Config, ScenesThatCannotBeMadeAreRejected) {
     EXPECT_NE(error_of({"--case", "dam-break", "--spacing", "1e-6"}).find("particles (at most 50000000)"), std::string::npos);
     EXPECT_NE(error_of({"--case", "dam-break", "--h", "1e-10"}).find("<= h < 0.5 [m]: at most 1e5 cells"), std::string::npos);
     EXPECT_NE(error_of({"--case", "dam-break", "--seed", "-1"}).find("'-1' is not a whole number"), std::string::npos);
+    EXPECT_NE(error_of({"--case", "dam-break", "--blow-up-energy", "0"}).find("blow-up-energy"), std::string::npos);
     EXPECT_EQ(load_run_config({"--case", "dam-break", "--seed", "18446744073709551615"}).scene.particles.seed,
               18446744073709551615ull);
 }

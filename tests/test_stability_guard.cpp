@@ -132,6 +132,18 @@ TEST(StabilityGuard, EachCheckFiresOnTheStateThatBreaksIt) {
     EXPECT_FALSE(guard.check_motion(rising));
     rising.energies.total = base + 0.5 + 0.21;
     EXPECT_EQ(guard.check_motion(rising), Problem::energy);
+    // blow-up-energy moves that 2 %, and inf switches the check off.
+    for (const double fraction : {0.05, std::numeric_limits<double>::infinity()}) {
+        Scene tolerant;
+        tolerant.stepping.blow_up_energy = fraction;
+        StabilityGuard other(tolerant, 10.0);
+        other.restore(guard.baseline());
+        rising.energies.total = base + 0.5 + 0.49;
+        EXPECT_FALSE(other.check_motion(rising)) << fraction;
+        rising.energies.total = base + 0.5 + 0.51;
+        EXPECT_EQ(other.check_motion(rising), std::isinf(fraction) ? std::nullopt : std::optional(Problem::energy))
+            << fraction;
+    }
 
     Particles packed = p;
     packed.rho[0] = 50.01 * 1000.0;

@@ -193,8 +193,9 @@ TEST_F(UserCli, TheDebianPackageDeclaresItsDependenciesAndRunsUnpacked) {
 }
 
 // diagnostics.csv: a header, then a row per output time with the step that led to it, read
-// against energy.txt (the same times), the acoustic limit's formula (h / (sqrt(k) + the largest
-// speed at the start of the step, the row before's)) and run.json (the maxima over the run).
+// against energy.txt (the same times), the acoustic limit's formula (h / (sqrt(k h / 2), the
+// model's wave speed, + the largest speed at the start of the step, the row before's)) and
+// run.json (the maxima over the run).
 TEST_F(UserCli, DiagnosticsFollowTheStepsAndAgreeWithEnergyTxtAndRunJson) {
     const fs::path out = dir_ / "diagnostics";
     const Result result = run({"--case", "dam-break", "--T", "0.05", "--outputs", "energy", "diagnostics", "--output",
@@ -221,7 +222,7 @@ TEST_F(UserCli, DiagnosticsFollowTheStepsAndAgreeWithEnergyTxtAndRunJson) {
     for (std::string line; std::getline(energies, line);) times.push_back(std::stod(line));
     ASSERT_EQ(rows.size(), 500u);
     ASSERT_EQ(times.size(), rows.size() + 1);  // energy.txt has t = 0 too
-    const double h = 0.01, sound = std::sqrt(2000.0);
+    const double h = 0.01, sound = std::sqrt(2000.0 * h / 2);
     double fastest = 0, most_compressed = 0;
     for (std::size_t n = 0; n < rows.size(); ++n) {
         EXPECT_EQ(rows[n][0], times[n + 1]) << "row " << n;

@@ -180,6 +180,8 @@ NamedValues scene_fingerprint(const Scene& scene) {
                         {"scheme", std::string(to_string(st.scheme))},
                         {"blow-up-speed", shortest_number(st.blow_up_speed)},
                         {"blow-up-density", shortest_number(st.blow_up_density)}};
+    // Only when changed: checkpoints written before the key existed read back the default.
+    if (st.blow_up_energy != Stepping{}.blow_up_energy) keys.emplace_back("blow-up-energy", shortest_number(st.blow_up_energy));
     if (scene.model == Model::consistent) {
         keys.emplace_back("model", std::string(to_string(scene.model)));
         keys.emplace_back("c0", shortest_number(scene.consistent.c0));

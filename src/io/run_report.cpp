@@ -165,7 +165,7 @@ void RunReport::write(const RunView& run, const char* outcome) {
     report["energy_check"] = {{"baseline_total", run.energy_baseline().total},
                               {"baseline_elastic", run.energy_baseline().elastic},
                               {"energy_scale", run.energy_scale()},
-                              {"tolerance", energy_growth_tolerance}};
+                              {"tolerance", run.scene().stepping.blow_up_energy}};
     report["final_energies"] = {{"kinetic", e.kinetic}, {"potential", e.potential}, {"total", e.total}};
     auto rendering = nlohmann::ordered_json::object();
     rendering["mode"] = visuals_.render_mode();

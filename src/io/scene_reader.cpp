@@ -34,6 +34,9 @@ const NumberKey number_keys[] = {
      [](Scene& s) -> double& { return s.stepping.blow_up_speed; }},
     {"blow-up-density", "stop when a density exceeds this many times rho0 (inf: never)",
      [](Scene& s) -> double& { return s.stepping.blow_up_density; }},
+    {"blow-up-energy", "stop when E_k + E_p grows above its value after step 1 plus the elastic energy then by more "
+                       "than this fraction of the energy scale (inf: never)",
+     [](Scene& s) -> double& { return s.stepping.blow_up_energy; }},
     {"spacing", "grid spacing of blocks and discs [m]; 0 means h", [](Scene& s) -> double& { return s.particles.spacing; }},
     {"noise", "initial noise amplitude, a fraction of the spacing", [](Scene& s) -> double& { return s.particles.noise; }},
     {"c0", "consistent model: speed of sound [m/s]; 0 means 10 x the largest speed of a fall or throw",

@@ -76,6 +76,8 @@ void validate_scene(const Scene& scene, const KeyOrigin& where) {
     require(scene.stepping.blow_up_speed > 0, "blow-up-speed", scene.stepping.blow_up_speed, "a factor > 0, or inf");
     require(scene.stepping.blow_up_density > 1, "blow-up-density", scene.stepping.blow_up_density,
             "a factor > 1, or inf");
+    require(scene.stepping.blow_up_energy > 0, "blow-up-energy", scene.stepping.blow_up_energy,
+            "a fraction of the energy scale > 0, or inf");
     require(scene.stepping.dt_max >= 0, "dt-max", scene.stepping.dt_max, "dt-max > 0 [s], or 0 for dt");
     require(p.T / p.dt < 1e12, "T", p.T, "T / dt below 1e12 steps");
     require(p.e >= 0 && p.e <= 1, "e", p.e, "0 <= e <= 1");

@@ -10,7 +10,7 @@ namespace sph {
 
 StepLimits step_limits(const ModelParams& params, const Terms& terms, double max_speed, double max_acceleration) {
     StepLimits limits;
-    const double signal = (terms.has(Term::pressure) ? std::sqrt(params.k) : 0.0) + max_speed;
+    const double signal = (terms.has(Term::pressure) ? coursework_wave_speed(params) : 0.0) + max_speed;
     if (signal > 0) limits.acoustic = params.h / signal;
     if (terms.has(Term::viscosity) && params.mu > 0) limits.viscous = params.rho0 * params.h * params.h / params.mu;
     if (max_acceleration > 0) limits.force = std::sqrt(params.h / max_acceleration);

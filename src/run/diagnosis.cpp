@@ -76,7 +76,7 @@ std::string what_went_wrong(Problem problem, const Culprit& worst, const FailedS
                           "elastic energy then, %.3g J/m, and %g %% of the energy scale %.3g J/m (fastest: particle "
                           "%lld at %.3g m/s)",
                           state.energies.total, state.baseline.total, state.baseline.elastic,
-                          100 * energy_growth_tolerance, state.energy_scale, id, worst.value);
+                          100 * stepping.blow_up_energy, state.energy_scale, id, worst.value);
             break;
         case Problem::density:
             std::snprintf(what, sizeof what, "particle %lld is packed to %.4g kg/m^3, beyond %g x rho0 = %.4g kg/m^3", id,

@@ -153,6 +153,7 @@ double elastic_energy(const Particles& particles, const std::vector<std::uint8_t
 StabilityGuard::StabilityGuard(const Scene& scene, double energy_scale)
     : speed_limit_(scene.stepping.blow_up_speed * reference_speed(scene)),
       blow_up_density_(scene.stepping.blow_up_density * scene.params.rho0),
+      blow_up_energy_(scene.stepping.blow_up_energy),
       energy_scale_(energy_scale) {}
 
 std::optional<Problem> StabilityGuard::check_motion(const MotionSurvey& survey) const {
@@ -161,7 +162,7 @@ std::optional<Problem> StabilityGuard::check_motion(const MotionSurvey& survey) 
     // Walls and viscosity only take energy, and pressure can only give back what compression
     // stored: more than that, beyond the discretisation error, is energy made by the scheme.
     if (baseline_.set &&
-        survey.energies.total - baseline_.total > baseline_.elastic + energy_growth_tolerance * energy_scale_) {
+        survey.energies.total - baseline_.total > baseline_.elastic + blow_up_energy_ * energy_scale_) {
         return Problem::energy;
     }
     return std::nullopt;

@@ -10,7 +10,8 @@
 #include "sph/io/options.hpp"
 
 namespace sph::study {
-int stability_map(const std::string& case_name, double T, const std::filesystem::path& docs);
+int stability_map(const std::string& case_name, const std::string& model, double T, const std::filesystem::path& docs);
+void write_stability_pages(const std::filesystem::path& docs);
 int accuracy_study(const std::filesystem::path& docs, const std::filesystem::path& data_dir);
 }  // namespace sph::study
 
@@ -32,8 +33,9 @@ fs::path default_data_dir() {
 
 // What sph-study is asked to do: which study, and where its files come from and go.
 struct StudyConfig {
-    std::string study;                    ///< "stability-map" or "accuracy"; empty when none was given
+    std::string study;                    ///< "stability-map", "stability-pages" or "accuracy"; empty: none given
     std::string case_name = "dam-break";  ///< stability map: the scene
+    std::string model = "coursework";     ///< stability map: the model
     double T = 0.25;                      ///< stability map: simulated time per run [s]
     std::filesystem::path reports = "output/study";  ///< where the pages, tables and plots go
     std::filesystem::path data = default_data_dir();   ///< measured data
@@ -41,10 +43,12 @@ struct StudyConfig {
 };
 
 const sph::OptionTable study_options{
-    "Usage: sph-study stability-map|accuracy [options]",
+    "Usage: sph-study stability-map|stability-pages|accuracy [options]",
     {{"help", sph::OptionSpec::flag, "", "print this help"},
-     {"study", sph::OptionSpec::value, "NAME", "stability-map or accuracy"},
+     {"study", sph::OptionSpec::value, "NAME",
+      "stability-map, stability-pages (docs/stability.md redrawn from the maps' CSV files) or accuracy"},
      {"case", sph::OptionSpec::value, "NAME", "stability map: the scene (dam-break)"},
+     {"model", sph::OptionSpec::value, "MODEL", "stability map: coursework or consistent (coursework)"},
      {"T", sph::OptionSpec::value, "SECONDS", "stability map: simulated time per run (0.25)"},
      {"output", sph::OptionSpec::value, "DIR", "where the reports go (output/study)"},
      {"docs", sph::OptionSpec::flag, "", "rewrite the tracked reports in the source tree's docs/ instead"},
@@ -64,10 +68,17 @@ StudyConfig load_study_config(const std::vector<std::string>& args) {
     };
     config.help = given("help");
     if (const auto* study = word("study")) config.study = study->text;
-    if (!config.study.empty() && config.study != "stability-map" && config.study != "accuracy") {
-        throw sph::ConfigError("'" + config.study + "' is not a study (expected stability-map or accuracy)");
+    if (!config.study.empty() && config.study != "stability-map" && config.study != "stability-pages" &&
+        config.study != "accuracy") {
+        throw sph::ConfigError("'" + config.study + "' is not a study (expected stability-map, stability-pages or accuracy)");
     }
     if (const auto* name = word("case")) config.case_name = name->text;
+    if (const auto* model = word("model")) {
+        if (model->text != "coursework" && model->text != "consistent") {
+            throw sph::ConfigError(model->origin + ": '" + model->text + "' is not a model (expected coursework or consistent)");
+        }
+        config.model = model->text;
+    }
     if (const auto* T = word("T")) {
         std::size_t used = 0;
         try {
@@ -107,7 +118,13 @@ int main(int argc, char** argv) {
     }
     try {
         fs::create_directories(config.reports);
-        if (config.study == "stability-map") return sph::study::stability_map(config.case_name, config.T, config.reports);
+        if (config.study == "stability-map") {
+            return sph::study::stability_map(config.case_name, config.model, config.T, config.reports);
+        }
+        if (config.study == "stability-pages") {
+            sph::study::write_stability_pages(config.reports);
+            return 0;
+        }
         return sph::study::accuracy_study(config.reports, config.data);
     } catch (const std::exception& error) {
         std::fprintf(stderr, "sph-study: %s\n", error.what());

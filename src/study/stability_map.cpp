@@ -1,13 +1,17 @@
-// The stability map: which time steps keep a scene stable as the stiffness k and the viscosity mu
-// grow, against the limits of time_step.hpp with their coefficients. Its tables are where those
-// coefficients and the blow-up thresholds come from (docs/stability.md).
+// The stability map: the time steps at which a scene stays stable as its stiffness, its viscosity
+// and h change, for either model. A run counts as unstable when its values go non-finite or when
+// at T its particles have departed from a reference run's (the same scene at a sixteenth of the
+// grid's unit) by three times what the line's smallest dt departs, RMS (departure_limit), or when
+// its speeds have outrun the reference's tenfold (speed_departure_limit): a criterion that owes nothing to the limits,
+// coefficients and blow-up thresholds the map is there to set, which are all off in its runs.
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
-#include "sph/render/chart.hpp"
-#include "sph/model/time_step.hpp"
+#include "sph/model/consistent_model.hpp"
+#include "sph/study/stability_parts.hpp"
 #include "sph/study/study.hpp"
 
 namespace sph::study {
@@ -15,193 +19,152 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// "acoustic 2.5, viscous 0.15, force 0.25".
-std::string coefficients_in_use() {
-    std::string text;
-    for (int which = 0; which < limit_count; ++which) {
-        text += std::string(which > 0 ? ", " : "") + limit_names[which] + " " + number(stability_coefficients.of(which));
-    }
-    return text;
-}
-
-struct MapRun {
-    double parameter;  ///< k or mu
-    double dt;
-    RunResult result;
-    double reference_speed;  ///< of the run's own scene [m/s]
-};
-
+// One sweep: a scene key over its values, with further keys fixed.
 struct Sweep {
-    std::string name;       ///< file stem
-    std::string parameter;  ///< "k" or "mu"
-    std::string unit;
-    std::string title;
-    std::vector<std::string> fixed;  ///< further overrides of the scene
-    std::vector<double> values;
-    std::function<std::vector<double>(double)> steps;  ///< the dt values tried at a parameter value
+    std::string line;  ///< its name in the files
+    std::string key;
+    std::vector<double> values;  ///< c0: factors of the scene's own sound speed
+    std::vector<std::string> fixed;
+    bool at_large_h = false;  ///< also run on the case scaled up to h = 0.5
 };
 
-
-std::vector<MapRun> run_sweep(const Sweep& sweep, const std::string& case_name, double T) {
-    std::vector<MapRun> runs;
-    for (const double value : sweep.values) {
-        for (const double dt : sweep.steps(value)) {
-            // T is rounded up to a whole number of steps.
-            const double whole_T = std::ceil(T / dt - 1e-9) * dt;
-            std::vector<std::string> overrides = {"--" + sweep.parameter, number(value, 17), "--dt", number(dt, 17),
-                                                  "--T", number(whole_T, 17), "--blow-up-speed", "inf",
-                                                  "--blow-up-density", "inf"};
-            overrides.insert(overrides.end(), sweep.fixed.begin(), sweep.fixed.end());
-            const Scene scene = load_scene(case_name, overrides);
-            MapRun run{value, dt, run_scene(scene), reference_speed(scene)};
-            std::fprintf(stderr, "  %s = %-8g dt = %-10.4g %s (%.2f s)\n", sweep.parameter.c_str(), value, dt,
-                         run.result.stable ? "stable" : "unstable", run.result.wall_seconds);
-            runs.push_back(std::move(run));
-        }
+std::vector<Sweep> sweeps_of(Model model) {
+    if (model == Model::coursework) {
+        return {{"k", "k", {2e3, 2e4, 2e5, 2e6}, {}, true},
+                {"mu", "mu", {10, 100}, {}, false},
+                // A soft fluid lets the viscous limit bind, so that its coefficient can be read off.
+                {"mu-soft", "mu", {1, 10, 100}, {"--k", "20"}, false}};
     }
-    return runs;
+    return {{"c0", "c0", {0.5, 1, 2}, {}, true},
+            // The viscous limit binds in water only beyond about mu = 300 Pa s at this sound speed.
+            {"mu", "mu", {300, 1000}, {}, false}};
 }
 
-// The bound the limits predict at a parameter value, with the largest speed the stable runs saw.
-double predicted_bound(const Scene& scene, const Sweep& sweep, double value, const std::vector<MapRun>& runs) {
-    double speed = 0.0;
-    for (const MapRun& run : runs) {
-        if (run.parameter == value && run.result.stable) speed = std::max(speed, run.result.proxies.max_speed);
-    }
-    ModelParams params = scene.params;
-    (sweep.parameter == "k" ? params.k : params.mu) = value;
-    return stable_step(step_limits(params, scene.terms, speed, 0.0));
+// The case grown by `factor` in every length (box, particles, h) and sqrt(factor) in every speed
+// and time: in the coursework model a similar flow (pressure and gravity accelerations both stay
+// as they are), so that a large h is tried on a scene with as many particles as the case has.
+Scene scaled(Scene scene, double factor) {
+    if (factor == 1.0) return scene;
+    const double speed = std::sqrt(factor);
+    scene.box = {scene.box.x0 * factor, scene.box.x1 * factor, scene.box.y0 * factor, scene.box.y1 * factor};
+    for (auto& point : scene.particles.points) point = {point[0] * factor, point[1] * factor};
+    for (auto& b : scene.particles.blocks) b = {b.x0 * factor, b.x1 * factor, b.y0 * factor, b.y1 * factor};
+    for (auto& d : scene.particles.discs) d = {d.cx * factor, d.cy * factor, d.r * factor};
+    scene.particles.spacing *= factor;
+    scene.particles.velocity = {scene.particles.velocity[0] * speed, scene.particles.velocity[1] * speed};
+    scene.params.h *= factor;
+    scene.consistent.c0 *= speed;
+    return scene;
 }
 
-void draw_map(const Scene& scene, const Sweep& sweep, const std::vector<MapRun>& runs, const fs::path& file) {
-    render::Chart chart;
-    chart.title = sweep.title;
-    chart.x_title = sweep.parameter + " [" + sweep.unit + "]";
-    chart.y_title = "dt [s]";
-    chart.log_x = chart.log_y = true;
-    render::Series stable{"stable", {}, {}, {30, 150, 60}, render::Series::points, render::Series::circle, 3.0f};
-    render::Series unstable{"unstable", {}, {}, {210, 40, 40}, render::Series::points, render::Series::cross, 3.0f};
-    render::Series bound{"predicted bound", {}, {}, {20, 20, 20}, render::Series::line, render::Series::circle, 2.0f};
-    for (const MapRun& run : runs) {
-        auto& series = run.result.stable ? stable : unstable;
-        series.x.push_back(run.parameter);
-        series.y.push_back(run.dt);
-    }
-    for (const double value : sweep.values) {
-        bound.x.push_back(value);
-        bound.y.push_back(predicted_bound(scene, sweep, value, runs));
-    }
-    chart.series = {stable, unstable, bound};
-    render::draw_chart(chart, file);
+// A run to T, on a step that divides T, so that every run of a line ends at the same time.
+RunResult run_to(Scene scene, double dt, double T) {
+    const double steps = std::ceil(T / dt - 1e-9);
+    scene.params.dt = T / steps;
+    scene.params.T = T;
+    return run_scene(scene);
 }
 
-std::string summary_table(const Scene& scene, const Sweep& sweep, const std::vector<MapRun>& runs) {
-    std::vector<Row> rows;
-    for (const double value : sweep.values) {
-        const MapRun* largest_stable = nullptr;
-        const MapRun* smallest_unstable = nullptr;
-        for (const MapRun& run : runs) {
-            if (run.parameter != value) continue;
-            if (run.result.stable && (!largest_stable || run.dt > largest_stable->dt)) largest_stable = &run;
-            if (!run.result.stable && (!smallest_unstable || run.dt < smallest_unstable->dt)) smallest_unstable = &run;
-        }
-        const auto numbers = [](const MapRun* run) {
-            if (!run) return std::string("-");
-            return number(run->result.record.largest_number(0), 3) + " / " +
-                   number(run->result.record.largest_number(1), 3);
-        };
-        rows.push_back({number(value, 3), largest_stable ? number(largest_stable->dt, 3) : "-", numbers(largest_stable),
-                        smallest_unstable ? number(smallest_unstable->dt, 3) : "-", numbers(smallest_unstable),
-                        number(predicted_bound(scene, sweep, value, runs), 3)});
+MapRun record_of(const Scene& scene, const RunResult& result, const RunResult& reference, const MapRun& where) {
+    MapRun run = where;
+    run.dt = scene.params.dt;
+    for (int which = 0; which < limit_count; ++which) {
+        const double smallest = reference.record.limit_range(which).min;
+        run.numbers[which] = smallest < no_limit ? run.dt / smallest : 0.0;
     }
-    return markdown_table({sweep.parameter, "largest stable dt [s]", "its acoustic / viscous number",
-                           "smallest unstable dt [s]", "its acoustic / viscous number", "predicted bound [s]"},
-                          rows);
+    run.speed_ratio = result.proxies.max_speed / reference_speed(scene);
+    run.density_ratio = result.proxies.max_density / scene.params.rho0;
+    run.energy_growth = result.max_energy_growth;
+    run.steps = result.steps;
+    return run;
 }
 
-std::vector<Row> csv_rows(const std::vector<MapRun>& runs, const Scene& scene) {
-    std::vector<Row> rows;
-    for (const MapRun& run : runs) {
-        const RunResult& r = run.result;
-        ModelParams params = scene.params;
-        rows.push_back({number(run.parameter, 6), number(run.dt, 6), r.stable ? "stable" : "unstable",
-                        std::to_string(r.steps), number(r.record.largest_number(0), 4),
-                        number(r.record.largest_number(1), 4), number(r.record.largest_number(2), 4),
-                        number(r.proxies.max_speed, 4), number(r.proxies.max_density / params.rho0, 4),
-                        number(r.max_energy_growth, 3), r.failure});
+// The runs of one value of a sweep: the reference, then dt up the grid (a quarter octave apart,
+// from an eighth of the smaller of the acoustic and viscous limits at rest) to the first unstable.
+void run_line(const Scene& scene, double T, MapRun where, std::vector<MapRun>& runs) {
+    const StepLimits at_rest = step_limits(scene, 0.0, 0.0);
+    const bool viscous = at_rest.viscous < at_rest.acoustic;
+    const double unit = viscous ? at_rest.viscous : at_rest.acoustic;
+    where.grid_limit = limit_names[viscous ? 1 : 0];
+    const double spacing = particle_spacing(scene);
+    const RunResult reference = run_to(scene, unit / 16, T);
+    if (!reference.stable) {
+        throw std::runtime_error(where.scene + " at h = " + number(where.h) + ", " + where.key + " = " +
+                                 number(where.value) + ": the reference run failed: " + reference.failure);
     }
-    return rows;
+    Scene stepped = scene;
+    stepped.params.dt = T / std::ceil(T / (unit / 16) - 1e-9);
+    where.outcome = "reference";
+    runs.push_back(record_of(stepped, reference, reference, where));
+    double threshold = 0.0;
+    // Up to 32 units, and at least 50 steps to T.
+    for (int quarter = -12; quarter <= 20 && unit * std::exp2(quarter / 4.0) <= T / 50; ++quarter) {
+        const double dt = unit * std::exp2(quarter / 4.0);
+        const RunResult result = run_to(scene, dt, T);
+        stepped.params.dt = T / std::ceil(T / dt - 1e-9);
+        MapRun run = record_of(stepped, result, reference, where);
+        run.departure = result.stable ? rms_distance(result.final_state, reference.final_state) / spacing : NAN;
+        if (threshold == 0.0) threshold = departure_limit * std::max(1.0, result.stable ? run.departure : 0.0);
+        run.departure_threshold = threshold;
+        const bool departed = result.stable && !(run.departure <= threshold);
+        const bool outran = result.stable && result.proxies.max_speed > speed_departure_limit * reference.proxies.max_speed;
+        run.outcome = result.stable && !departed && !outran ? "stable" : "unstable";
+        run.reason = !result.stable ? "non-finite" : departed ? "departed" : outran ? "outran" : "";
+        std::fprintf(stderr, "  h = %-7g %s = %-8g dt = %-10.4g %s %s (departure %.3g, %.2f s)\n", where.h,
+                     where.key.c_str(), where.value, run.dt, run.outcome.c_str(), run.reason.c_str(), run.departure,
+                     result.wall_seconds);
+        runs.push_back(run);
+        if (run.outcome == "unstable") break;
+    }
 }
 
 }  // namespace
 
-int stability_map(const std::string& case_name, double T, const fs::path& docs) {
-    const Scene base = load_scene(case_name, {});
-    const double h = base.params.h;
-    const std::vector<double> acoustic_numbers = {0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0, 11.0, 16.0};
-    const std::vector<double> absolute_steps = {5e-5, 7e-5, 1e-4, 1.4e-4, 2e-4, 2.8e-4, 4e-4, 5.6e-4, 8e-4, 1.1e-3, 1.6e-3, 2.2e-3};
-    std::vector<Sweep> sweeps;
-    sweeps.push_back({"stability_k", "k", "m^2/s^2", case_name + ": dt against k (mu = " + number(base.params.mu) + ")",
-                      {}, {2e3, 6.32e3, 2e4, 6.32e4, 2e5, 6.32e5, 2e6}, [&](double k) {
-                          std::vector<double> steps;
-                          for (const double nu : acoustic_numbers) steps.push_back(nu * h / std::sqrt(k));
-                          return steps;
-                      }});
-    sweeps.push_back({"stability_mu", "mu", "Pa s", case_name + ": dt against mu (k = " + number(base.params.k) + ")",
-                      {}, {1, 2, 5, 10, 20, 50, 100}, [&](double) { return absolute_steps; }});
-    // At k = 2000 the acoustic bound stays below the viscous one up to mu = 100; a soft fluid
-    // (k = 20) lets the viscous limit bind, so that its coefficient can be read off.
-    sweeps.push_back({"stability_mu_soft", "mu", "Pa s", case_name + ": dt against mu (soft fluid, k = 20)",
-                      {"--k", "20"}, {1, 2, 5, 10, 20, 50, 100}, [&](double) { return absolute_steps; }});
-
-    // Files and the page's section are named after the scene, so that maps of several scenes sit
-    // side by side.
+int stability_map(const std::string& case_name, const std::string& model_name, double T, const fs::path& docs) {
+    const Model model = model_name == "consistent" ? Model::consistent : Model::coursework;
+    std::vector<std::string> base = {"--blow-up-speed", "inf", "--blow-up-density", "inf", "--blow-up-energy", "inf"};
+    if (model == Model::consistent) base.insert(base.end(), {"--model", "consistent", "--walls", "dummy-particles"});
+    const Scene as_written = load_scene(case_name, base);
+    const double case_h = as_written.params.h;
     const std::string stem = fs::path(case_name).filename().string();
-    for (Sweep& sweep : sweeps) sweep.name = stem + "_" + sweep.name.substr(sweep.name.find('_') + 1);
-    fs::create_directories(docs / "stability");
-    std::string page;
-    page += machine_note() + " Scene `" + case_name + "`, T = " + number(T) +
-            " s per run, speed and density thresholds off; unstable: non-finite values or E_k + E_p grown beyond "
-            "its value after the first step plus the elastic energy then stored by more than " +
-            number(100 * energy_growth_tolerance) + " % of the energy scale. The predicted bound is the acoustic and "
-            "viscous one (the force bound depends on each run's accelerations). Coefficients in use: " +
-            coefficients_in_use() + ".\n\n";
-    double stable_speed = 0, stable_density = 0, stable_growth = 0, unstable_speed = no_limit,
-           unstable_density = no_limit;
-    for (const Sweep& sweep : sweeps) {
-        std::fprintf(stderr, "%s\n", sweep.title.c_str());
-        Scene scene = base;
-        if (!sweep.fixed.empty()) scene = load_scene(case_name, sweep.fixed);
-        const auto runs = run_sweep(sweep, case_name, T);
-        write_csv(docs / "stability" / (sweep.name + ".csv"),
-                  {sweep.parameter, "dt", "outcome", "steps", "acoustic_number", "viscous_number", "force_number",
-                   "max_speed", "max_density_over_rho0", "max_energy_growth", "failure"},
-                  csv_rows(runs, scene));
-        draw_map(scene, sweep, runs, docs / "stability" / (sweep.name + ".png"));
-        page += "### " + sweep.title + "\n\n" + summary_table(scene, sweep, runs) + "\n![" + sweep.title +
-                "](stability/" + sweep.name + ".png)\n\n";
-        for (const MapRun& run : runs) {
-            const double speed = run.result.proxies.max_speed / run.reference_speed;
-            const double density = run.result.proxies.max_density / scene.params.rho0;
-            if (run.result.stable) {
-                stable_speed = std::max(stable_speed, speed);
-                stable_density = std::max(stable_density, density);
-                stable_growth = std::max(stable_growth, run.result.max_energy_growth);
-            } else {
-                unstable_speed = std::min(unstable_speed, speed);
-                unstable_density = std::min(unstable_density, density);
+    // Three h a factor of 4 apart on the case as written, and the case grown to h = 0.5.
+    struct Resolution {
+        double h, geometry;
+    };
+    const std::vector<Resolution> resolutions = {{case_h / 2, 1}, {case_h, 1}, {2 * case_h, 1}, {0.5, 0.5 / case_h}};
+    std::vector<MapRun> runs;
+    for (const Sweep& sweep : sweeps_of(model)) {
+        for (const Resolution& resolution : resolutions) {
+            if (resolution.geometry != 1 && !sweep.at_large_h) continue;
+            std::vector<std::string> overrides = base;
+            overrides.insert(overrides.end(), sweep.fixed.begin(), sweep.fixed.end());
+            if (resolution.geometry == 1) overrides.insert(overrides.end(), {"--h", number(resolution.h, 17)});
+            const Scene line_scene = scaled(load_scene(case_name, overrides), resolution.geometry);
+            const double line_T = T * std::sqrt(resolution.geometry);
+            for (const double value : sweep.values) {
+                Scene scene = line_scene;
+                MapRun where;
+                where.scene = stem;
+                where.model = model_name;
+                where.h = resolution.h;
+                where.geometry = resolution.geometry;
+                where.line = sweep.line;
+                where.key = sweep.key;
+                where.value = value;
+                if (sweep.key == "k") scene.params.k = value;
+                if (sweep.key == "mu") scene.params.mu = value;
+                if (sweep.key == "c0") scene.consistent.c0 = where.value = value * resolved_sound_speed(line_scene);
+                std::fprintf(stderr, "%s %s: %s = %g at h = %g\n", stem.c_str(), model_name.c_str(), sweep.key.c_str(),
+                             where.value, resolution.h);
+                run_line(scene, line_T, where, runs);
             }
         }
     }
-    page += "Blow-up indicators over all sweeps: stable runs grew by at most " + number(100 * stable_growth, 3) +
-            " % of the energy scale (the test stops at " + number(100 * energy_growth_tolerance) +
-            " %), and reached at most speed / reference speed " + number(stable_speed, 3) + " and density / rho0 " +
-            number(stable_density, 3) +
-            "; unstable runs, when stopped, had at least " + number(unstable_speed, 3) + " and " +
-            number(unstable_density, 3) + ". Thresholds in use: speed " + number(Stepping{}.blow_up_speed) +
-            ", density " + number(Stepping{}.blow_up_density) + ".\n";
-    replace_generated(docs / "stability.md", "stability map of " + stem, page);
-    std::fprintf(stderr, "wrote %s\n", (docs / "stability.md").c_str());
+    fs::create_directories(docs / "stability");
+    const fs::path csv = docs / "stability" / (stem + "_" + model_name + ".csv");
+    write_map_csv(csv, runs);
+    std::fprintf(stderr, "wrote %s\n", csv.c_str());
+    write_stability_pages(docs);
     return 0;
 }
 

@@ -129,9 +129,10 @@ struct Stepping {
     Scheme scheme = Scheme::coursework;
     /// Blow-up thresholds: a speed beyond blow_up_speed times the reference speed (the sound speed,
     /// at least the speed of a fall across the box, the initial speed or 1 m/s: reference_speed in
-    /// time_step.hpp) or a density beyond blow_up_density times rho0
-    /// stops the run. Defaults from the stability map (docs/stability.md); infinity disables.
-    double blow_up_speed = 3.0, blow_up_density = 50.0;
+    /// time_step.hpp), a density beyond blow_up_density times rho0, or E_k + E_p grown above its
+    /// value after step 1 plus the elastic energy then by more than blow_up_energy times the energy
+    /// scale stops the run. Defaults from the stability map (docs/stability.md); infinity disables.
+    double blow_up_speed = 3.0, blow_up_density = 50.0, blow_up_energy = 0.02;
 };
 
 /// The field that colours the particles of the frames.

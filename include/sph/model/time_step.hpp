@@ -4,6 +4,7 @@
 // thresholds come from the stability map (`sph-study stability-map`, docs/stability.md).
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -16,7 +17,7 @@ constexpr double no_limit = std::numeric_limits<double>::infinity();
 /// The limits [s], each without its coefficient; no_limit where nothing sets one (no viscosity,
 /// no acceleration, no pressure and no motion). Every table lists them in this order.
 struct StepLimits {
-    double acoustic = no_limit;  ///< h / (c + |v|max), c = sqrt(k)
+    double acoustic = no_limit;  ///< h / (c + |v|max), c the model's wave speed
     double viscous = no_limit;   ///< rho0 h^2 / mu
     double force = no_limit;     ///< sqrt(h / |a|max)
 };
@@ -26,26 +27,28 @@ inline double limit_of(const StepLimits& limits, int which) {
     return which == 0 ? limits.acoustic : which == 1 ? limits.viscous : limits.force;
 }
 
-/// The dt / limit each limit allows, chosen from the stability map (docs/stability.md) with a
-/// margin below the smallest dt / limit at which its runs went unstable.
+/// The dt / limit each limit allows, chosen from the stability map (docs/stability.md): the bound
+/// they set together stays at least 1.5 times below every first unstable run of its maps, at every
+/// h (the map's summary checks it). The force limit never set an unstable run apart: customary.
 struct StabilityCoefficients {
     std::array<double, limit_count> values;
     double of(int limit) const { return values[static_cast<std::size_t>(limit)]; }
 };
-constexpr StabilityCoefficients stability_coefficients{{2.5, 0.15, 0.25}};
-/// The consistent model's, on its own scales (step_limits): the field's usual values until its own
-/// map sets them: a Courant number of 0.2 on the smoothing length (Monaghan 1992, section 10),
-/// 0.125 l^2 / nu for the viscosity (Morris, Fox & Zhu 1997, eq. 13) and 0.25 sqrt(l / |a|).
-constexpr StabilityCoefficients consistent_stability_coefficients{{0.2, 0.125, 0.25}};
+constexpr StabilityCoefficients stability_coefficients{{0.5, 0.15, 0.25}};
+/// The consistent model's, on its own scales (step_limits), from its own map. Its first unstable
+/// runs came at Courant numbers on the smoothing length of 1.8 to 2.6, so the field's usual 0.2
+/// (Monaghan 1992, section 10) is ten times more cautious than needed; the viscous limit at
+/// 0.3 l^2 / nu, where Morris, Fox & Zhu (1997, eq. 13) take 0.125.
+constexpr StabilityCoefficients consistent_stability_coefficients{{1.0, 0.15, 0.25}};
 inline const StabilityCoefficients& stability_coefficients_of(Model model) {
     return model == Model::consistent ? consistent_stability_coefficients : stability_coefficients;
 }
 
-/// E_k + E_p rising above its value after the first step plus the elastic energy then stored by
-/// more than this fraction of Simulation::energy_scale() is a blow-up (see docs/stability.md).
-constexpr double energy_growth_tolerance = 0.02;
+/// The speed at which the coursework model's pressure waves travel [m/s]: sqrt(k h / 2), not sqrt(k),
+/// because its pressure force is about (h/2)(-grad p) (model.md, "Stability facts").
+inline double coursework_wave_speed(const ModelParams& params) { return std::sqrt(params.k * params.h / 2); }
 
-/// The coursework model's limits: with c = sqrt(k) and the kernel radius h.
+/// The coursework model's limits: with c its wave speed and the kernel radius h.
 StepLimits step_limits(const ModelParams& params, const Terms& terms, double max_speed, double max_acceleration);
 /// The scene's model's limits: the coursework's, or the consistent model's with its speed of sound
 /// c0 (resolved_sound_speed), the smoothing length l in place of h and mu / rho0 as nu.

@@ -150,7 +150,7 @@ public:
     /// every particle by h [J per m of depth].
     double energy_scale() const { return guard_.energy_scale(); }
     /// E_k + E_p and the elastic energy after the first step: E_k + E_p above baseline total +
-    /// baseline elastic by more than energy_growth_tolerance x energy_scale() is a blow-up.
+    /// baseline elastic by more than blow_up_energy x energy_scale() is a blow-up.
     const EnergyBaseline& energy_baseline() const { return guard_.baseline(); }
     const BlockDecomposition& decomposition() const { return balancer_.blocks(); }
     const LoadBalance& load_balance() const { return balancer_.statistics(); }

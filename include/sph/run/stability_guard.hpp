@@ -84,7 +84,7 @@ public:
 
     /// The end-of-step checks, before any observer sees the state: non-finite motion, a speed
     /// beyond blow-up-speed times the reference speed, E_k + E_p grown beyond the baseline plus its
-    /// elastic energy by more than energy_growth_tolerance of the energy scale.
+    /// elastic energy by more than blow-up-energy of the energy scale.
     std::optional<Problem> check_motion(const MotionSurvey& survey) const;
     /// The checks after the forces of the step that starts after `steps_done` steps: non-finite
     /// densities or accelerations, a density beyond blow-up-density times rho0. After the first
@@ -105,6 +105,7 @@ public:
 private:
     double speed_limit_;      ///< [m/s]
     double blow_up_density_;  ///< [kg/m^3]
+    double blow_up_energy_;   ///< a fraction of the energy scale
     double energy_scale_;
     EnergyBaseline baseline_;
 };
