@@ -60,9 +60,10 @@ TEST(BoundaryParticles, ATankAtRestHoldsTheHydrostaticPressure) {
     // (initial_densities); summation density from the lattice, whose acoustic breathing alpha = 0.1
     // damps within 2 s. Each row of particles (below the surface's two, where the kernel is cut
     // off) averages rho0 g (H - y), H the surface: the top row's height plus half a spacing.
-    // Measured, the worst row: 1.0 % of rho0 g H with continuity density and delta = 0.1, 1.8 % with
-    // summation. Started at rho0 the continuity's was 1.6 %; with the summation's mass 4 %, and
-    // without the diffusion's hydrostatic part as well, 10 %.
+    // Measured, the worst row: 0.55 % of rho0 g H with continuity density and delta = 0.1, 1.8 % with
+    // summation. With the diffusion's hydrostatic part on c0 rather than the local sound speed the
+    // continuity's was 1.0 %; started at rho0 as well, 1.6 %; with the summation's mass 4 %, and
+    // without the hydrostatic part, 10 %.
     for (const std::string density : {"continuity", "summation"}) {
         SCOPED_TRACE(density);
         SerialComm comm;

@@ -88,10 +88,12 @@ private:
 /// 2 delta l c0 C sum_j (rho_j - rho_i) (1 - q)^3 r^2 / (r^2 + 0.01 l^2) V_j: a diffusion of the
 /// density that damps the acoustic noise of the continuity equation's pressure and conserves mass.
 /// Under gravity the difference is taken from the hydrostatic one (Fourtakas, Dominguez, Vacondio
-/// & Rogers 2019, Comput. Fluids 190, 346-361, eq. 8, to first order in rho0 g dy / B:
-/// rho0 g (y_i - y_j) / c0^2): without it, the particles of a free surface, whose neighbours all lie
-/// below and are denser, gain density a resting tank has not (measured: its deepest rows' pressure
-/// 10 % low after 2 s).
+/// & Rogers 2019, Comput. Fluids 190, 346-361, eq. 8): rho g (y_i - y_j) / c^2, with Tait's local
+/// sound speed c, the density difference of a column at rest. Without it the particles of a free
+/// surface, whose neighbours all lie below and are denser, gain density a resting tank has not
+/// (measured: its deepest rows' pressure 10 % low after 2 s); with c0 in place of c, its rows stray
+/// from rho0 g (H - y) by up to 1.0 % of rho0 g H, high below mid-depth and low above, where the
+/// local c leaves 0.55 % (tests/test_boundary_particles.cpp).
 class DensityDiffusion {
 public:
     static constexpr unsigned bit = term_count + 1;  // not a word of `terms`: set by the scene's delta
@@ -104,12 +106,18 @@ public:
     };
     struct Own {
         double rho, volume;
+        double hydrostatic;  ///< -(d rho / dy) / g of a column at rest at this density: rho / c^2
     };
-    Own own(std::uint32_t i, const PairFields& f) const { return {f.rho[i], f.volume[i]}; }
+    Own own(std::uint32_t i, const PairFields& f) const {
+        // Tait's c^2 = c0^2 (rho / rho0)^6, so rho / c^2 = (rho0 / c0^2) (rho / rho0)^-5.
+        const double x = f.rho[i] * inverse_rho0_, x2 = x * x;
+        return {f.rho[i], f.volume[i], hydrostatic_ / (x2 * x2 * x)};
+    }
     void add(Sum& on_i, Sum& on_j, const Own& i, const Own& j, const PairGeometry& g) const {
         const double shape = WendlandKernel::gradient_shape(g.q) * g.r2 / (g.r2 + softening_);
-        // j's is the exact negation: dy and the density difference change sign.
-        const double difference = (j.rho - i.rho - hydrostatic_ * g.dy) * shape;
+        // The hydrostatic difference over dy, with the pair's mean of rho g / c^2 (the trapezoidal
+        // rule); j's is the exact negation: dy and the density difference change sign.
+        const double difference = (j.rho - i.rho - 0.5 * (i.hydrostatic + j.hydrostatic) * g.dy) * shape;
         on_i.value += difference * j.volume;
         on_j.value -= difference * i.volume;
     }
@@ -121,10 +129,11 @@ private:
     DensityDiffusion(const TermContext& context, double c0)
         : softening_(0.01 * 0.25 * context.kernels.h * context.kernels.h),
           hydrostatic_(context.scene.terms.has(Term::gravity) ? context.params.rho0 * context.params.g / (c0 * c0) : 0.0),
+          inverse_rho0_(1.0 / context.params.rho0),
           scale_(2.0 * context.scene.consistent.delta * 0.5 * context.kernels.h * c0 *
                  WendlandKernel(context.kernels.h).gradient_coefficient) {}
 
-    double softening_, hydrostatic_, scale_;
+    double softening_, hydrostatic_, inverse_rho0_, scale_;
 };
 
 /// The laminar viscosity of the physical mu (Morris, Fox & Zhu 1997, eq. 8):

@@ -29,7 +29,7 @@ inline double limit_of(const StepLimits& limits, int which) {
 
 /// The dt / limit each limit allows, chosen from the stability map (docs/stability.md): the bound
 /// they set together stays at least 1.5 times below every first unstable run of its maps, at every
-/// h (the map's summary checks it). The force limit never set an unstable run apart: customary.
+/// h (the map's summary checks it). The force limit keeps the customary 0.25.
 struct StabilityCoefficients {
     std::array<double, limit_count> values;
     double of(int limit) const { return values[static_cast<std::size_t>(limit)]; }
