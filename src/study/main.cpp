@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sph/data/names.hpp"
 #include "sph/io/case_lookup.hpp"
 #include "sph/io/options.hpp"
 
@@ -74,8 +75,9 @@ StudyConfig load_study_config(const std::vector<std::string>& args) {
     }
     if (const auto* name = word("case")) config.case_name = name->text;
     if (const auto* model = word("model")) {
-        if (model->text != "coursework" && model->text != "consistent") {
-            throw sph::ConfigError(model->origin + ": '" + model->text + "' is not a model (expected coursework or consistent)");
+        if (!sph::from_word<sph::Model>(model->text)) {
+            throw sph::ConfigError(model->origin + ": '" + model->text + "' is not a model (expected " +
+                                   sph::word_list<sph::Model>() + ")");
         }
         config.model = model->text;
     }

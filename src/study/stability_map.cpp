@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "sph/data/names.hpp"
 #include "sph/model/consistent_model.hpp"
 #include "sph/study/stability_parts.hpp"
 #include "sph/study/study.hpp"
@@ -57,12 +58,12 @@ Scene scaled(Scene scene, double factor) {
     return scene;
 }
 
-// A run to T, on a step that divides T, so that every run of a line ends at the same time.
-RunResult run_to(Scene scene, double dt, double T) {
-    const double steps = std::ceil(T / dt - 1e-9);
-    scene.params.dt = T / steps;
+// The scene run to T on the step nearest below dt that divides T, so that every run of a line
+// ends at the same time.
+Scene stepped_to(Scene scene, double dt, double T) {
+    scene.params.dt = T / std::ceil(T / dt - 1e-9);
     scene.params.T = T;
-    return run_scene(scene);
+    return scene;
 }
 
 MapRun record_of(const Scene& scene, const RunResult& result, const RunResult& reference, const MapRun& where) {
@@ -87,21 +88,20 @@ void run_line(const Scene& scene, double T, MapRun where, std::vector<MapRun>& r
     const double unit = viscous ? at_rest.viscous : at_rest.acoustic;
     where.grid_limit = limit_names[viscous ? 1 : 0];
     const double spacing = particle_spacing(scene);
-    const RunResult reference = run_to(scene, unit / 16, T);
+    const Scene reference_scene = stepped_to(scene, unit / 16, T);
+    const RunResult reference = run_scene(reference_scene);
     if (!reference.stable) {
         throw std::runtime_error(where.scene + " at h = " + number(where.h) + ", " + where.key + " = " +
                                  number(where.value) + ": the reference run failed: " + reference.failure);
     }
-    Scene stepped = scene;
-    stepped.params.dt = T / std::ceil(T / (unit / 16) - 1e-9);
     where.outcome = "reference";
-    runs.push_back(record_of(stepped, reference, reference, where));
+    runs.push_back(record_of(reference_scene, reference, reference, where));
     double threshold = 0.0;
     // Up to 32 units, and at least 50 steps to T.
     for (int quarter = -12; quarter <= 20 && unit * std::exp2(quarter / 4.0) <= T / 50; ++quarter) {
         const double dt = unit * std::exp2(quarter / 4.0);
-        const RunResult result = run_to(scene, dt, T);
-        stepped.params.dt = T / std::ceil(T / dt - 1e-9);
+        const Scene stepped = stepped_to(scene, dt, T);
+        const RunResult result = run_scene(stepped);
         MapRun run = record_of(stepped, result, reference, where);
         run.departure = result.stable ? rms_distance(result.final_state, reference.final_state) / spacing : NAN;
         if (threshold == 0.0) threshold = departure_limit * std::max(1.0, result.stable ? run.departure : 0.0);
@@ -121,7 +121,7 @@ void run_line(const Scene& scene, double T, MapRun where, std::vector<MapRun>& r
 }  // namespace
 
 int stability_map(const std::string& case_name, const std::string& model_name, double T, const fs::path& docs) {
-    const Model model = model_name == "consistent" ? Model::consistent : Model::coursework;
+    const Model model = from_word<Model>(model_name).value_or(Model::coursework);
     std::vector<std::string> base = {"--blow-up-speed", "inf", "--blow-up-density", "inf", "--blow-up-energy", "inf"};
     if (model == Model::consistent) base.insert(base.end(), {"--model", "consistent", "--walls", "dummy-particles"});
     const Scene as_written = load_scene(case_name, base);

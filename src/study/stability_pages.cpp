@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sph/data/names.hpp"
 #include "sph/render/chart.hpp"
 #include "sph/study/stability_parts.hpp"
 #include "sph/study/study.hpp"
@@ -22,7 +23,7 @@ const Row csv_header = {"scene", "model", "h", "geometry", "line", "key", "value
                         "departure_over_spacing", "departure_threshold", "acoustic_number", "viscous_number", "force_number", "grid_limit",
                         "speed_over_reference", "density_over_rho0", "energy_growth", "steps"};
 
-Model model_of(const std::string& name) { return name == "consistent" ? Model::consistent : Model::coursework; }
+Model model_of(const std::string& name) { return from_word<Model>(name).value_or(Model::coursework); }
 
 // The run's largest dt over the bound the coefficients in use set: above 1, beyond the bound.
 double over_bound(const MapRun& run) {
