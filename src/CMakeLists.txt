@@ -92,13 +92,13 @@ install(TARGETS sph-vis)
 
 # The studies: running scenes in this process and their tables (no VTK), used by sph-study and the
 # accuracy tests; sph-study itself draws its figures with the render library's charts.
-add_library(sph_study study/study.cpp study/accuracy_reading.cpp study/inviscid_energy.cpp)
+add_library(sph_study study/study.cpp study/accuracy_reading.cpp study/inviscid_energy.cpp study/front_comparison.cpp)
 target_link_libraries(sph_study PUBLIC sph_core)
 target_compile_definitions(sph_study PRIVATE SPH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 # sph-study: the stability map and the error-against-run-time study (docs/stability.md, docs/accuracy.md).
 if(SPH_WITH_VTK)
-  add_executable(sph-study study/main.cpp study/stability_map.cpp study/stability_pages.cpp study/accuracy.cpp study/consistent_accuracy.cpp
+  add_executable(sph-study study/main.cpp study/stability_map.cpp study/stability_pages.cpp study/accuracy.cpp study/consistent_accuracy.cpp study/surge_front.cpp
                            study/tank_layers.cpp)
   target_link_libraries(sph-study PRIVATE sph_study sph_render)
   target_compile_definitions(sph-study PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -28,7 +28,8 @@ add_executable(sph_unit_tests
   test_thread_shares.cpp
 )
 target_link_libraries(sph_unit_tests PRIVATE sph_core sph_study GTest::gtest_main)
-target_compile_definitions(sph_unit_tests PRIVATE SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(sph_unit_tests PRIVATE SPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                  SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(sph_unit_tests PROPERTIES LABELS unit)
 
 # The layers of ARCHITECTURE.md hold in the sources (and MPI, VTK and Boost stay in their files).

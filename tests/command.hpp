@@ -7,7 +7,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -80,13 +82,22 @@ private:
 class CommandTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = std::filesystem::temp_directory_path() /
-               ("sph-test-" + std::to_string(::getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        // A parameterised test's name ("Name/0") holds a slash: one folder, not a folder in a
+        // folder that would stay behind.
+        std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        std::replace(name.begin(), name.end(), '/', '-');
+        dir_ = std::filesystem::temp_directory_path() / ("sph-test-" + std::to_string(::getpid()) + "-" + name);
         std::filesystem::remove_all(dir_);
         std::filesystem::create_directories(dir_);
     }
-    void TearDown() override { std::filesystem::remove_all(dir_); }
+    // A failed test leaves its folder, named in the log, for a look at what its commands wrote.
+    void TearDown() override {
+        if (HasFailure()) {
+            std::fprintf(stderr, "kept the failed test's folder %s\n", dir_.c_str());
+            return;
+        }
+        std::filesystem::remove_all(dir_);
+    }
 
     /// Runs `program args...` with no standard input; `program` may hold words of its own.
     Result run(const std::string& program, const std::vector<std::string>& args) const {

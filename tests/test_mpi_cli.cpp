@@ -191,6 +191,38 @@ TEST_F(MpiCli, ACheckpointWrittenOnTwoRanksContinuesOnThreeToTheSameBits) {
     EXPECT_EQ(nlohmann::json::parse(read_file(part / "run.json"))["ranks"], 3);
 }
 
+// A wider kernel (smoothing-ratio 2: about 50 neighbours, walls of four layers) keeps the same
+// bits on any number of ranks and across a restart: two ranks stopped halfway and continued on
+// three make the one-rank run's files. Its checkpoint holds the ratio, so that a restart of the
+// case without it is refused as another scene.
+TEST_F(MpiCli, AWiderKernelIsTheSameOnAnyNumberOfRanksAndAcrossARestart) {
+    const std::vector<std::string> scene = {"--case", "water-column", "--quiet", "--outputs", "energy", "positions"};
+    const auto with = [&scene](std::vector<std::string> more) {
+        more.insert(more.begin(), scene.begin(), scene.end());
+        return more;
+    };
+    const fs::path whole = dir_ / "whole", split = dir_ / "split", part = dir_ / "part";
+    ASSERT_EQ(run_on(1, with({"--T", "0.04", "--smoothing-ratio", "2", "--output", whole.string()})).exit_code, 0);
+    Result result = run_on(3, with({"--T", "0.04", "--smoothing-ratio", "2", "--output", split.string()}));
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    result = run_on(2, with({"--T", "0.02", "--smoothing-ratio", "2", "--checkpoint-every", "100", "--output",
+                             part.string()}));
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    result = run_on(1, with({"--T", "0.04", "--restart", part.string()}));
+    EXPECT_EQ(result.exit_code, 2) << result.err;
+    EXPECT_NE(result.err.find("smoothing-ratio (2) is only there"), std::string::npos) << result.err;
+    result = run_on(3, with({"--T", "0.04", "--smoothing-ratio", "2", "--restart", part.string()}));
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_EQ(nlohmann::json::parse(read_file(part / "run.json"))["consistent_model"]["smoothing_ratio"], 2.0);
+    for (const char* file : {"energy.txt", "output.txt"}) {
+        EXPECT_TRUE(read_file(whole / file) == read_file(split / file)) << file << " differs on 3 ranks";
+        EXPECT_TRUE(read_file(whole / file) == read_file(part / file)) << file << " differs after the restart";
+    }
+    // And the wider kernel is not the default's: the same scene at 1.3 gives other energies.
+    ASSERT_EQ(run_on(1, with({"--T", "0.04", "--output", (dir_ / "default").string()})).exit_code, 0);
+    EXPECT_FALSE(read_file(whole / "energy.txt") == read_file(dir_ / "default" / "energy.txt"));
+}
+
 TEST_F(MpiCli, SigtermToMpirunStopsEveryRankAtOneStepWithACheckpointThatContinues) {
     const fs::path part = dir_ / "part";
     const std::string start = sph::testing::under_mpirun(SPH_MPIEXEC, 2, SPH_VIS_EXECUTABLE) +

@@ -4,8 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <string>
 
+#include "sph/model/time_step.hpp"
 #include "sph/run/step_controller.hpp"
+#include "sph/study/study.hpp"
 
 namespace sph {
 namespace {
@@ -124,6 +128,30 @@ TEST(StepController, UnequalStepsKickByHalfTheirSum) {
     controller.advance(first);
     const double second = *controller.choose(limits_allowing(0.25e-3));
     EXPECT_EQ(controller.kick(second), 0.5 * (first + second));
+}
+
+// The README quotes the coefficients the code uses: a change of them that forgets the README
+// fails here.
+TEST(Readme, QuotesTheStabilityCoefficientsTheCodeUses) {
+    std::ifstream in(std::string(SPH_SOURCE_DIR) + "/README.md");
+    ASSERT_TRUE(in) << "README.md not found in " << SPH_SOURCE_DIR;
+    std::string text, word;
+    while (in >> word) text += word + " ";  // its lines run on
+    const auto& coursework = stability_coefficients.values;
+    const auto& consistent = consistent_stability_coefficients.values;
+    // As the README writes them: 0.5, 0.15, and 1.0 rather than 1.
+    const auto shown = [](double value) {
+        const std::string digits = study::number(value);
+        return digits.find('.') == std::string::npos ? digits + ".0" : digits;
+    };
+    const std::string coursework_words = "acoustic " + shown(coursework[0]) + ", viscous " +
+                                         shown(coursework[1]) + " and the customary force " +
+                                         shown(coursework[2]) + ".";
+    const std::string consistent_words = "a Courant number of " + shown(consistent[0]) +
+                                         " on its smoothing length l, with c0 + |v|max, and " +
+                                         shown(consistent[1]) + " on ρ0 l² / μ.";
+    EXPECT_NE(text.find(coursework_words), std::string::npos) << coursework_words;
+    EXPECT_NE(text.find(consistent_words), std::string::npos) << consistent_words;
 }
 
 }  // namespace

@@ -190,6 +190,9 @@ NamedValues scene_fingerprint(const Scene& scene) {
         keys.emplace_back("wall-slip", std::string(to_string(scene.consistent.wall_slip)));
         keys.emplace_back("density", std::string(to_string(scene.consistent.density)));
         keys.emplace_back("delta", shortest_number(scene.consistent.delta));
+        if (scene.consistent.smoothing_ratio != ConsistentParams{}.smoothing_ratio) {
+            keys.emplace_back("smoothing-ratio", shortest_number(scene.consistent.smoothing_ratio));
+        }
     }
     std::string terms;
     for (const auto& [term, word] : Names<Term>::words) {

@@ -67,6 +67,7 @@ void RunReport::write(const RunView& run, const char* outcome) {
                                       {"wall_slip", std::string(to_string(scene.consistent.wall_slip))},
                                       {"density", std::string(to_string(scene.consistent.density))},
                                       {"delta", scene.consistent.delta},
+                                      {"smoothing_ratio", scene.consistent.smoothing_ratio},
                                       {"smoothing_length", smoothing_length(scene)},
                                       {"support_radius", support_radius(scene)}};
     }

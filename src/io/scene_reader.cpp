@@ -46,6 +46,8 @@ const NumberKey number_keys[] = {
      [](Scene& s) -> double& { return s.consistent.background_pressure; }},
     {"delta", "consistent model: delta-SPH density diffusion, with density = continuity; 0: none",
      [](Scene& s) -> double& { return s.consistent.delta; }},
+    {"smoothing-ratio", "consistent model: smoothing length per particle spacing",
+     [](Scene& s) -> double& { return s.consistent.smoothing_ratio; }},
 };
 // clang-format on
 
@@ -270,7 +272,7 @@ Scene read_scene(const Settings& settings, const std::filesystem::path& file) {
     }
     read_word(settings, "model", scene.model);
     if (scene.model == Model::coursework) {
-        for (const char* key : {"c0", "alpha", "background-pressure", "wall-slip", "density", "delta"}) {
+        for (const char* key : {"c0", "alpha", "background-pressure", "wall-slip", "density", "delta", "smoothing-ratio"}) {
             if (const Token* token = single(settings, key)) {
                 throw ConfigError(token->origin + ": key '" + key + "' belongs to model = consistent; this scene's "
                                   "model is coursework (give model = consistent, or drop the key)");

@@ -50,7 +50,8 @@ void validate_scene(const Scene& scene, const KeyOrigin& where) {
                                      {"c0", scene.consistent.c0},
                                      {"alpha", scene.consistent.alpha},
                                      {"background-pressure", scene.consistent.background_pressure},
-                                     {"delta", scene.consistent.delta}}) {
+                                     {"delta", scene.consistent.delta},
+                                     {"smoothing-ratio", scene.consistent.smoothing_ratio}}) {
         require(std::isfinite(value), key, value, "a finite number");
     }
     if (scene.walls == WallMode::dummy_particles && scene.model != Model::consistent) {
@@ -90,6 +91,10 @@ void validate_scene(const Scene& scene, const KeyOrigin& where) {
             "a pressure >= 0 [Pa]");
     require(scene.consistent.delta >= 0 && scene.consistent.delta <= 1, "delta", scene.consistent.delta,
             "0 <= delta <= 1 (0.1 is the usual)");
+    // Below 1.2 the kernel holds too few neighbours for its sums (about 18); at 3 a step costs about
+    // five times the default's (the neighbours grow with the square of the ratio).
+    require(scene.consistent.smoothing_ratio >= 1.2 && scene.consistent.smoothing_ratio <= 3, "smoothing-ratio",
+            scene.consistent.smoothing_ratio, "1.2 <= smoothing-ratio <= 3 (1.3 is the default)");
     if (scene.consistent.delta > 0 && scene.consistent.density == DensityMode::summation) {
         throw ConfigError(where("delta") + ": delta = " + shortest_number(scene.consistent.delta) +
                           " diffuses the continuity equation's density; density = summation has none (give delta = 0, "

@@ -20,7 +20,9 @@ StepLimits step_limits(const ModelParams& params, const Terms& terms, double max
 StepLimits step_limits(const Scene& scene, double max_speed, double max_acceleration) {
     if (scene.model == Model::coursework) return step_limits(scene.params, scene.terms, max_speed, max_acceleration);
     const ModelParams& params = scene.params;
-    const double length = smoothing_length(scene);
+    // The length of the mapped ratio at most: a wider kernel is not given larger steps than the
+    // stability map measured at the same spacing (docs/stability.md covers 1.3 alone).
+    const double length = std::min(smoothing_length(scene), smoothing_per_spacing * particle_spacing(scene));
     StepLimits limits;
     const double signal = (scene.terms.has(Term::pressure) ? resolved_sound_speed(scene) : 0.0) + max_speed;
     if (signal > 0) limits.acoustic = length / signal;

@@ -20,11 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> with(std::vector<std::string> overrides, const std::vector<std::string>& more) {
-    overrides.insert(overrides.end(), more.begin(), more.end());
-    return overrides;
-}
-
 // Time convergence: RMS position error at T against a run with the smallest dt / 64.
 void time_convergence(const std::string& scene_name, double T, const std::vector<double>& steps,
                       std::vector<Point>& points) {
@@ -42,116 +37,6 @@ void time_convergence(const std::string& scene_name, double T, const std::vector
                 log_point(p);
                 points.push_back(std::move(p));
             }
-        }
-    }
-}
-
-// Measured points of a curve: (time, value), in the units of the file's header.
-struct Measurements {
-    std::vector<double> T, Z;
-};
-
-// A file's "time,value" rows; comments (#) and the header line are skipped.
-Measurements read_measurements(const fs::path& file) {
-    std::ifstream in(file);
-    if (!in) throw std::runtime_error(file.string() + ": cannot be read");
-    Measurements data;
-    for (std::string line; std::getline(in, line);) {
-        if (line.empty() || line[0] == '#') continue;
-        double T = 0, Z = 0;
-        char comma = 0;
-        std::istringstream fields(line);
-        if (fields >> T >> comma >> Z && comma == ',') {
-            data.T.push_back(T);
-            data.Z.push_back(Z);
-        }
-    }
-    if (data.T.empty()) throw std::runtime_error(file.string() + ": no time,value rows");
-    return data;
-}
-
-// A water column of width a and height 2a in the corner: the front x_max / a against Martin &
-// Moyce (1952) at the same T = t sqrt(2 g / a), RMS over the measured points. The particles of a
-// column of width a sit at x = h, 2h, ..., a, each standing for a share of width h, so the fluid
-// spans [h/2, a + h/2]: measured from its wall side, the front is x_max + h/2 - h/2 = x_max.
-// The dam break's noise (5 % of the spacing) breaks the lattice's symmetry, without which a
-// column at spacing h never spreads: its horizontal neighbours stay at q = 1, outside the kernel.
-// The consistent model's walls of dummy particles put the wall surface half a spacing inside the
-// box, where the clamp's wall line puts the fluid's edge: the front is x_max there too.
-// By the same count the column's height at the wall is y_max, over the particles within a / 8 of
-// the first column (a band of fixed width, so that it holds more columns as h falls), against
-// their residual height H / 2a at tau = t sqrt(g / a).
-// The RMS difference of a curve (times, values), interpolated linearly, from measured points:
-// those within the curve's times.
-double rms_against(const std::vector<double>& times, const std::vector<double>& values, const Measurements& data) {
-    double sum = 0;
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < data.T.size(); ++i) {
-        if (data.T[i] > times.back()) continue;
-        const auto at = std::lower_bound(times.begin(), times.end(), data.T[i]) - times.begin();
-        const auto k = std::clamp<std::ptrdiff_t>(at, 1, static_cast<std::ptrdiff_t>(times.size()) - 1);
-        const double w = (data.T[i] - times[k - 1]) / (times[k] - times[k - 1]);
-        const double Z = values[k - 1] + w * (values[k] - values[k - 1]);
-        sum += (Z - data.Z[i]) * (Z - data.Z[i]);
-        ++count;
-    }
-    return std::sqrt(sum / static_cast<double>(count));
-}
-
-void surge_front(const Measurements& data, const Measurements& heights, const std::vector<double>& resolutions,
-                 std::vector<Point>& points) {
-    const double a = 0.1, g = 9.81;
-    const double time_scale = std::sqrt(2 * g / a), height_time_scale = std::sqrt(g / a);
-    const double T = std::ceil(data.T.back() / time_scale * 1000) / 1000;
-    const auto measure = [&](const std::string& study, const std::string& label, const char* scheme, const char* mode,
-                             double h, const std::vector<std::string>& model) {
-        // Fixed mode keeps the coursework's acoustic number (dt = 1e-4 at h = 0.01).
-        const double dt = std::string(mode) == "fixed" ? 1e-4 * h / 0.01 : 1e-3;
-        std::vector<double> times, fronts, height_times, column;
-        const auto track = [&](const Simulation& s) {
-            const Particles all = s.gather();
-            times.push_back(s.time() * time_scale);
-            fronts.push_back(*std::max_element(all.x.begin(), all.x.end()) / a);
-            const double band = *std::min_element(all.x.begin(), all.x.end()) + a / 8;
-            double top = 0;
-            for (std::size_t i = 0; i < all.size(); ++i) {
-                if (all.x[i] <= band) top = std::max(top, all.y[i]);
-            }
-            height_times.push_back(s.time() * height_time_scale);
-            column.push_back(top / (2 * a));
-        };
-        const Scene scene = load_scene("dam-break", with({"--block", "0 0.1 0 0.2", "--h", number(h, 17), "--dt",
-                                                          number(dt, 17), "--T", number(T, 17), "--dt-mode", mode,
-                                                          "--scheme", scheme},
-                                                         model));
-        Point p{study, label, scheme, mode, h, {}, NAN};
-        p.result = run_scene(scene, track);
-        Point height = p;
-        height.study = column_height_study_of(study);
-        if (p.result.stable) {
-            p.error = rms_against(times, fronts, data);
-            height.error = rms_against(height_times, column, heights);
-        }
-        log_point(p);
-        log_point(height);
-        points.push_back(std::move(p));
-        points.push_back(std::move(height));
-    };
-    // The coursework's fluid (mu = 1 Pa s) with both schemes, and water's viscosity (1e-3 Pa s).
-    const std::pair<const char*, const char*> variants[] = {
-        {scheme_names[0], "1"}, {scheme_names[1], "1"}, {scheme_names[0], "0.001"}};
-    for (const auto& [scheme, mu] : variants) {
-        for (const char* mode : {"fixed", "adaptive"}) {
-            for (const double h : resolutions) {
-                measure(surge_study, std::string("column, mu = ") + mu, scheme, mode, h, {"--mu", mu});
-            }
-        }
-    }
-    // The consistent model with water's viscosity on walls of dummy particles.
-    for (const char* mode : {"fixed", "adaptive"}) {
-        for (const double h : resolutions) {
-            measure(consistent_surge_study, "column, consistent model, mu = 0.001", scheme_names[1], mode, h,
-                    {"--model", "consistent", "--walls", "dummy-particles", "--mu", "0.001"});
         }
     }
 }
@@ -200,12 +85,6 @@ void resting_tank(const std::vector<TankCase>& cases, AccuracyFindings& findings
         findings.tanks.push_back(tank);
         findings.points.push_back(std::move(p));
     }
-}
-
-render::Colour colour_of(std::size_t index) {
-    static const render::Colour palette[] = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44},  {148, 103, 189},
-                                             {255, 127, 14}, {23, 190, 207}, {140, 86, 75}, {127, 127, 127}};
-    return palette[index % 8];
 }
 
 void draw_error_against_time(const std::vector<Point>& points, const std::string& prefix, const std::string& title,
@@ -284,6 +163,12 @@ std::vector<Row> order_rows(const std::vector<OrderFindings>& orders) {
 
 }  // namespace
 
+render::Colour colour_of(std::size_t index) {
+    static const render::Colour palette[] = {{31, 119, 180}, {214, 39, 40},  {44, 160, 44},  {148, 103, 189},
+                                             {255, 127, 14}, {23, 190, 207}, {140, 86, 75}, {127, 127, 127}};
+    return palette[index % 8];
+}
+
 int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
     AccuracyFindings findings;
     std::vector<Point>& points = findings.points;
@@ -293,11 +178,12 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
     time_convergence("dam-break", 0.1, steps, points);
     std::fprintf(stderr, "resolution convergence\n");
     surge_front(read_measurements(data_dir / "martin_moyce_1952_surge_front.csv"),
-                read_measurements(data_dir / "martin_moyce_1952_column_height.csv"), {0.02, 0.01, 0.005, 0.0025}, points);
+                read_measurements(data_dir / "martin_moyce_1952_column_height.csv"), {0.02, 0.01, 0.005, 0.0025},
+                findings);
     std::vector<Row> tank_rows;
     resting_tank({{0.02, 0.02}, {0.01, 0.01}, {0.005, 0.005}, {0.02, 0.01}, {0.02, 0.02 / 3}}, findings, tank_rows);
     std::vector<Row> consistent_tank_rows;
-    consistent_tank({0.02, 0.01, 0.005}, findings, consistent_tank_rows);
+    for (const double ratio : {1.3, 2.0}) consistent_tank({0.02, 0.01, 0.005}, ratio, findings, consistent_tank_rows);
     std::vector<Row> consistent_energy_rows;
     consistent_energy({2e-4, 1e-4, 5e-5, 2.5e-5, 1.25e-5}, findings, consistent_energy_rows);
     findings.free_fall = {free_fall_deviation(scheme_names[0]), free_fall_deviation(scheme_names[1])};  // T = 0.3 s
@@ -320,6 +206,8 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
                             "RMS error of x_front / a", docs / "accuracy" / "surge_front.png");
     draw_error_against_time(points, "resolution: column", "column height against Martin & Moyce (1952)",
                             "RMS error of H / 2a", docs / "accuracy" / "column_height.png");
+    draw_front_curves(findings.fronts, read_measurements(data_dir / "martin_moyce_1952_surge_front.csv"),
+                      docs / "accuracy" / "surge_front_curves.png");
 
     std::string page = accuracy_reading(findings) + "\n" + machine_note() + "\n\n";
     page += "Free fall of one particle to t = 0.3 s (before its bounce), largest |y - (y0 - g dt^2 n^2 / 2)|: coursework " +
@@ -329,6 +217,7 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
             markdown_table({"scene", "scheme", "observed order", "pairwise orders", "runs"}, order_rows(findings.orders)) +
             "\n";
     page += "![time convergence](accuracy/time_convergence.png)\n\n![surge front](accuracy/surge_front.png)\n\n"
+            "![surge front of the consistent model against time](accuracy/surge_front_curves.png)\n\n"
             "![column height](accuracy/column_height.png)\n\n";
     page += "Resting tank (adaptive steps), sampled at 1, 3 and 10 s: layer-averaged pressure against rho0 g (H - y) "
             "at 10 s, the interior pressure gradient over -rho0 g at each time, the swing of E_p from 1 s to 10 s "
@@ -342,7 +231,7 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
             "density with delta = 0.1, water's viscosity, alpha = 0.1, fixed dt = 1e-4 h / 0.01 s): layer-averaged pressure against rho0 g (H - y), RMS "
             "over the layers over rho0 g H, at 1, 2 and 3 s and of the layers' pressures averaged over samples every 0.01 s "
             "from 2 to 3 s:\n\n" +
-            markdown_table({"h = spacing [m]", "particles", "RMS error / (rho0 g H) at 1 s", "at 2 s", "at 3 s",
+            markdown_table({"smoothing length / spacing", "h = spacing [m]", "particles", "RMS error / (rho0 g H) at 1 s", "at 2 s", "at 3 s",
                             "averaged over 2 to 3 s", "max density deviation", "wall [s]"},
                            consistent_tank_rows) +
             "\n";

@@ -137,6 +137,74 @@ std::string fixed_against_adaptive_reading(const AccuracyFindings& f) {
     return text + "\n";
 }
 
+// The consistent model's front against time: where it departs from the measurements, and whether
+// a delay of the run accounts for the difference.
+std::string front_curves_reading(const std::vector<FrontCurve>& fronts) {
+    if (fronts.empty()) return "";
+    const FrontCurve &coarse = fronts.front(), &fine = fronts.back();
+    const auto each = [&fronts](auto value, int digits) {
+        std::string list;
+        for (std::size_t k = 0; k < fronts.size(); ++k) {
+            list += (k == 0 ? "" : k + 1 == fronts.size() ? " and " : ", ") + number(value(fronts[k]), digits);
+        }
+        return list;
+    };
+    std::string h_list;
+    for (std::size_t k = 0; k < fronts.size(); ++k) {
+        h_list += (k == 0 ? "" : k + 1 == fronts.size() ? " and " : ", ") + number(fronts[k].h, 3);
+    }
+    const bool falls = fine.raw_error < coarse.raw_error;
+    std::string text =
+        "- **The consistent model's surge front against time** (water's μ, walls of dummy particles, fixed steps; the "
+        "fourth figure). The RMS error of x_front / a is " + each([](const FrontCurve& c) { return c.raw_error; }, 2) +
+        " at h = " + h_list + " m: " + (falls ? "falling" : "growing") + " with resolution. The measured front "
+        "hardly moves between T = " + number(fine.start_times[0], 3) + " and " + number(fine.start_times[1], 3) +
+        " (by " + number(fine.measured_start_move, 2) + "), while the runs' fronts move by " +
+        each([](const FrontCurve& c) { return c.start_move; }, 2) + "; from T = " + number(speed_from, 3) +
+        " on, they move at dZ/dT = " + each([](const FrontCurve& c) { return c.speed; }, 3) +
+        " against the measurements' " + number(fine.measured_speed, 3) + ". Delayed by the time that fits the "
+        "measurements best, " + each([](const FrontCurve& c) { return c.lag; }, 2) + " in T, the runs are " +
+        each([](const FrontCurve& c) { return c.lagged_error; }, 2) + " from them.";
+    if (fine.lagged_error < fine.raw_error / 2) {
+        text += " So the finest run differs from the experiment mostly in its first moments, the release of the "
+                "column, which the runs make instantaneous (a column at rest with no gate)";
+        text += fine.raw_error > 0.05 ? ", and without a delay it does not meet the measured front to 0.05." : ".";
+    }
+    return text + "\n";
+}
+
+// The consistent model's resting tank, a clause per smoothing ratio, in the order they were run.
+std::string consistent_tank_reading(const std::vector<ConsistentTankFindings>& all) {
+    std::vector<double> ratios;
+    for (const ConsistentTankFindings& tank : all) {
+        if (std::find(ratios.begin(), ratios.end(), tank.ratio) == ratios.end()) ratios.push_back(tank.ratio);
+    }
+    std::string clauses;
+    for (const double ratio : ratios) {
+        std::vector<const ConsistentTankFindings*> tanks;
+        for (const ConsistentTankFindings& tank : all) {
+            if (tank.ratio == ratio) tanks.push_back(&tank);
+        }
+        std::string errors;
+        bool falls = tanks.size() > 1, grows = tanks.size() > 1;
+        for (std::size_t k = 0; k < tanks.size(); ++k) {
+            errors += std::string(k == 0 ? "" : ", ") +
+                      (tanks[k]->stable ? number(100 * tanks[k]->averaged_error, 2) + " %" : "no result") + " at h = " +
+                      number(tanks[k]->h, 3) + " m";
+            if (k == 0) continue;
+            const bool both = tanks[k]->stable && tanks[k - 1]->stable;
+            falls = falls && both && tanks[k]->averaged_error < tanks[k - 1]->averaged_error;
+            grows = grows && both && tanks[k]->averaged_error > tanks[k - 1]->averaged_error;
+        }
+        clauses += std::string(clauses.empty() ? "" : "; ") + "with " + number(ratio, 3) +
+                   " spacings per smoothing length" + (ratio == ConsistentParams{}.smoothing_ratio ? " (the default)" : "") +
+                   ", by " + errors + (falls ? ", falling with resolution" : grows ? ", growing with resolution" : "");
+    }
+    if (clauses.empty()) return "";
+    return "- **Resting tank, consistent model.** On walls of dummy particles, with continuity density and δ = 0.1, "
+           "its profile, averaged from 2 to 3 s, misses ρ0 g (H − y), in parts of ρ0 g H, " + clauses + ".\n";
+}
+
 std::string surge_and_tank_reading(const AccuracyFindings& f) {
     std::string text;
     const auto [lo, hi] = error_range(f.points, surge_study, "column, mu = 1");
@@ -153,17 +221,9 @@ std::string surge_and_tank_reading(const AccuracyFindings& f) {
         }
         if (std::isfinite(water_lo)) text += "; with water's viscosity (μ = 10⁻³ Pa s) it is " + range(water_lo, water_hi);
         text += ". The resting tank says why.";
-        const Point* consistent_coarse = find(f.points, consistent_surge_study, scheme_names[1], "fixed", 0.02);
-        const Point* consistent_fine = find(f.points, consistent_surge_study, scheme_names[1], "fixed", 0.0025);
-        if (consistent_coarse && consistent_fine) {
-            const bool falls = std::isfinite(consistent_coarse->error) && std::isfinite(consistent_fine->error) &&
-                               consistent_fine->error < consistent_coarse->error;
-            text += " The consistent model (water's μ, walls of dummy particles, fixed steps) has " +
-                    error_of(consistent_coarse) + " at h = 0.02 m and " + error_of(consistent_fine) +
-                    " at h = 0.0025 m" + (falls ? ", falling with resolution" : "") + ".";
-        }
         text += "\n";
     }
+    text += front_curves_reading(f.fronts);
     const std::string heights = column_height_study_of(surge_study);
     const auto [height_lo, height_hi] = error_range(f.points, heights, "column, mu = 1");
     const Point* height_coarse = find(f.points, column_height_study_of(consistent_surge_study), scheme_names[1], "fixed", 0.02);
@@ -221,25 +281,7 @@ std::string surge_and_tank_reading(const AccuracyFindings& f) {
                 " s, with pairwise orders " + range(*lo, *hi) + "." +
                 (energy.size() < f.consistent_energy.size() ? " Larger steps went unstable (the table)." : "") + "\n";
     }
-    std::string consistent;
-    for (const ConsistentTankFindings& tank : f.consistent_tanks) {
-        consistent += std::string(consistent.empty() ? "" : ", ") +
-                      (tank.stable ? number(100 * tank.averaged_error, 2) + " %" : "no result") + " at h = " +
-                      number(tank.h, 3) + " m";
-    }
-    if (!consistent.empty()) {
-        const auto& tanks = f.consistent_tanks;
-        bool falls = tanks.size() > 1, grows = tanks.size() > 1;
-        for (std::size_t k = 1; k < tanks.size(); ++k) {
-            const bool both = tanks[k].stable && tanks[k - 1].stable;
-            falls = falls && both && tanks[k].averaged_error < tanks[k - 1].averaged_error;
-            grows = grows && both && tanks[k].averaged_error > tanks[k - 1].averaged_error;
-        }
-        text += "- **Resting tank, consistent model.** On walls of dummy particles, with continuity density and "
-                "δ = 0.1, its profile, averaged from 2 to 3 s, misses ρ0 g (H − y) by " + consistent + " of ρ0 g H" +
-                (falls ? ", falling with resolution" : grows ? ", growing with resolution" : "") + ".\n";
-    }
-    return text;
+    return text + consistent_tank_reading(f.consistent_tanks);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "../command.hpp"
+#include "frame_checks.hpp"
 #include "sph/io/checkpoint_file.hpp"
 
 namespace sph::testing {
@@ -72,6 +73,32 @@ inline std::string not_whole(const fs::path& file) {
     }
     if (name == ".sph-vis.lock") return "";
     return "an unexpected file";
+}
+
+// How two runs' copies of `file` differ; empty when they hold the same bytes. For frames, how many
+// pixels differ, where and by how much: what tells a changed picture from a changed encoding.
+inline std::string difference(const fs::path& one, const fs::path& other, const fs::path& file) {
+    if (read_file(one / file) == read_file(other / file)) return "";
+    std::string note = file.string() + " differs";
+    if (file.extension() != ".png") return note;
+    const render::Image a = render::read_png(one / file), b = render::read_png(other / file);
+    if (a.width != b.width || a.height != b.height) return note + " in size";
+    long pixels = 0;
+    int largest = 0, left = a.width, right = -1, top = a.height, bottom = -1;
+    for (int row = 0; row < a.height; ++row) {
+        for (int column = 0; column < a.width; ++column) {
+            const int by = render::distance(a.at(column, row), b.at(column, row));
+            if (by == 0) continue;
+            ++pixels;
+            largest = std::max(largest, by);
+            left = std::min(left, column), right = std::max(right, column);
+            top = std::min(top, row), bottom = std::max(bottom, row);
+        }
+    }
+    if (pixels == 0) return note + " in its bytes, not in its pixels";
+    return note + ": " + std::to_string(pixels) + " pixels, by up to " + std::to_string(largest) + " of 255, in columns " +
+           std::to_string(left) + " to " + std::to_string(right) + " and rows " + std::to_string(top) + " to " +
+           std::to_string(bottom);
 }
 
 /// The fixture of the rendering CLI tests (one class for the files that hold them).

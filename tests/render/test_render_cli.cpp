@@ -326,7 +326,7 @@ TEST_F(RenderCli, FramesAreTheSameBytesWithAnyNumberOfEncodersAndThePlotNeedsNoD
     for (const auto& entry : fs::recursive_directory_iterator(outs[0])) {
         const fs::path file = fs::relative(entry.path(), outs[0]);
         if (!entry.is_regular_file() || file == "run.json" || file == ".sph-vis.lock") continue;
-        EXPECT_TRUE(read_file(outs[0] / file) == read_file(outs[1] / file)) << file << " differs";
+        EXPECT_EQ(sph::testing::difference(outs[0], outs[1], file), "");
     }
     // Without frames, energy.png is drawn with no display at all: no DISPLAY and no Xvfb on the PATH.
     const fs::path plot = dir_ / "plot";
@@ -357,7 +357,7 @@ TEST_F(RenderCli, TheSolverGivesTheOutputACoreOfItsOwnOnceFramesFallBehind) {
     EXPECT_EQ(threads_of("behind", {"--frame-every", "1"}), cores - 1);
     threads_of("fewer", {"--frame-every", "1", "--threads", std::to_string(cores - 1)});
     for (const char* file : {"energy.txt", "output.txt", "frames/frame_000100.png", "vtp/particles_000100.vtp"}) {
-        EXPECT_TRUE(read_file(dir_ / "behind" / file) == read_file(dir_ / "fewer" / file)) << file << " differs";
+        EXPECT_EQ(sph::testing::difference(dir_ / "behind", dir_ / "fewer", file), "");
     }
 }
 

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <utility>
 
 #include "../command.hpp"
 #include "run_files.hpp"
@@ -48,13 +49,22 @@ TEST_F(RenderCli, ARestartContinuesTheFramesSeriesAndPlotAsIfNeverStopped) {
     }
     // 61 frames and .vtp files at steps 0, 50, ..., 3000; box.vtp, diagnostics.csv
     EXPECT_EQ(files.size(), 8u + 2u * 61u);
-    for (const fs::path& file : files) {
-        if (file == "run.json" || file == ".sph-vis.lock") continue;
-        EXPECT_TRUE(read_file(whole / file) == read_file(part / file)) << file << " differs";
-    }
-    // What the frames showed beyond the range counts the frames before the restart too.
     const auto rendering_of = [](const fs::path& dir) { return nlohmann::json::parse(read_file(dir / "run.json"))["rendering"]; };
     const auto one_go = rendering_of(whole), continued = rendering_of(part);
+    bool shown = false;
+    for (const fs::path& file : files) {
+        if (file == "run.json" || file == ".sph-vis.lock") continue;
+        const std::string differs = sph::testing::difference(whole, part, file);
+        EXPECT_EQ(differs, "") << "rendered on " << one_go["mode"] << " in one go, " << continued["mode"] << " continued";
+        // The first pair of frames that differ, into the log: where the test ran, its folder
+        // may be gone by the time someone looks.
+        if (!differs.empty() && file.extension() == ".png" && !std::exchange(shown, true)) {
+            for (const fs::path& dir : {whole, part}) {
+                ADD_FAILURE() << (dir / file) << " in base64: " << run("base64", {"-w0", (dir / file).string()}).out;
+            }
+        }
+    }
+    // What the frames showed beyond the range counts the frames before the restart too.
     EXPECT_GT(one_go["frames_out_of_colour_range"].get<double>(), 0.0);
     for (const char* key : {"frames_out_of_colour_range", "most_particles_above_colour_range", "highest_colour_value"}) {
         EXPECT_EQ(one_go[key], continued[key]) << key;
@@ -143,7 +153,7 @@ TEST_F(RenderCli, SigtermDuringFramesStopsWithACheckpointAndTheRestartGivesTheSa
     for (const auto& entry : fs::recursive_directory_iterator(whole)) {
         const fs::path file = fs::relative(entry.path(), whole);
         if (!entry.is_regular_file() || file == "run.json" || file == ".sph-vis.lock") continue;
-        EXPECT_TRUE(read_file(whole / file) == read_file(part / file)) << file << " differs";
+        EXPECT_EQ(sph::testing::difference(whole, part, file), "");
         ++compared;
     }
     EXPECT_GT(compared, 10u);

@@ -60,6 +60,10 @@ struct ConsistentParams {
     /// The delta-SPH density diffusion (Molteni & Colagrossi 2009) [-]; 0 constructs none. Only with
     /// continuity density; the scene reader sets 0 for density = summation unless delta is given.
     double delta = 0.1;
+    /// The smoothing length per particle spacing [-] (DualSPHysics' coefh times sqrt(2) in 2-D).
+    /// 1.3, the default, gives about 21 neighbours; more neighbours make the kernel sums more exact
+    /// on particles out of their lattice, at a cost that grows with the square of the ratio.
+    double smoothing_ratio = 1.3;
 };
 
 /// round(T / dt): the number of steps a run takes.

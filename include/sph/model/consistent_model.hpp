@@ -19,9 +19,11 @@
 
 namespace sph {
 
-/// Smoothing length per particle spacing. 1.3 gives about 21 neighbours in 2-D, the choice of
-/// DualSPHysics' 2-D examples (coefh = 0.92 of sqrt(2) s) and of Monaghan (2005, section 4).
+/// The default smoothing length per particle spacing (the scene's smoothing-ratio). 1.3 gives
+/// about 21 neighbours in 2-D, the choice of DualSPHysics' 2-D examples (coefh = 0.92 of sqrt(2) s)
+/// and of Monaghan (2005, section 4), and the one the stability map covers.
 constexpr double smoothing_per_spacing = 1.3;
+static_assert(smoothing_per_spacing == ConsistentParams{}.smoothing_ratio);
 
 /// The particle spacing of the scene's grids [m]: its `spacing` key, or h.
 inline double particle_spacing(const Scene& scene) {
@@ -29,7 +31,7 @@ inline double particle_spacing(const Scene& scene) {
 }
 /// The smoothing length of the consistent model [m].
 inline double smoothing_length(const Scene& scene) {
-    return smoothing_per_spacing * particle_spacing(scene);
+    return scene.consistent.smoothing_ratio * particle_spacing(scene);
 }
 /// The radius within which particles interact [m]: h in the coursework model, twice the smoothing
 /// length in the consistent one. The cell grid and the pair lists are built on it.

@@ -27,6 +27,34 @@ inline std::string column_height_study_of(const std::string& surge) {
     return "resolution: column height" + surge.substr(std::string(surge_study).size());
 }
 
+/// The consistent model's surge front against time (fixed steps), beside Martin & Moyce's points.
+struct FrontCurve {
+    double h = 0;
+    std::vector<double> T, Z;  ///< T = t sqrt(2 g / a), Z = x_front / a, at every output time
+    double raw_error = NAN;     ///< RMS of Z against the measured points, at their times
+    double lag = 0;             ///< the delay of the run that fits the points best
+    double lagged_error = NAN;  ///< the RMS then
+    /// dZ/dT over the measured points from T = speed_from on: the run's and the measurements'.
+    double speed = NAN, measured_speed = NAN;
+    /// How far the run's front and the measured one move between the first two measured times.
+    double start_move = NAN, measured_start_move = NAN;
+    std::array<double, 2> start_times{};  ///< those times
+};
+inline constexpr double speed_from = 1.19;
+
+/// Measured points of a curve: (time, value), in the units of the file's header.
+struct Measurements {
+    std::vector<double> T, Z;
+};
+/// The RMS difference of a curve (times, values), interpolated linearly and delayed by `lag`,
+/// from the measured points within its times.
+double rms_against(const std::vector<double>& times, const std::vector<double>& values, const Measurements& data,
+                   double lag = 0.0);
+/// Fills in how `curve` compares with the measured front `data` (Martin & Moyce's points, whose
+/// third is at T = speed_from): its RMS difference, the delay that fits best and the RMS then,
+/// the front's speed of both past their start, and how far each moves over the first two points.
+void compare_front(FrontCurve& curve, const Measurements& data);
+
 /// A resting tank's pressure profile at the times it is sampled.
 struct TankCase {
     double h, spacing;
@@ -40,9 +68,10 @@ struct TankFindings {
     bool stable = false;
 };
 
-/// The consistent model's resting tank at one resolution (h = spacing).
+/// The consistent model's resting tank at one resolution (h = spacing) and smoothing ratio.
 struct ConsistentTankFindings {
     double h = 0;
+    double ratio = 1.3;  ///< smoothing length per spacing
     static constexpr std::array<double, 3> times = {1.0, 2.0, 3.0};  ///< [s]
     std::array<double, 3> error{};  ///< RMS error / (rho0 g H) at each time
     double averaged_error = NAN;    ///< of the pressures averaged over the last second
@@ -63,6 +92,7 @@ struct AccuracyFindings {
     std::vector<Point> points;
     std::vector<TankFindings> tanks;
     std::vector<ConsistentTankFindings> consistent_tanks;
+    std::vector<FrontCurve> fronts;
     /// The consistent model's inviscid energy error at each dt.
     struct EnergyError {
         double dt, error, initial;
