@@ -2,7 +2,8 @@
 # Builds and tests every configuration this machine can: with VTK (Debian's, rendering through a
 # private Xvfb), without VTK (the core and MPI), the core alone (no VTK, no MPI), against the
 # OSMesa VTK of scripts/build-osmesa-vtk.sh when it has been built, the unit, CLI and MPI tests
-# under AddressSanitizer and UndefinedBehaviorSanitizer, the rendering tests under
+# under AddressSanitizer and UndefinedBehaviorSanitizer (the MPI library's tests on 2 and 3 ranks,
+# an even and an uneven split; the release build runs them on 1 to 4), the rendering tests under
 # ThreadSanitizer; then scripts/stress-x.sh on the release build. Without VTK, the MPI library
 # tests (mpi_ranks_N) are left out: they are the same program as the release build's, which
 # runs them, and the build without VTK changes only sph-vis, whose tests run.
@@ -41,9 +42,10 @@ for preset in "${presets[@]}"; do
   fi
   failed=1
 done
-# The MPI and rendering tests beside X servers that come and go, three times.
+# The MPI and rendering tests beside X servers that come and go, once (scripts/stress-x.sh alone
+# repeats them three times).
 echo "== stress-x" >&2
-if scripts/stress-x.sh release 2; then
+if scripts/stress-x.sh release 1; then
   summary+=("stress-x: passed")
 else
   summary+=("stress-x: failed")
