@@ -14,6 +14,20 @@ std::int64_t key_of(int column, int row) {
     return row * row_step + column;
 }
 
+// Orders the slots [begin, end) of one cell by id. Cells hold a handful of particles, mostly
+// already in order from the previous step, so insertion sort is the cheap choice.
+void sort_cell_by_id(std::uint32_t* slots, std::uint32_t begin, std::uint32_t end, const std::int64_t* id) {
+    for (std::uint32_t k = begin + 1; k < end; ++k) {
+        const std::uint32_t moving = slots[k];
+        std::uint32_t slot = k;
+        while (slot > begin && id[slots[slot - 1]] > id[moving]) {
+            slots[slot] = slots[slot - 1];
+            --slot;
+        }
+        slots[slot] = moving;
+    }
+}
+
 }  // namespace
 
 CellGrid::CellGrid(double h, const Domain& box)
@@ -104,33 +118,23 @@ void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::u
     // it is spread), one counting sort over that box; where the particles are sparse in a wide
     // box (two far apart), a comparison sort, so that time and memory follow the particles.
     const std::size_t columns = all.column_max - all.column_min + 1, rows = all.row_max - all.row_min + 1;
+    // Within a cell, particles are then ordered by id: in the box, as each cell is listed (a
+    // second pass over the cells was a sixth of the binning at 10^6 particles, a cell for every
+    // 1.5 particles).
     if (columns * rows <= 4 * kept + 4096) {
-        sort_in_box(all.column_min, all.row_min, columns, rows, threading);
+        sort_in_box(all.column_min, all.row_min, columns, rows, particles.id.data(), threading);
     } else {
         sort_sparse();
-    }
-
-    // Within a cell, order by id. Cells hold a handful of particles, mostly already in order from
-    // the previous step, so insertion sort is the cheap choice.
-    const auto& id = particles.id;
-    for_shares_of(cells_.size(), threading, [&](std::size_t first_cell, std::size_t end_cell) {
-        for (std::size_t c = first_cell; c < end_cell; ++c) {
-            const std::uint32_t begin = cells_[c].particles.begin, end = cells_[c].particles.end;
-            for (std::uint32_t k = begin + 1; k < end; ++k) {
-                const std::uint32_t moving = order_[k];
-                std::uint32_t slot = k;
-                while (slot > begin && id[order_[slot - 1]] > id[moving]) {
-                    order_[slot] = order_[slot - 1];
-                    --slot;
-                }
-                order_[slot] = moving;
+        for_shares_of(cells_.size(), threading, [&](std::size_t first_cell, std::size_t end_cell) {
+            for (std::size_t c = first_cell; c < end_cell; ++c) {
+                sort_cell_by_id(order_.data(), cells_[c].particles.begin, cells_[c].particles.end, particles.id.data());
             }
-        }
-    });
+        });
+    }
 }
 
 void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std::size_t rows,
-                           const Threading& threading) {
+                           const std::int64_t* id, const Threading& threading) {
     // Histogram, exclusive prefix sum, stable scatter: slots in (row, column, slot) order. Each
     // share of the slots counts into a histogram of its own; cell by cell, the shares' counts
     // follow each other in share order, so the scatter is the stable one of a single pass.
@@ -218,6 +222,7 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
             for (std::size_t box_column = 0; box_column < columns; ++box_column) {
                 const std::uint32_t begin = start_of(row_start + box_column), end = ends[row_start + box_column];
                 if (end == begin) continue;
+                if (end - begin > 1) sort_cell_by_id(order_.data(), begin, end, id);
                 const std::size_t left = box_column > 0 ? box_column - 1 : 0;
                 const std::size_t right = box_column + 1 < columns ? box_column + 2 : columns;
                 Neighbourhood around{{begin, start_of(row_start + right)}, {end, end}};

@@ -63,7 +63,8 @@ public:
 private:
     static int coordinate(double offset, double inverse_cell_size, int last);
     void sort_by_cell(const Particles& particles, const std::vector<std::uint8_t>* keep, const Threading& threading);
-    void sort_in_box(int column_min, int row_min, std::size_t columns, std::size_t rows, const Threading& threading);
+    void sort_in_box(int column_min, int row_min, std::size_t columns, std::size_t rows, const std::int64_t* id,
+                     const Threading& threading);
     void sort_sparse();
     void link_neighbourhoods();
 
