@@ -53,13 +53,18 @@ TEST(AccuracyReading, SaysWhatTheFiguresShowAndQuotesThem) {
     EXPECT_EQ(falling.find("grows with resolution"), std::string::npos) << falling;
 }
 
+// A completed consistent tank run at spacing h and smoothing ratio `ratio`, off by `error`.
+ConsistentTankFindings completed_tank(double h, double ratio, double error) {
+    ConsistentTankFindings tank{h, ratio};
+    tank.averaged_error = error;
+    tank.stable = true;
+    return tank;
+}
+
 TEST(AccuracyReading, QuotesTheConsistentModelsTankEnergyAndFront) {
     AccuracyFindings f = findings(0.58, 0.77);
     for (const auto& [h, error] : {std::pair{0.02, 0.043}, {0.01, 0.032}, {0.005, 0.023}}) {
-        ConsistentTankFindings tank{h};
-        tank.averaged_error = error;
-        tank.stable = true;
-        f.consistent_tanks.push_back(tank);
+        f.consistent_tanks.push_back(completed_tank(h, 1.3, error));
     }
     // An unstable largest step, then errors that fall four times per halving: order 2.
     f.consistent_energy = {{2e-4, NAN, 13.0}, {1e-4, 0.0572, 13.0}, {5e-5, 0.0143, 13.0}, {2.5e-5, 0.003575, 13.0}};
@@ -101,10 +106,7 @@ TEST(AccuracyReading, QuotesTheConsistentModelsTankEnergyAndFront) {
     EXPECT_NE(growing.find("5 % at h = 0.005 m, growing with resolution."), std::string::npos) << growing;
     // Each smoothing ratio has its own clause, judged on its own runs.
     for (const auto& [h, error] : {std::pair{0.02, 0.015}, {0.01, 0.008}}) {
-        ConsistentTankFindings wide{h, 2.0};
-        wide.averaged_error = error;
-        wide.stable = true;
-        f.consistent_tanks.push_back(wide);
+        f.consistent_tanks.push_back(completed_tank(h, 2.0, error));
     }
     const std::string both = accuracy_reading(f);
     EXPECT_NE(both.find("5 % at h = 0.005 m, growing with resolution; with 2 spacings per smoothing length, by 1.5 % "

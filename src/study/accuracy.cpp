@@ -177,8 +177,8 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
     time_convergence("four-particles", 0.4, steps, points);
     time_convergence("dam-break", 0.1, steps, points);
     std::fprintf(stderr, "resolution convergence\n");
-    surge_front(read_measurements(data_dir / "martin_moyce_1952_surge_front.csv"),
-                read_measurements(data_dir / "martin_moyce_1952_column_height.csv"), {0.02, 0.01, 0.005, 0.0025},
+    const Measurements fronts = read_measurements(data_dir / "martin_moyce_1952_surge_front.csv");
+    surge_front(fronts, read_measurements(data_dir / "martin_moyce_1952_column_height.csv"), {0.02, 0.01, 0.005, 0.0025},
                 findings);
     std::vector<Row> tank_rows;
     resting_tank({{0.02, 0.02}, {0.01, 0.01}, {0.005, 0.005}, {0.02, 0.01}, {0.02, 0.02 / 3}}, findings, tank_rows);
@@ -206,8 +206,7 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
                             "RMS error of x_front / a", docs / "accuracy" / "surge_front.png");
     draw_error_against_time(points, "resolution: column", "column height against Martin & Moyce (1952)",
                             "RMS error of H / 2a", docs / "accuracy" / "column_height.png");
-    draw_front_curves(findings.fronts, read_measurements(data_dir / "martin_moyce_1952_surge_front.csv"),
-                      docs / "accuracy" / "surge_front_curves.png");
+    draw_front_curves(findings.fronts, fronts, docs / "accuracy" / "surge_front_curves.png");
 
     std::string page = accuracy_reading(findings) + "\n" + machine_note() + "\n\n";
     page += "Free fall of one particle to t = 0.3 s (before its bounce), largest |y - (y0 - g dt^2 n^2 / 2)|: coursework " +
@@ -217,8 +216,8 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
             markdown_table({"scene", "scheme", "observed order", "pairwise orders", "runs"}, order_rows(findings.orders)) +
             "\n";
     page += "![time convergence](accuracy/time_convergence.png)\n\n![surge front](accuracy/surge_front.png)\n\n"
-            "![surge front of the consistent model against time](accuracy/surge_front_curves.png)\n\n"
-            "![column height](accuracy/column_height.png)\n\n";
+            "![column height](accuracy/column_height.png)\n\n"
+            "![surge front of the consistent model against time](accuracy/surge_front_curves.png)\n\n";
     page += "Resting tank (adaptive steps), sampled at 1, 3 and 10 s: layer-averaged pressure against rho0 g (H - y) "
             "at 10 s, the interior pressure gradient over -rho0 g at each time, the swing of E_p from 1 s to 10 s "
             "((max - min) / (2 mean)), and the largest density deviation of the run:\n\n" +

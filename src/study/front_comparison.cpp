@@ -17,6 +17,14 @@ double value_at(const std::vector<double>& times, const std::vector<double>& val
     return values[k - 1] + w * (values[k] - values[k - 1]);
 }
 
+// The least-squares slope of (T, Z).
+double slope(const std::vector<double>& T, const std::vector<double>& Z) {
+    const double n = static_cast<double>(T.size());
+    double t = 0, z = 0, tt = 0, tz = 0;
+    for (std::size_t i = 0; i < T.size(); ++i) t += T[i], z += Z[i], tt += T[i] * T[i], tz += T[i] * Z[i];
+    return (n * tz - t * z) / (n * tt - t * t);
+}
+
 }  // namespace
 
 double rms_against(const std::vector<double>& times, const std::vector<double>& values, const Measurements& data,
@@ -31,18 +39,6 @@ double rms_against(const std::vector<double>& times, const std::vector<double>& 
     }
     return std::sqrt(sum / static_cast<double>(count));
 }
-
-namespace {
-
-// The least-squares slope of (T, Z).
-double slope(const std::vector<double>& T, const std::vector<double>& Z) {
-    const double n = static_cast<double>(T.size());
-    double t = 0, z = 0, tt = 0, tz = 0;
-    for (std::size_t i = 0; i < T.size(); ++i) t += T[i], z += Z[i], tt += T[i] * T[i], tz += T[i] * Z[i];
-    return (n * tz - t * z) / (n * tt - t * t);
-}
-
-}  // namespace
 
 // The delay is searched in steps of 0.001 up to the first measured time, so that every point keeps
 // a run's value before it.
@@ -66,6 +62,5 @@ void compare_front(FrontCurve& curve, const Measurements& data) {
     curve.measured_start_move = data.Z[1] - data.Z[0];
     curve.start_times = {data.T[0], data.T[1]};
 }
-
 
 }  // namespace sph::study
