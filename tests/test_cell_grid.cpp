@@ -189,6 +189,42 @@ TEST(CellGrid, SortsTheSameOnAnyNumberOfThreads) {
     }
 }
 
+TEST(CellGrid, BinningIntoTheArraysOfTheStateBeforeLeavesThatStateThere) {
+    // One rank keeps its step's starting state as the binning leaves it: binned through `before`'s
+    // arrays, the particles and the cells are those of binning through the scratch buffers, on
+    // one thread and on shares of one particle, and `before` holds the fields it was given, in
+    // their order; what the binning did not carry there is left as it was.
+    for (const auto& set : point_sets()) {
+        Particles initial = make_particles(set.points, 9);
+        for (std::size_t i = 0; i < initial.size(); ++i) {
+            initial.ax[i] = 3.0 * static_cast<double>(i), initial.ay[i] = -initial.ax[i];
+        }
+        const Carried carried{.density_and_pressure = false, .accelerations = true};
+        Particles through_scratch = initial;
+        CellGrid scratch_grid(set.h);
+        scratch_grid.bin(through_scratch, nullptr, carried);
+        for (const std::size_t threads : {1u, 3u}) {
+            Particles particles = initial, before;
+            before.rho.assign(2, 7.0);
+            CellGrid grid(set.h);
+            grid.bin(particles, nullptr, carried, {.threads = threads, .minimum_share = 1}, &before);
+            const std::string what = std::string(set.name) + ", " + std::to_string(threads) + " threads";
+            EXPECT_TRUE(particles.id == through_scratch.id && particles.x == through_scratch.x &&
+                        particles.y == through_scratch.y && particles.vx == through_scratch.vx &&
+                        particles.vy == through_scratch.vy && particles.ax == through_scratch.ax &&
+                        particles.ay == through_scratch.ay)
+                << what;
+            EXPECT_TRUE(same_cells(grid.cells(), scratch_grid.cells())) << what;
+            EXPECT_TRUE(before.id == initial.id && before.x == initial.x && before.y == initial.y &&
+                        before.vx == initial.vx && before.vy == initial.vy && before.ax == initial.ax &&
+                        before.ay == initial.ay)
+                << what;
+            EXPECT_EQ(before.rho, std::vector<double>(2, 7.0)) << what;
+            EXPECT_EQ(particles.rho.size(), particles.size()) << what;
+        }
+    }
+}
+
 // Binned, with densities, pressures and the accelerations of `terms` as a step computes them.
 // `threads` bands of any size share the pair passes.
 struct Evaluated {

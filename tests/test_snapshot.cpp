@@ -15,14 +15,12 @@ using Case = testing::SchemeCase;
 
 class SnapshotRestore : public ::testing::TestWithParam<Case> {};
 
-TEST_P(SnapshotRestore, ContinuesToTheSameBits) {
-    // dt = 5e-4 binds the acoustic limit in adaptive mode: unequal steps and landings.
-    const Scene scene = load_run_config({"--case", "dam-break", "--T", "0.1", "--dt", "5e-4", "--scheme",
-                                         GetParam().scheme, "--dt-mode", GetParam().mode})
-                            .scene;
+// Runs `scene` for 60 steps, keeps the state after 59, runs to the end, goes back to the kept
+// state and runs to the end again: the same bits, on one thread and on three with shares of one
+// particle (on one rank the kept state is the binning's, reordered by shares too).
+void expect_restore_continues_to_the_same_bits(const Scene& scene) {
     SerialComm comm;
     const auto bits = [](double value) { return std::bit_cast<std::uint64_t>(value); };
-    // On one thread, and on three with shares of one particle: the state is kept by shares too.
     Particles one_thread;
     for (const Threading& threading : {Threading{}, Threading{.threads = 3, .minimum_share = 1}}) {
         Simulation run(scene, comm, threading);
@@ -43,11 +41,28 @@ TEST_P(SnapshotRestore, ContinuesToTheSameBits) {
         for (std::size_t id = 0; id < first.size(); ++id) {
             ASSERT_EQ(bits(first.x[id]), bits(second.x[id])) << id;
             ASSERT_EQ(bits(first.vy[id]), bits(second.vy[id])) << id;
+            ASSERT_EQ(bits(first.rho[id]), bits(second.rho[id])) << id;
             ASSERT_EQ(bits(first.x[id]), bits(one_thread.x[id])) << id << " on " << threading.threads << " threads";
         }
         EXPECT_EQ(bits(energies.total), bits(run.energies().total));
         EXPECT_EQ(run.step_record().steps(), steps);
     }
+}
+
+TEST_P(SnapshotRestore, ContinuesToTheSameBits) {
+    // dt = 5e-4 binds the acoustic limit in adaptive mode: unequal steps and landings.
+    expect_restore_continues_to_the_same_bits(load_run_config({"--case", "dam-break", "--T", "0.1", "--dt", "5e-4",
+                                                               "--scheme", GetParam().scheme, "--dt-mode",
+                                                               GetParam().mode})
+                                                  .scene);
+}
+
+TEST(SnapshotRestore, TheConsistentModelContinuesToTheSameBits) {
+    // Its density is carried (continuity, with diffusion): the kept state holds the density's own
+    // part, and walls of dummy particles.
+    expect_restore_continues_to_the_same_bits(load_run_config({"--case", "dam-break", "--model", "consistent",
+                                                               "--walls", "dummy-particles", "--T", "0.02"})
+                                                  .scene);
 }
 
 TEST(SnapshotRestore, AStepThatCollapsesGoesBackToTheStateItStartedFrom) {

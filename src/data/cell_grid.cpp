@@ -46,9 +46,13 @@ int CellGrid::coordinate(double offset, double inverse_cell_size, int last) {
 }
 
 void CellGrid::bin(Particles& particles, const std::vector<std::uint8_t>* keep, Carried carried,
-                   const Threading& threading) {
+                   const Threading& threading, Particles* before) {
     sort_by_cell(particles, keep, threading);
-    particles.permute(order_, scratch_, id_scratch_, carried, threading);
+    if (before != nullptr) {
+        particles.permute_keeping(order_, *before, carried, threading);
+    } else {
+        particles.permute(order_, scratch_, id_scratch_, carried, threading);
+    }
 }
 
 void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::uint8_t>* keep,

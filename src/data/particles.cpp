@@ -1,5 +1,7 @@
 #include "sph/data/particles.hpp"
 
+#include <type_traits>
+
 #include "sph/data/thread_shares.hpp"
 
 namespace sph {
@@ -21,31 +23,57 @@ void Particles::remove(const std::vector<std::uint8_t>& gone) {
     close_up(id);
 }
 
-void Particles::permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
-                        std::vector<std::int64_t>& id_scratch, Carried carried, const Threading& threading) {
+namespace {
+
+// Reorders the state (positions, velocities, ids) and the fields `carried` names, each written
+// into the vector `buffer_for(member)` gives and then swapped with it; the other fields take the
+// new size. After a swap the buffer holds the field as it was.
+template <typename BufferFor>
+void reorder_fields(Particles& particles, const std::vector<std::uint32_t>& order, Carried carried,
+                    const Threading& threading, BufferFor&& buffer_for) {
     const std::size_t n = order.size();
-    const auto reorder = [&](auto& field, auto& into) {
-        into.resize(n);  // after a swap, `into` holds the previous field's buffer and size
-        // One field at a time through the one scratch buffer: a buffer per field would double
-        // the memory of the fields.
+    const auto reorder = [&](auto member) {
+        auto& field = particles.*member;
+        auto& into = buffer_for(member);
+        into.resize(n);
         for_shares_of(n, threading, [&](std::size_t begin, std::size_t end) {
             for (std::size_t k = begin; k < end; ++k) into[k] = field[order[k]];
         });
         field.swap(into);
     };
-    for (auto* field : {&x, &y, &vx, &vy}) reorder(*field, scratch);
-    reorder(id, id_scratch);
-    for (auto [field, carry] : {std::pair{&rho, carried.density_and_pressure},
-                                {&p, carried.density_and_pressure},
-                                {&ax, carried.accelerations},
-                                {&ay, carried.accelerations},
-                                {&rho_offset, carried.density_offset}}) {
+    for (auto member : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy}) reorder(member);
+    reorder(&Particles::id);
+    for (auto [member, carry] : {std::pair{&Particles::rho, carried.density_and_pressure},
+                                 {&Particles::p, carried.density_and_pressure},
+                                 {&Particles::ax, carried.accelerations},
+                                 {&Particles::ay, carried.accelerations},
+                                 {&Particles::rho_offset, carried.density_offset}}) {
         if (carry) {
-            reorder(*field, scratch);
+            reorder(member);
         } else {
-            field->resize(n);
+            (particles.*member).resize(n);
         }
     }
+}
+
+}  // namespace
+
+void Particles::permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
+                        std::vector<std::int64_t>& id_scratch, Carried carried, const Threading& threading) {
+    // One field at a time through the one scratch buffer: a buffer per field would double the
+    // memory of the fields.
+    reorder_fields(*this, order, carried, threading, [&](auto member) -> auto& {
+        if constexpr (std::is_same_v<decltype(member), std::vector<std::int64_t> Particles::*>) {
+            return id_scratch;
+        } else {
+            return scratch;
+        }
+    });
+}
+
+void Particles::permute_keeping(const std::vector<std::uint32_t>& order, Particles& before, Carried carried,
+                                const Threading& threading) {
+    reorder_fields(*this, order, carried, threading, [&before](auto member) -> auto& { return before.*member; });
 }
 
 }  // namespace sph

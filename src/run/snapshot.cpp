@@ -4,33 +4,13 @@
 
 namespace sph {
 
-void copy_owned(const Particles& from, const std::vector<std::uint8_t>* owned, std::size_t owned_count,
+void copy_owned(const Particles& from, const std::vector<std::uint8_t>& owned, std::size_t owned_count,
                 const std::vector<double>* ax, const std::vector<double>* ay, const std::vector<double>* rho_offset,
-                Particles& into, const Threading& threading) {
-    if (owned == nullptr) {
-        // Every step keeps the state: at 10^6 particles, 40 to 56 MB, shared among the threads.
-        into.resize(from.size());
-        for_shares_of(from.size(), threading, [&](std::size_t begin, std::size_t end) {
-            const auto copy = [begin, end](const auto& source, auto& target) {
-                std::copy(source.begin() + begin, source.begin() + end, target.begin() + begin);
-            };
-            copy(from.x, into.x);
-            copy(from.y, into.y);
-            copy(from.vx, into.vx);
-            copy(from.vy, into.vy);
-            copy(from.id, into.id);
-            if (ax != nullptr) {
-                copy(*ax, into.ax);
-                copy(*ay, into.ay);
-            }
-            if (rho_offset != nullptr) copy(*rho_offset, into.rho_offset);
-        });
-        return;
-    }
+                Particles& into) {
     into.resize(owned_count);
     std::size_t k = 0;
     for (std::size_t i = 0; i < from.size(); ++i) {
-        if (!(*owned)[i]) continue;
+        if (!owned[i]) continue;
         into.x[k] = from.x[i];
         into.y[k] = from.y[i];
         into.vx[k] = from.vx[i];

@@ -46,8 +46,10 @@ public:
     /// Sorts `particles` into cell order and lists the occupied cells with their neighbourhoods.
     /// With `keep`, particles whose entry is 0 are dropped in the same pass; `carried` says which
     /// derived fields follow their particles; `threading` may share the reordering of the fields.
+    /// With `before`, the fields are reordered into its arrays (Particles::permute_keeping), which
+    /// are left holding the particles as they came, every slot, in their old order.
     void bin(Particles& particles, const std::vector<std::uint8_t>* keep = nullptr, Carried carried = {},
-             const Threading& threading = {});
+             const Threading& threading = {}, Particles* before = nullptr);
 
     /// The occupied cells, in (row, column) order.
     const std::vector<Cell>& cells() const { return cells_; }

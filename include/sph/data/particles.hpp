@@ -60,6 +60,12 @@ struct Particles {
     /// `threading` may share each field among threads (thread_shares.hpp).
     void permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
                  std::vector<std::int64_t>& id_scratch, Carried carried = {}, const Threading& threading = {});
+    /// As permute, with `before`'s arrays in place of the scratch buffers, one for each field:
+    /// afterwards `before` holds the state and the carried fields as they were, in their old
+    /// order, which a run keeps as the state its step started from without copying it (its
+    /// other fields are not touched).
+    void permute_keeping(const std::vector<std::uint32_t>& order, Particles& before, Carried carried = {},
+                         const Threading& threading = {});
 };
 
 }  // namespace sph

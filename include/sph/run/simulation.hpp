@@ -207,6 +207,10 @@ private:
     LastStep last_step_;
     RunTally tally_;
     Snapshot good_;
+    // One rank: the state the step started from as the binning found it (every slot, before its
+    // reordering), the next good state if the step's forces pass; after it is kept, the arrays
+    // of the state kept before, which the next binning overwrites.
+    Particles start_;
     bool stopped_ = false;
     bool stop_wanted_ = false;
     std::string instability_;

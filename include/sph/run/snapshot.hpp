@@ -18,9 +18,9 @@ namespace sph {
 struct Snapshot {
     /// This rank's owned particles, in any order: positions, velocities, ids and, in the
     /// second-order scheme, the step before's accelerations, which its viscous prediction needs;
-    /// with continuity density, the densities' own parts (rho_offset). Densities and pressures are
-    /// not kept (their arrays are only sized): they follow from those, and Simulation::restore
-    /// computes them again, to the same bits.
+    /// with continuity density, the densities' own parts (rho_offset). The other arrays are not
+    /// kept and may have any size: densities and pressures follow from those, and
+    /// Simulation::restore computes them again, to the same bits.
     Particles particles;
     std::size_t particle_count = 0;  ///< over every rank (fewer than at the start after exclusions)
     double mass = 0.0;             ///< [kg per m of depth]
@@ -32,12 +32,11 @@ struct Snapshot {
     bool kept = false;             ///< false until a state was kept
 };
 
-/// Copies the positions, velocities and ids of the slots `owned` marks (all when null) of `from`
-/// into `into`, reusing its memory, with the accelerations (ax, ay) and the density offsets when
-/// given (the slots of `from`); the other arrays of `into` are only sized, not written. With every
-/// slot, the copy is shared among threads as `threading` allows.
-void copy_owned(const Particles& from, const std::vector<std::uint8_t>* owned, std::size_t owned_count,
+/// Copies the positions, velocities and ids of the slots `owned` marks in `from` into `into`,
+/// reusing its memory, with the accelerations (ax, ay) and the density offsets when given (the
+/// slots of `from`); the other arrays of `into` are only sized, not written.
+void copy_owned(const Particles& from, const std::vector<std::uint8_t>& owned, std::size_t owned_count,
                 const std::vector<double>* ax, const std::vector<double>* ay, const std::vector<double>* rho_offset,
-                Particles& into, const Threading& threading = {});
+                Particles& into);
 
 }  // namespace sph
