@@ -220,24 +220,31 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
     if (cells_.capacity() < occupied.back()) cells_.reserve(occupied.back() + occupied.back() / 2);
     cells_.resize(occupied.back());
     run_shares(row_shares.count, [&](std::size_t r) {
+        // Every box cell is written and only an occupied one kept (the pointer moves past it):
+        // at 10^6 particles, a cell for every 1.5, whether a cell is empty is a coin toss, and a
+        // branch on it cost a fifth of the listing. Past this share's last occupied cell, the
+        // writes go to a cell of no use, not into the next share's.
         Cell* cell = cells_.data() + occupied[r];
+        Cell* const end_of_share = cells_.data() + occupied[r + 1];
+        Cell unused;
         for (std::size_t box_row = row_shares.begin(r); box_row < row_shares.end(r); ++box_row) {
             const std::size_t row_start = box_row * columns;
+            const bool has_row_above = box_row + 1 < rows;
             for (std::size_t box_column = 0; box_column < columns; ++box_column) {
                 const std::uint32_t begin = start_of(row_start + box_column), end = ends[row_start + box_column];
-                if (end == begin) continue;
                 if (end - begin > 1) sort_cell_by_id(order_.data(), begin, end, id);
                 const std::size_t left = box_column > 0 ? box_column - 1 : 0;
                 const std::size_t right = box_column + 1 < columns ? box_column + 2 : columns;
                 Neighbourhood around{{begin, start_of(row_start + right)}, {end, end}};
-                if (box_row + 1 < rows) {
+                if (has_row_above) {
                     const std::size_t above = row_start + columns;
                     around.row_above = {start_of(above + left), start_of(above + right)};
                 }
-                *cell++ = {column_min + static_cast<int>(box_column),
-                           row_min + static_cast<int>(box_row),
-                           {begin, end},
-                           around};
+                *(cell < end_of_share ? cell : &unused) = {column_min + static_cast<int>(box_column),
+                                                           row_min + static_cast<int>(box_row),
+                                                           {begin, end},
+                                                           around};
+                cell += end != begin ? 1 : 0;
             }
         }
     });
