@@ -5,10 +5,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
+#include <numeric>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "sph/io/number_format.hpp"
+#include "sph/io/positions_file.hpp"
 
 namespace sph {
 namespace {
@@ -45,6 +49,45 @@ TEST(NumberFormat, ADoubleIsWrittenShortestAndReadsBackExactly) {
             EXPECT_NE(std::strtod(fewer, nullptr), value) << text << " could be " << fewer;
         }
     }
+}
+
+TEST(NumberFormat, TheFinalPositionsAreOneLinePerParticleInIdOrderOnAnyNumberOfThreads) {
+    // Ids shuffled, with gaps where particles left: every line holds its particle's exact x and y,
+    // lines in id order; the pieces that threads write follow each other into the same text.
+    std::mt19937_64 random(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Particles particles;
+    particles.resize(5003);
+    std::vector<std::int64_t> ids(particles.size());
+    std::iota(ids.begin(), ids.end(), std::int64_t{0});
+    for (std::int64_t& id : ids) id = 3 * id + 1;
+    std::shuffle(ids.begin(), ids.end(), random);
+    for (std::size_t k = 0; k < particles.size(); ++k) {
+        particles.id[k] = ids[k];
+        particles.x[k] = u(random);
+        particles.y[k] = std::ldexp(u(random), static_cast<int>(k % 40) - 20);
+    }
+    const auto joined = [](const std::vector<std::string>& pieces) {
+        std::string text;
+        for (const std::string& piece : pieces) text += piece;
+        return text;
+    };
+    const std::vector<std::string> one = positions_text(particles);
+    ASSERT_EQ(one.size(), 1u);
+    std::istringstream lines(one[0]);
+    std::vector<std::size_t> by_id(particles.size());
+    std::iota(by_id.begin(), by_id.end(), std::size_t{0});
+    std::sort(by_id.begin(), by_id.end(), [&](std::size_t a, std::size_t b) { return particles.id[a] < particles.id[b]; });
+    std::string x, y;
+    for (const std::size_t k : by_id) {
+        ASSERT_TRUE(lines >> x >> y);
+        ASSERT_EQ(std::strtod(x.c_str(), nullptr), particles.x[k]);
+        ASSERT_EQ(std::strtod(y.c_str(), nullptr), particles.y[k]);
+    }
+    EXPECT_FALSE(lines >> x);
+    const std::vector<std::string> three = positions_text(particles, {.threads = 3, .minimum_share = 1});
+    EXPECT_EQ(three.size(), 3u);
+    EXPECT_EQ(joined(three), one[0]);
 }
 
 }  // namespace

@@ -23,12 +23,15 @@ std::runtime_error write_failure(const std::filesystem::path& file) {
     return std::runtime_error(file.string() + ": write failed" + (error != 0 ? ": " + std::string(std::strerror(error)) : ""));
 }
 
-void write_atomically(const std::filesystem::path& file, std::string_view text) {
+namespace {
+
+template <typename Pieces>
+void write_pieces_atomically(const std::filesystem::path& file, const Pieces& pieces) {
     const auto partial = partial_path(file);
     {
         errno = 0;
         std::ofstream out(partial, std::ios::out | std::ios::trunc | std::ios::binary);
-        out.write(text.data(), static_cast<std::streamsize>(text.size()));
+        for (std::string_view piece : pieces) out.write(piece.data(), static_cast<std::streamsize>(piece.size()));
         out.close();
         if (!out) {
             const auto failure = write_failure(file);
@@ -38,6 +41,16 @@ void write_atomically(const std::filesystem::path& file, std::string_view text) 
         }
     }
     publish(file);
+}
+
+}  // namespace
+
+void write_atomically(const std::filesystem::path& file, std::string_view text) {
+    write_pieces_atomically(file, std::initializer_list<std::string_view>{text});
+}
+
+void write_atomically(const std::filesystem::path& file, const std::vector<std::string>& pieces) {
+    write_pieces_atomically(file, pieces);
 }
 
 }  // namespace sph

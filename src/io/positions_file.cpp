@@ -12,7 +12,7 @@
 
 namespace sph {
 
-std::string positions_text(const Particles& particles) {
+std::vector<std::string> positions_text(const Particles& particles, const Threading& threading) {
     const std::size_t n = particles.size();
     // In id order; ids have gaps where particles were excluded.
     std::vector<std::size_t> slot_of_id(n);
@@ -21,21 +21,26 @@ std::string positions_text(const Particles& particles) {
         std::sort(slot_of_id.begin(), slot_of_id.end(),
                   [&particles](std::size_t a, std::size_t b) { return particles.id[a] < particles.id[b]; });
     }
-    std::string text;
-    text.reserve(n * 48);
-    for (const std::size_t k : slot_of_id) {
-        append_number(text, particles.x[k]);
-        text += ' ';
-        append_number(text, particles.y[k]);
-        text += '\n';
-    }
-    return text;
+    const EvenShares shares(n, threading);
+    std::vector<std::string> pieces(shares.count);
+    run_shares(shares.count, [&](std::size_t s) {
+        std::string& text = pieces[s];
+        text.reserve((shares.end(s) - shares.begin(s)) * 48);
+        for (std::size_t line = shares.begin(s); line < shares.end(s); ++line) {
+            const std::size_t k = slot_of_id[line];
+            append_number(text, particles.x[k]);
+            text += ' ';
+            append_number(text, particles.y[k]);
+            text += '\n';
+        }
+    });
+    return pieces;
 }
 
 void PositionsFile::finish(const RunView& run) {
     const Particles all = run.gather();  // collective: every rank takes part
     if (!run.writes_files()) return;
-    write_atomically(path_, positions_text(all));
+    write_atomically(path_, positions_text(all, run.threading()));
 }
 
 }  // namespace sph

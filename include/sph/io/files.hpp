@@ -4,7 +4,9 @@
 
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace sph {
 
@@ -20,5 +22,7 @@ std::runtime_error write_failure(const std::filesystem::path& file);
 
 /// Writes `text` to `file` through its partial path. Throws std::runtime_error naming the file.
 void write_atomically(const std::filesystem::path& file, std::string_view text);
+/// The same for a text in pieces, one after the other (written by several threads, never joined).
+void write_atomically(const std::filesystem::path& file, const std::vector<std::string>& pieces);
 
 }  // namespace sph

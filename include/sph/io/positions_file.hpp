@@ -1,6 +1,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "sph/run/observer.hpp"
 
@@ -16,7 +18,9 @@ private:
     std::filesystem::path path_;
 };
 
-/// The text of output.txt for the given particles (any order): their positions in id order.
-std::string positions_text(const Particles& particles);
+/// The text of output.txt for the given particles (any order): their positions in id order, in
+/// pieces that follow each other, one for each share of the lines, written by `threading`'s
+/// threads (at 10^6 particles formatting is most of the final write).
+std::vector<std::string> positions_text(const Particles& particles, const Threading& threading = {});
 
 }  // namespace sph

@@ -48,6 +48,8 @@ public:
     bool writes_files() const { return simulation_.comm().rank() == 0; }
     int ranks() const { return simulation_.comm().size(); }
     std::size_t threads_per_rank() const { return simulation_.threading().threads; }
+    /// The threads of this rank's steps, for an observer's work between steps.
+    const Threading& threading() const { return simulation_.threading(); }
 
     /// Every particle, in id order, on the rank that writes files; empty elsewhere. Collective.
     Particles gather() const { return simulation_.gather(); }
