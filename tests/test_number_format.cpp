@@ -2,10 +2,10 @@
 // exact and as short as exactness allows.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <algorithm>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -77,7 +77,8 @@ TEST(NumberFormat, TheFinalPositionsAreOneLinePerParticleInIdOrderOnAnyNumberOfT
     std::istringstream lines(one[0]);
     std::vector<std::size_t> by_id(particles.size());
     std::iota(by_id.begin(), by_id.end(), std::size_t{0});
-    std::sort(by_id.begin(), by_id.end(), [&](std::size_t a, std::size_t b) { return particles.id[a] < particles.id[b]; });
+    std::sort(by_id.begin(), by_id.end(),
+              [&](std::size_t a, std::size_t b) { return particles.id[a] < particles.id[b]; });
     std::string x, y;
     for (const std::size_t k : by_id) {
         ASSERT_TRUE(lines >> x >> y);

@@ -4,8 +4,8 @@
 
 #include <bit>
 
-#include "sph/io/run_config.hpp"
 #include "scheme_cases.hpp"
+#include "sph/io/run_config.hpp"
 #include "sph/run/simulation.hpp"
 
 namespace sph {
@@ -51,26 +51,25 @@ void expect_restore_continues_to_the_same_bits(const Scene& scene) {
 
 TEST_P(SnapshotRestore, ContinuesToTheSameBits) {
     // dt = 5e-4 binds the acoustic limit in adaptive mode: unequal steps and landings.
-    expect_restore_continues_to_the_same_bits(load_run_config({"--case", "dam-break", "--T", "0.1", "--dt", "5e-4",
-                                                               "--scheme", GetParam().scheme, "--dt-mode",
-                                                               GetParam().mode})
-                                                  .scene);
+    expect_restore_continues_to_the_same_bits(
+        load_run_config({"--case", "dam-break", "--T", "0.1", "--dt", "5e-4", "--scheme", GetParam().scheme,
+                         "--dt-mode", GetParam().mode})
+            .scene);
 }
 
 TEST(SnapshotRestore, TheConsistentModelContinuesToTheSameBits) {
     // Its density is carried (continuity, with diffusion): the kept state holds the density's own
     // part, and walls of dummy particles.
-    expect_restore_continues_to_the_same_bits(load_run_config({"--case", "dam-break", "--model", "consistent",
-                                                               "--walls", "dummy-particles", "--T", "0.02"})
-                                                  .scene);
+    expect_restore_continues_to_the_same_bits(
+        load_run_config({"--case", "dam-break", "--model", "consistent", "--walls", "dummy-particles", "--T", "0.02"})
+            .scene);
 }
 
 TEST(SnapshotRestore, AStepThatCollapsesGoesBackToTheStateItStartedFrom) {
     // k = 1e12: the first adaptive step falls below a millionth of dt = 1 s, so the step stops
     // after the state was kept and before its kick and drift.
     const Scene scene =
-        load_run_config({"--case", "dam-break", "--dt-mode", "adaptive", "--dt", "1", "--k", "1e12", "--T", "1"})
-            .scene;
+        load_run_config({"--case", "dam-break", "--dt-mode", "adaptive", "--dt", "1", "--k", "1e12", "--T", "1"}).scene;
     SerialComm comm;
     Simulation run(scene, comm);
     const Particles start = run.gather();

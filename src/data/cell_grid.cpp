@@ -219,11 +219,15 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
     // cost a fresh allocation (and its page faults) nearly every step.
     if (cells_.capacity() < occupied.back()) cells_.reserve(occupied.back() + occupied.back() / 2);
     cells_.resize(occupied.back());
-    run_shares(row_shares.count, [&](std::size_t r) {
-        // Every box cell is written and only an occupied one kept (the pointer moves past it):
-        // at 10^6 particles, a cell for every 1.5, whether a cell is empty is a coin toss, and a
-        // branch on it cost a fifth of the listing. Past this share's last occupied cell, the
-        // writes go to a cell of no use, not into the next share's.
+    // Where a third of the box's cells or more are occupied (a fluid at a cell per particle or
+    // two: 68 % at 10^6 particles), whether a cell is empty is a coin toss, and a branch on it
+    // cost a fifth of the listing: there every box cell is written and only an occupied one kept
+    // (the pointer moves past it). Sparser boxes (a small scene's, where few cells hold particles)
+    // skip the empty cells, a branch that is then predicted; written, they cost the 651-particle
+    // block drop 4 % of its run.
+    const auto list_row_share = [&]<bool skip_empty>(std::size_t r) {
+        // Past this share's last occupied cell, the writes of empty ones go to a cell of no use,
+        // not into the next share's.
         Cell* cell = cells_.data() + occupied[r];
         Cell* const end_of_share = cells_.data() + occupied[r + 1];
         Cell unused;
@@ -232,6 +236,9 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
             const bool has_row_above = box_row + 1 < rows;
             for (std::size_t box_column = 0; box_column < columns; ++box_column) {
                 const std::uint32_t begin = start_of(row_start + box_column), end = ends[row_start + box_column];
+                if constexpr (skip_empty) {
+                    if (end == begin) continue;
+                }
                 if (end - begin > 1) sort_cell_by_id(order_.data(), begin, end, id);
                 const std::size_t left = box_column > 0 ? box_column - 1 : 0;
                 const std::size_t right = box_column + 1 < columns ? box_column + 2 : columns;
@@ -246,6 +253,14 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
                                                            around};
                 cell += end != begin ? 1 : 0;
             }
+        }
+    };
+    const bool dense = 3 * occupied.back() >= cells;
+    run_shares(row_shares.count, [&](std::size_t r) {
+        if (dense) {
+            list_row_share.template operator()<false>(r);
+        } else {
+            list_row_share.template operator()<true>(r);
         }
     });
 }

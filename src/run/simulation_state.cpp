@@ -12,7 +12,9 @@ void Simulation::keep_good_state() {
         // there are the step before's, as the second-order scheme keeps them): the kept state
         // takes its arrays, and gives start_ its own to be overwritten.
         Particles& kept = good_.particles;
-        for (auto field : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy}) (kept.*field).swap(start_.*field);
+        for (auto field : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy}) {
+            (kept.*field).swap(start_.*field);
+        }
         kept.id.swap(start_.id);
         if (predict_velocities_) {
             kept.ax.swap(start_.ax);
