@@ -25,6 +25,25 @@ void Particles::remove(const std::vector<std::uint8_t>& gone) {
 
 namespace {
 
+// Every field of a particle, once: `travels(member)` for those that move with it (the state, and
+// the derived fields `carried` names), `stays(member)` for the others.
+template <typename Travels, typename Stays>
+void for_each_field(Carried carried, Travels&& travels, Stays&& stays) {
+    for (auto member : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy}) travels(member);
+    travels(&Particles::id);
+    for (auto [member, carry] : {std::pair{&Particles::rho, carried.density_and_pressure},
+                                 {&Particles::p, carried.density_and_pressure},
+                                 {&Particles::ax, carried.accelerations},
+                                 {&Particles::ay, carried.accelerations},
+                                 {&Particles::rho_offset, carried.density_offset}}) {
+        if (carry) {
+            travels(member);
+        } else {
+            stays(member);
+        }
+    }
+}
+
 // Reorders the state (positions, velocities, ids) and the fields `carried` names, each written
 // into the vector `buffer_for(member)` gives and then swapped with it; the other fields take the
 // new size. After a swap the buffer holds the field as it was.
@@ -41,19 +60,7 @@ void reorder_fields(Particles& particles, const std::vector<std::uint32_t>& orde
         });
         field.swap(into);
     };
-    for (auto member : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy}) reorder(member);
-    reorder(&Particles::id);
-    for (auto [member, carry] : {std::pair{&Particles::rho, carried.density_and_pressure},
-                                 {&Particles::p, carried.density_and_pressure},
-                                 {&Particles::ax, carried.accelerations},
-                                 {&Particles::ay, carried.accelerations},
-                                 {&Particles::rho_offset, carried.density_offset}}) {
-        if (carry) {
-            reorder(member);
-        } else {
-            (particles.*member).resize(n);
-        }
-    }
+    for_each_field(carried, reorder, [&](auto member) { (particles.*member).resize(n); });
 }
 
 }  // namespace
@@ -74,6 +81,11 @@ void Particles::permute(const std::vector<std::uint32_t>& order, std::vector<dou
 void Particles::permute_keeping(const std::vector<std::uint32_t>& order, Particles& before, Carried carried,
                                 const Threading& threading) {
     reorder_fields(*this, order, carried, threading, [&before](auto member) -> auto& { return before.*member; });
+}
+
+void Particles::swap_fields(Particles& other, Carried carried) {
+    for_each_field(
+        carried, [&](auto member) { (this->*member).swap(other.*member); }, [](auto) {});
 }
 
 }  // namespace sph

@@ -166,11 +166,8 @@ void Simulation::prepare_neighbours(double mass, bool balance) {
         // second-order scheme's prediction reads the step before's.
         // On one rank every slot is owned: what the binning reorders is this step's starting
         // state whole, and it is left in start_, for keep_good_state to take without a copy.
-        grid_.bin(particles_, halo_.kept_slots(),
-                  {.density_and_pressure = false,
-                   .accelerations = predict_velocities_,
-                   .density_offset = carries_density(scene_)},
-                  bands_.threading(), comm_.size() == 1 ? &start_ : nullptr);
+        grid_.bin(particles_, halo_.kept_slots(), state_fields(), bands_.threading(),
+                  comm_.size() == 1 ? &start_ : nullptr);
         halo_.plan(particles_.size(), grid_, balancer_.blocks());
     }
     {

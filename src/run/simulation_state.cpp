@@ -11,16 +11,7 @@ void Simulation::keep_good_state() {
         // The binning left this state in start_, in the order it had before (the accelerations
         // there are the step before's, as the second-order scheme keeps them): the kept state
         // takes its arrays, and gives start_ its own to be overwritten.
-        Particles& kept = good_.particles;
-        for (auto field : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy}) {
-            (kept.*field).swap(start_.*field);
-        }
-        kept.id.swap(start_.id);
-        if (predict_velocities_) {
-            kept.ax.swap(start_.ax);
-            kept.ay.swap(start_.ay);
-        }
-        if (carries_density(scene_)) kept.rho_offset.swap(start_.rho_offset);
+        good_.particles.swap_fields(start_, state_fields());
     } else {
         copy_owned(particles_, halo_.owned_slots(), halo_.owned_count(), predict_velocities_ ? &previous_ax_ : nullptr,
                    predict_velocities_ ? &previous_ay_ : nullptr,

@@ -178,8 +178,8 @@ int accuracy_study(const fs::path& docs, const fs::path& data_dir) {
     time_convergence("dam-break", 0.1, steps, points);
     std::fprintf(stderr, "resolution convergence\n");
     const Measurements fronts = read_measurements(data_dir / "martin_moyce_1952_surge_front.csv");
-    surge_front(fronts, read_measurements(data_dir / "martin_moyce_1952_column_height.csv"), {0.02, 0.01, 0.005, 0.0025},
-                findings);
+    surge_front(fronts, read_measurements(data_dir / "martin_moyce_1952_column_height.csv"),
+                {0.02, 0.01, 0.005, 0.0025}, findings);
     std::vector<Row> tank_rows;
     resting_tank({{0.02, 0.02}, {0.01, 0.01}, {0.005, 0.005}, {0.02, 0.01}, {0.02, 0.02 / 3}}, findings, tank_rows);
     std::vector<Row> consistent_tank_rows;

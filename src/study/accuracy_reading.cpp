@@ -153,7 +153,8 @@ std::string front_curves_reading(const std::vector<FrontCurve>& fronts) {
     std::string text =
         "- **The consistent model's surge front against time** (water's μ, walls of dummy particles, fixed steps; the "
         "fourth figure). The RMS error of x_front / a is " + each([](const FrontCurve& c) { return c.raw_error; }, 2) +
-        " at h = " + each([](const FrontCurve& c) { return c.h; }, 3) + " m: " + (falls ? "falling" : "growing") + " with resolution. The measured front "
+        " at h = " + each([](const FrontCurve& c) { return c.h; }, 3) + " m: " + (falls ? "falling" : "growing") +
+        " with resolution. The measured front "
         "hardly moves between T = " + number(fine.start_times[0], 3) + " and " + number(fine.start_times[1], 3) +
         " (by " + number(fine.measured_start_move, 2) + "), while the runs' fronts move by " +
         each([](const FrontCurve& c) { return c.start_move; }, 2) + "; from T = " + number(speed_from, 3) +

@@ -66,6 +66,8 @@ struct Particles {
     /// other fields are not touched).
     void permute_keeping(const std::vector<std::uint32_t>& order, Particles& before, Carried carried = {},
                          const Threading& threading = {});
+    /// Swaps the state (positions, velocities, ids) and the fields `carried` names with other's.
+    void swap_fields(Particles& other, Carried carried);
 };
 
 }  // namespace sph

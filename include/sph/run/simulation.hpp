@@ -175,6 +175,13 @@ private:
     void measure_and_check();
 
     void keep_good_state();
+    // The derived fields a step's state holds besides positions, velocities and ids: those the
+    // binning moves with the particles, and a state kept on one rank takes.
+    Carried state_fields() const {
+        return {.density_and_pressure = false,
+                .accelerations = predict_velocities_,
+                .density_offset = carries_density(scene_)};
+    }
     [[noreturn]] void fail(Problem problem);
 
     Scene scene_;
