@@ -2,11 +2,16 @@
 // form of steps 3 and 4.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
+#include <random>
 
+#include "sph/model/consistent_model.hpp"
 #include "sph/model/kernels.hpp"
+#include "sph/model/lanes.hpp"
 
 namespace sph {
 namespace {
@@ -78,6 +83,37 @@ TEST(Kernels, CoincidentPairsAddZeroNotNaN) {
     EXPECT_EQ(keep_if(false, std::numeric_limits<double>::quiet_NaN()), 0.0);
     EXPECT_EQ(keep_if(false, -std::numeric_limits<double>::infinity()), 0.0);
     EXPECT_EQ(keep_if(true, -2.5), -2.5);
+}
+
+// The density loop takes two candidates at a time (lanes.hpp): each lane must give the bits of
+// the kernel on one double, in the support, at its edge, beyond it and at r = 0.
+template <typename Kernel>
+void expect_lanes_give_the_scalar_bits(const Kernel& kernel) {
+    std::mt19937_64 random(11);
+    std::uniform_real_distribution<double> fraction(0.0, 1.3);
+    std::vector<double> r2 = {0.0, kernel.h2, std::nextafter(kernel.h2, 0.0), 4.0 * kernel.h2};
+    for (int k = 0; k < 1000; ++k) r2.push_back(fraction(random) * kernel.h2);
+    for (std::size_t k = 0; k + 1 < r2.size(); ++k) {
+        const Lanes shapes = kernel.density_shape(load_lanes(&r2[k]));
+        for (std::uint32_t lane = 0; lane < lane_count; ++lane) {
+            const double scalar = kernel.density_shape(r2[k + lane]);
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(shapes[lane]), std::bit_cast<std::uint64_t>(scalar))
+                << "r^2 / h^2 = " << r2[k + lane] / kernel.h2;
+        }
+    }
+}
+
+TEST(Kernels, TheDensityShapeOfTwoLanesIsThatOfEachDoubleBitForBit) {
+    expect_lanes_give_the_scalar_bits(Kernels(h));
+    expect_lanes_give_the_scalar_bits(WendlandKernel(2.0 * h));
+}
+
+TEST(Kernels, LanesMaskANaNToPositiveZeroAsOneDoubleDoes) {
+    const Lanes values{std::numeric_limits<double>::quiet_NaN(), -2.5};
+    const LaneMask keep = Lanes{1.0, 1.0} < Lanes{0.0, 2.0};  // false, true
+    const Lanes kept = keep_if(keep, values);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(kept[0]), std::uint64_t{0});
+    EXPECT_EQ(kept[1], -2.5);
 }
 
 TEST(Kernels, EquationOfState) {

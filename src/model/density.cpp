@@ -6,11 +6,12 @@
 namespace sph {
 namespace {
 
-// r^2 from (xi, yi) to particle j: the one expression of the pass, since the band before's pairs
-// must get the bits their own visit would give.
-inline double distance2(double xi, double yi, const double* x, const double* y, std::uint32_t j) {
-    const double dx = xi - x[j];
-    const double dy = yi - y[j];
+// r^2 from (xi, yi) to a particle at (xj, yj), or to two (lanes.hpp): the one expression of the
+// pass, since the band before's pairs must get the bits their own visit would give.
+template <typename Value>
+Value distance2(double xi, double yi, Value xj, Value yj) {
+    const Value dx = xi - xj;
+    const Value dy = yi - yj;
     return dx * dx + dy * dy;
 }
 
@@ -34,7 +35,7 @@ void band_density(Particles& particles, const std::vector<Cell>& cells, const Ke
             const IndexRange row_above = cell.around.row_above;
             for (std::uint32_t i = cell.particles.begin; i < cell.particles.end; ++i) {
                 for (std::uint32_t j = row_above.begin; j < row_above.end; ++j)
-                    rho[j] += kernels.density_shape(distance2(x[i], y[i], x, y, j));
+                    rho[j] += kernels.density_shape(distance2(x[i], y[i], x[j], y[j]));
             }
         }
     }
@@ -60,17 +61,33 @@ void band_density(Particles& particles, const std::vector<Cell>& cells, const Ke
                 first[i - base] = count;
                 const double xi = x[i], yi = y[i];
                 double sum = rho[i] + self;
-                const auto visit = [&](std::uint32_t j, bool add_to_j) {
-                    const double r2 = distance2(xi, yi, x, y, j);
-                    const double shape = kernels.density_shape(r2);
-                    sum += shape;
-                    if (add_to_j) rho[j] += shape;
-                    // Every candidate is written; only those in the support advance the count.
-                    partner[count] = j;
-                    count += r2 < h2;
+                // The candidates [from, to), two at a time while two are left. The shapes are added
+                // to i's sum one by one in slot order, as the single visits add them.
+                const auto visit = [&]<bool AddToJ>(std::uint32_t from, std::uint32_t to, std::bool_constant<AddToJ>) {
+                    std::uint32_t j = from;
+                    for (; j + lane_count <= to; j += lane_count) {
+                        const Lanes r2 = distance2(xi, yi, load_lanes(x + j), load_lanes(y + j));
+                        const Lanes shape = kernels.density_shape(r2);
+                        const LaneMask inside = r2 < h2;
+                        if constexpr (AddToJ) store_lanes(rho + j, load_lanes(rho + j) + shape);
+                        for (std::uint32_t lane = 0; lane < lane_count; ++lane) {
+                            sum += shape[lane];
+                            // Every candidate is written; only those in the support advance the count.
+                            partner[count] = j + lane;
+                            count += inside[lane] & 1;
+                        }
+                    }
+                    for (; j < to; ++j) {
+                        const double r2 = distance2(xi, yi, x[j], y[j]);
+                        const double shape = kernels.density_shape(r2);
+                        sum += shape;
+                        if constexpr (AddToJ) rho[j] += shape;
+                        partner[count] = j;
+                        count += r2 < h2;
+                    }
                 };
-                for (std::uint32_t j = i + 1; j < own_row.end; ++j) visit(j, true);
-                for (std::uint32_t j = row_above.begin; j < row_above.end; ++j) visit(j, !LastRow);
+                visit(i + 1, own_row.end, std::true_type{});
+                visit(row_above.begin, row_above.end, std::bool_constant<!LastRow>{});
                 rho[i] = scale * sum;
             }
         }

@@ -76,10 +76,12 @@ struct WendlandKernel {
     double density_coefficient;   ///< 7 / (pi H^2) [1/m^2]
     double gradient_coefficient;  ///< 140 / (pi H^4) [1/m^4]
 
-    /// (1 - q)^4 (1 + 4 q) for r^2 < H^2, +0 beyond: loops sum it and multiply by m 7 / (pi H^2) once.
-    double density_shape(double r2) const {
-        const double q = std::sqrt(r2) * inverse_h;
-        const double t = 1.0 - q;
+    /// (1 - q)^4 (1 + 4 q) for r^2 < H^2, +0 beyond: loops sum it and multiply by m 7 / (pi H^2)
+    /// once. Of one r^2 or of two at once (lanes.hpp).
+    template <typename Value>
+    Value density_shape(Value r2) const {
+        const Value q = square_root(r2) * inverse_h;
+        const Value t = 1.0 - q;
         return keep_if(r2 < h2, t * t * t * t * (1.0 + 4.0 * q));
     }
     /// W(r) [1/m^2].

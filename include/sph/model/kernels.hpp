@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <numbers>
 
+#include "sph/model/lanes.hpp"
+
 namespace sph {
 
 /// `value` where `keep` holds, +0.0 elsewhere, by masking bits: no branch, and a NaN or infinity
@@ -37,9 +39,11 @@ struct Kernels {
         const double t = 1.0 - r2 * inverse_h2;
         return density_coefficient * t * t * t;
     }
-    /// The shape (1 - q^2)^3 alone: loops sum it and multiply by m * 4 / (pi h^2) once.
-    double density_shape(double r2) const {
-        const double t = 1.0 - r2 * inverse_h2;
+    /// The shape (1 - q^2)^3 alone: loops sum it and multiply by m * 4 / (pi h^2) once. Of one
+    /// r^2 or of two at once (lanes.hpp).
+    template <typename Value>
+    Value density_shape(Value r2) const {
+        const Value t = 1.0 - r2 * inverse_h2;
         return keep_if(r2 < h2, t * t * t);
     }
     /// Step 3: magnitude factor of grad phi_p = -30 / (pi h^3) r_ij (1 - q)^2 / q, i.e. the value

@@ -1,0 +1,43 @@
+#pragma once
+// Two doubles in one register (GCC's vector extension; SSE2, so any x86-64 has it): the pair loops
+// take two candidates at a time where the candidates are consecutive slots. Every operation on
+// lanes is the scalar operation lane by lane, correctly rounded the same way (no contraction into
+// fused multiply-adds: CMakeLists.txt), so a loop on lanes gives the bits of the loop on doubles.
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace sph {
+
+using Lanes = double __attribute__((vector_size(16)));
+/// A comparison of lanes: all bits set in a lane where it holds, none where it does not.
+using LaneMask = std::int64_t __attribute__((vector_size(16)));
+inline constexpr std::uint32_t lane_count = sizeof(Lanes) / sizeof(double);
+
+/// values[0], values[1]: no alignment needed.
+inline Lanes load_lanes(const double* values) {
+    Lanes lanes;
+    std::memcpy(&lanes, values, sizeof lanes);
+    return lanes;
+}
+inline void store_lanes(double* values, Lanes lanes) {
+    std::memcpy(values, &lanes, sizeof lanes);
+}
+
+/// keep_if (kernels.hpp) lane by lane.
+inline Lanes keep_if(LaneMask keep, Lanes value) {
+    return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(value) & keep);
+}
+
+/// The square root of a double or of each lane (one sqrtpd: -fno-math-errno).
+inline double square_root(double value) {
+    return std::sqrt(value);
+}
+inline Lanes square_root(Lanes value) {
+    Lanes root;
+    for (std::uint32_t lane = 0; lane < lane_count; ++lane) root[lane] = std::sqrt(value[lane]);
+    return root;
+}
+
+}  // namespace sph
