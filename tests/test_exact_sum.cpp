@@ -13,17 +13,20 @@
 namespace sph {
 namespace {
 
-// Every case adds its terms to an ExactSum one by one and through ExactSumBins: the two must
-// give the same bits.
+// Every case adds its terms to an ExactSum one by one and through ExactSumBins, counted and in
+// batches: the three must give the same bits.
 double exact_sum_of(const std::vector<double>& values) {
     ExactSum sum;
-    ExactSumBins bins;
-    for (const double v : values) {
-        sum.add(v);
-        bins.add(v);
+    ExactSumBins bins, batched;
+    for (std::size_t k = 0; k < values.size(); ++k) {
+        sum.add(values[k]);
+        bins.add(values[k]);
+        batched.add_to_batch(values[k]);
+        if ((k + 1) % ExactSumBins::batch_size == 0) batched.end_batch();
     }
-    const double one_by_one = sum.value(), binned = bins.sum().value();
+    const double one_by_one = sum.value(), binned = bins.sum().value(), in_batches = batched.sum().value();
     EXPECT_EQ(std::bit_cast<std::uint64_t>(binned), std::bit_cast<std::uint64_t>(one_by_one));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(in_batches), std::bit_cast<std::uint64_t>(one_by_one));
     return one_by_one;
 }
 

@@ -29,17 +29,29 @@ MotionPart survey_motion_of(const Particles& particles, const std::uint8_t* is_o
     ExactSumBins speed_squared_bins, height_bins;
     MotionPart part;
     // Plain pointers: read through the vectors, every field's address was loaded again after each
-    // store into the bins.
+    // store into the bins. The maximum and the flag in locals, for the same reason: in `part`
+    // (the caller's memory) every particle's update waited for the one before to be stored.
     const double *x = particles.x.data(), *y = particles.y.data(), *vx = particles.vx.data(), *vy = particles.vy.data();
-    for (std::size_t i = begin; i < end; ++i) {
-        if (!is_owned[i]) continue;
-        const double speed2 = vx[i] * vx[i] + vy[i] * vy[i];
-        speed_squared_bins.add(speed2);
-        height_bins.add(y[i]);
-        part.fastest2 = std::max(part.fastest2, speed2);
-        part.non_finite |= !std::isfinite(x[i] + y[i] + speed2);
-        if constexpr (WithExtent) part.extent.include(x[i], y[i]);
+    double fastest2 = part.fastest2;
+    bool non_finite = false;
+    ParticleExtent extent;
+    for (std::size_t batch = begin; batch < end; batch += ExactSumBins::batch_size) {
+        const std::size_t batch_end = std::min(end, batch + ExactSumBins::batch_size);
+        for (std::size_t i = batch; i < batch_end; ++i) {
+            if (!is_owned[i]) continue;
+            const double speed2 = vx[i] * vx[i] + vy[i] * vy[i];
+            speed_squared_bins.add_to_batch(speed2);
+            height_bins.add_to_batch(y[i]);
+            fastest2 = std::max(fastest2, speed2);
+            non_finite |= !std::isfinite(x[i] + y[i] + speed2);
+            if constexpr (WithExtent) extent.include(x[i], y[i]);
+        }
+        speed_squared_bins.end_batch();
+        height_bins.end_batch();
     }
+    part.fastest2 = fastest2;
+    part.non_finite = non_finite;
+    part.extent = extent;
     part.speed_squared = speed_squared_bins.sum();
     part.height = height_bins.sum();
     return part;
@@ -86,17 +98,26 @@ namespace {
 
 ForceSurvey survey_forces_of(const Particles& p, const std::uint8_t* owned, double rho0, std::size_t begin,
                              std::size_t end) {
+    // Locals, not the fields of `survey` (the caller's memory, where each particle's update would
+    // wait for the one before to be stored); plain pointers, which a store cannot move.
     ForceSurvey survey;
-    double max_acceleration2 = 0.0;
+    const double *ax = p.ax.data(), *ay = p.ay.data(), *rho = p.rho.data();
+    double max_acceleration2 = 0.0, max_density = survey.max_density, min_density = survey.min_density;
+    std::int64_t deviation_units = 0;
+    bool non_finite = false;
     for (std::size_t i = begin; i < end; ++i) {
         if (!owned[i]) continue;
-        const double acceleration2 = p.ax[i] * p.ax[i] + p.ay[i] * p.ay[i];
-        survey.non_finite |= !std::isfinite(acceleration2 + p.rho[i]);
+        const double acceleration2 = ax[i] * ax[i] + ay[i] * ay[i];
+        non_finite |= !std::isfinite(acceleration2 + rho[i]);
         max_acceleration2 = std::max(max_acceleration2, acceleration2);
-        survey.max_density = std::max(survey.max_density, p.rho[i]);
-        survey.min_density = std::min(survey.min_density, p.rho[i]);
-        survey.deviation_units += static_cast<std::int64_t>(std::min(std::abs(p.rho[i] - rho0) / rho0, 64.0) * 0x1p30);
+        max_density = std::max(max_density, rho[i]);
+        min_density = std::min(min_density, rho[i]);
+        deviation_units += static_cast<std::int64_t>(std::min(std::abs(rho[i] - rho0) / rho0, 64.0) * 0x1p30);
     }
+    survey.non_finite = non_finite;
+    survey.max_density = max_density;
+    survey.min_density = min_density;
+    survey.deviation_units = deviation_units;
     survey.max_acceleration = max_acceleration2;  // squared until the reduction
     return survey;
 }

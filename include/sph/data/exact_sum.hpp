@@ -79,13 +79,24 @@ inline void ExactSum::add(double value) {
 /// Many terms into an ExactSum, at a few operations each, for the loops that add one or two terms
 /// per particle every step. A term's signed integer mantissa goes into a 64-bit bin of its
 /// exponent; integer additions are exact and their order does not matter, so the bins, added into
-/// the ExactSum every 1024 terms (1024 mantissas below 2^53 stay below 2^63) and at the end, give
+/// the ExactSum every batch_size terms and at the end, give
 /// the same exact sum as adding every term to the ExactSum.
 class ExactSumBins {
 public:
     ExactSumBins() {}  // the bins are set as the exponents seen reach them: 16 kB are not cleared per use
 
+    /// The terms the bins take before they are emptied into the sum: below 2^53 each, 1024 of them
+    /// stay below 2^63.
+    static constexpr std::uint32_t batch_size = 1024;
+
     void add(double value) {
+        add_to_batch(value);
+        if (++pending_ == batch_size) empty_bins();
+    }
+    /// add without counting, for a loop that counts for itself: at most batch_size terms, and no
+    /// add, from the start or the last end_batch to the next. A count kept here lives in memory,
+    /// and each add would wait for the one before to store it.
+    void add_to_batch(double value) {
         const auto bits = std::bit_cast<std::uint64_t>(value);
         const auto exponent = static_cast<unsigned>((bits >> 52) & 0x7ff);
         if (exponent == 0x7ff) {  // infinity or NaN: the sum records it
@@ -94,8 +105,8 @@ public:
         }
         if (exponent < lowest_ || exponent > highest_) widen(exponent);
         bins_[exponent] += ExactSum::signed_mantissa(bits, exponent);
-        if (++pending_ == 1024) empty_bins();
     }
+    void end_batch() { empty_bins(); }
     /// The exact sum of every term added so far.
     const ExactSum& sum() {
         empty_bins();
