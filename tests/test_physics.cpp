@@ -2,7 +2,10 @@
 // fall and the bounce, mirror symmetry, momentum conservation of the pair terms.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -132,6 +135,57 @@ TEST(Physics, WallsOnSharesOfThreadsGiveTheBitsOfOnePass) {
             EXPECT_EQ(many.y, one.y);
             EXPECT_EQ(many.vx, one.vx);
             EXPECT_EQ(many.vy, one.vy);
+        }
+    }
+}
+
+TEST(Physics, ClampWallsPutBackJustTheParticlesBeyondTheirLinesAsOneAtATimeWould) {
+    // Few particles beyond a line, scattered among many inside it (the walls look at blocks of
+    // particles and visit only the blocks with a hit), a NaN among them, on 1 thread and on shares
+    // of 3 threads whose ends are not those of the blocks: against the clamp written out for each
+    // particle on its own.
+    std::mt19937_64 random(9);
+    std::uniform_real_distribution<double> inside(0.05, 0.95), beyond(-0.1, 0.009), w(-3.0, 3.0);
+    std::uniform_int_distribution<std::size_t> pick(0, 1002);
+    Particles start;
+    start.resize(1003);
+    for (std::size_t i = 0; i < start.size(); ++i) {
+        start.x[i] = inside(random), start.y[i] = inside(random), start.vx[i] = w(random), start.vy[i] = w(random);
+    }
+    for (int hit = 0; hit < 40; ++hit) {
+        const double depth = beyond(random);
+        std::vector<double>& axis = hit % 2 == 0 ? start.x : start.y;
+        axis[pick(random)] = hit % 4 < 2 ? depth : 1.0 - depth;
+    }
+    start.x[501] = std::numeric_limits<double>::quiet_NaN();
+    std::vector<std::uint8_t> counted(start.size());
+    for (std::size_t i = 0; i < counted.size(); ++i) counted[i] = i % 5 != 0;
+
+    const double h = 0.01, e = 0.5, low = h, high = 1.0 - h;
+    Particles expected = start;
+    ExactSum expected_removed;
+    const auto clamp = [&](double& position, double& velocity, std::size_t i) {
+        if (!(position < low) && !(position > high)) return;
+        const double u = velocity;
+        position = position < low ? low : high;
+        velocity = -e * u;
+        if (counted[i]) expected_removed.add((1.0 - e * e) * u * u);
+    };
+    for (std::size_t i = 0; i < start.size(); ++i) clamp(expected.x[i], expected.vx[i], i);
+    for (std::size_t i = 0; i < start.size(); ++i) clamp(expected.y[i], expected.vy[i], i);
+
+    const Walls walls{WallMode::clamp, Domain{}, h, e, false};
+    for (const std::size_t threads : {1u, 3u}) {
+        Particles particles = start;
+        ExactSum removed;
+        walls.after_drift(particles, 1e-3, removed, &counted, Threading{.threads = threads, .minimum_share = 1});
+        EXPECT_GT(removed.value(), 0.0);
+        EXPECT_EQ(removed.limbs(), expected_removed.limbs()) << threads << " threads";
+        for (std::size_t i = 0; i < start.size(); ++i) {
+            EXPECT_EQ(std::bit_cast<std::uint64_t>(particles.x[i]), std::bit_cast<std::uint64_t>(expected.x[i])) << i;
+            EXPECT_EQ(particles.y[i], expected.y[i]) << i;
+            EXPECT_EQ(particles.vx[i], expected.vx[i]) << i;
+            EXPECT_EQ(particles.vy[i], expected.vy[i]) << i;
         }
     }
 }

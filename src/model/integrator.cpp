@@ -5,6 +5,7 @@
 
 #include "sph/data/thread_shares.hpp"
 #include "sph/model/consistent_model.hpp"
+#include "sph/model/lanes.hpp"
 
 namespace sph {
 
@@ -53,17 +54,39 @@ void on_shares(std::size_t n, const Threading& threading, ExactSum& removed, con
     for (const ExactSum& part : parts) removed.merge(part);
 }
 
-// The hits are rare: their energy is added in a second branch that costs nothing otherwise.
+// The hits are rare: the particles are looked at a block at a time, by comparisons without
+// branches (two at once, lanes.hpp), and only a block with a hit is visited again, particle by
+// particle. The particles outside [low, high] (or NaN), in slot order, get `hit(i)`.
+template <typename Hit>
+void for_each_outside(const double* position, double low, double high, IndexSpan span, const Hit& hit) {
+    constexpr std::size_t block = 8;
+    std::size_t i = span.begin;
+    for (; i + block <= span.end; i += block) {
+        LaneMask outside{};
+        for (std::size_t k = 0; k < block; k += lane_count) {
+            const Lanes x = load_lanes(position + i + k);
+            outside |= ~(x >= low) | ~(x <= high);
+        }
+        if (outside[0] == 0 && outside[1] == 0) continue;
+        for (std::size_t k = i; k < i + block; ++k) {
+            if (!(position[k] >= low && position[k] <= high)) hit(k);
+        }
+    }
+    for (; i < span.end; ++i) {
+        if (!(position[i] >= low && position[i] <= high)) hit(i);
+    }
+}
+
 void clamp_axis(std::vector<double>& position, std::vector<double>& velocity, double low, double high, double e,
                 const std::uint8_t* counted, IndexSpan span, ExactSum& removed) {
-    for (std::size_t i = span.begin; i < span.end; ++i) {
+    for_each_outside(position.data(), low, high, span, [&](std::size_t i) {
         const double x = position[i];
-        if (!(x < low) && !(x > high)) continue;
+        if (!(x < low) && !(x > high)) return;  // NaN: left as it is
         const double u = velocity[i];
         position[i] = x < low ? low : high;
         velocity[i] = -e * u;
         if (!counted || counted[i]) removed.add((1.0 - e * e) * u * u);
-    }
+    });
 }
 
 // One bounce in the frame where the wall line is at 0 and the fluid side positive: `depth` is
@@ -100,9 +123,9 @@ double bounce(double depth, double& v, double a, double e, double dt, double& im
 void reflect_axis(std::vector<double>& position, std::vector<double>& velocity, const std::vector<double>& acceleration,
                   double low, double high, double e, double dt, const std::uint8_t* counted, IndexSpan span,
                   ExactSum& removed) {
-    for (std::size_t i = span.begin; i < span.end; ++i) {
+    for_each_outside(position.data(), low, high, span, [&](std::size_t i) {
         const double x = position[i];
-        if (!(x < low) && !(x > high)) continue;
+        if (!(x < low) && !(x > high)) return;  // NaN: left as it is
         double impact = 0.0;
         if (x < low) {
             position[i] = std::min(low + bounce(low - x, velocity[i], acceleration[i], e, dt, impact), high);
@@ -112,7 +135,7 @@ void reflect_axis(std::vector<double>& position, std::vector<double>& velocity, 
             velocity[i] = -v;
         }
         if (!counted || counted[i]) removed.add((1.0 - e * e) * impact * impact);
-    }
+    });
 }
 
 void reflect_approaching_axis(const std::vector<double>& position, std::vector<double>& velocity, double low,
