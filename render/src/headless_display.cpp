@@ -234,6 +234,10 @@ extern "C" void keep_running(Display*, void*) {
 void survive_display_loss(void* display) {
 #ifndef VTK_OPENGL_HAS_OSMESA
     if (display == nullptr) return;
+    // A server that dies while a request is being sent makes the write to its socket raise
+    // SIGPIPE, whose default action ends the process without a word (exit 141, seen in the test
+    // of a lost Xvfb). Ignored, the write fails instead, and Xlib calls the handler below.
+    ::signal(SIGPIPE, SIG_IGN);
     XSetIOErrorHandler(remember_lost_display);  // instead of the message of the default handler
     XSetIOErrorExitHandler(static_cast<Display*>(display), keep_running, nullptr);
 #else
