@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <type_traits>
 
 namespace sph {
 namespace {
@@ -137,8 +138,8 @@ void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::u
     }
 }
 
-void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std::size_t rows,
-                           const std::int64_t* id, const Threading& threading) {
+void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std::size_t rows, const std::int64_t* id,
+                           const Threading& threading) {
     // Histogram, exclusive prefix sum, stable scatter: slots in (row, column, slot) order. Each
     // share of the slots counts into a histogram of its own; cell by cell, the shares' counts
     // follow each other in share order, so the scatter is the stable one of a single pass.
@@ -234,25 +235,37 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
         for (std::size_t box_row = row_shares.begin(r); box_row < row_shares.end(r); ++box_row) {
             const std::size_t row_start = box_row * columns;
             const bool has_row_above = box_row + 1 < rows;
-            for (std::size_t box_column = 0; box_column < columns; ++box_column) {
-                const std::uint32_t begin = start_of(row_start + box_column), end = ends[row_start + box_column];
+            // The cells at the row's ends clip their neighbourhoods to the box, and the first cell
+            // of the box starts at slot 0; between them a cell's bounds are the ends of the cells
+            // before its neighbours, read with no test.
+            const auto list = [&]<bool inner>(std::size_t box_column, std::bool_constant<inner>) {
+                const std::size_t c = row_start + box_column;
+                const std::uint32_t begin = inner ? ends[c - 1] : start_of(c), end = ends[c];
                 if constexpr (skip_empty) {
-                    if (end == begin) continue;
+                    if (end == begin) return;
                 }
                 if (end - begin > 1) sort_cell_by_id(order_.data(), begin, end, id);
-                const std::size_t left = box_column > 0 ? box_column - 1 : 0;
-                const std::size_t right = box_column + 1 < columns ? box_column + 2 : columns;
-                Neighbourhood around{{begin, start_of(row_start + right)}, {end, end}};
-                if (has_row_above) {
-                    const std::size_t above = row_start + columns;
-                    around.row_above = {start_of(above + left), start_of(above + right)};
+                Neighbourhood around{{begin, 0}, {end, end}};
+                const std::size_t above = c + columns;
+                if constexpr (inner) {
+                    around.own_row.end = ends[c + 1];
+                    if (has_row_above) around.row_above = {ends[above - 2], ends[above + 1]};
+                } else {
+                    const std::size_t left = box_column > 0 ? box_column - 1 : 0;
+                    const std::size_t right = box_column + 1 < columns ? box_column + 2 : columns;
+                    around.own_row.end = start_of(row_start + right);
+                    if (has_row_above)
+                        around.row_above = {start_of(above - box_column + left), start_of(above - box_column + right)};
                 }
                 *(cell < end_of_share ? cell : &unused) = {column_min + static_cast<int>(box_column),
                                                            row_min + static_cast<int>(box_row),
                                                            {begin, end},
                                                            around};
                 cell += end != begin ? 1 : 0;
-            }
+            };
+            list(0, std::false_type{});
+            for (std::size_t box_column = 1; box_column + 1 < columns; ++box_column) list(box_column, std::true_type{});
+            if (columns > 1) list(columns - 1, std::false_type{});
         }
     };
     const bool dense = 3 * occupied.back() >= cells;
