@@ -235,6 +235,7 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
         for (std::size_t box_row = row_shares.begin(r); box_row < row_shares.end(r); ++box_row) {
             const std::size_t row_start = box_row * columns;
             const bool has_row_above = box_row + 1 < rows;
+            const std::size_t above_row = row_start + columns;
             // The cells at the row's ends clip their neighbourhoods to the box, and the first cell
             // of the box starts at slot 0; between them a cell's bounds are the ends of the cells
             // before its neighbours, read with no test.
@@ -246,16 +247,15 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
                 }
                 if (end - begin > 1) sort_cell_by_id(order_.data(), begin, end, id);
                 Neighbourhood around{{begin, 0}, {end, end}};
-                const std::size_t above = c + columns;
-                if constexpr (inner) {
+                if constexpr (inner) {  // start_of(k) is ends[k - 1]; left and right are column - 1 and + 2
                     around.own_row.end = ends[c + 1];
-                    if (has_row_above) around.row_above = {ends[above - 2], ends[above + 1]};
+                    if (has_row_above)
+                        around.row_above = {ends[above_row + box_column - 2], ends[above_row + box_column + 1]};
                 } else {
                     const std::size_t left = box_column > 0 ? box_column - 1 : 0;
                     const std::size_t right = box_column + 1 < columns ? box_column + 2 : columns;
                     around.own_row.end = start_of(row_start + right);
-                    if (has_row_above)
-                        around.row_above = {start_of(above - box_column + left), start_of(above - box_column + right)};
+                    if (has_row_above) around.row_above = {start_of(above_row + left), start_of(above_row + right)};
                 }
                 *(cell < end_of_share ? cell : &unused) = {column_min + static_cast<int>(box_column),
                                                            row_min + static_cast<int>(box_row),

@@ -56,7 +56,8 @@ void on_shares(std::size_t n, const Threading& threading, ExactSum& removed, con
 
 // The hits are rare: the particles are looked at a block at a time, by comparisons without
 // branches (two at once, lanes.hpp), and only a block with a hit is visited again, particle by
-// particle. The particles outside [low, high] (or NaN), in slot order, get `hit(i)`.
+// particle. The particles below low or above high, in slot order, get `hit(i)`; a NaN is left
+// as it is.
 template <typename Hit>
 void for_each_outside(const double* position, double low, double high, IndexSpan span, const Hit& hit) {
     constexpr std::size_t block = 8;
@@ -69,11 +70,11 @@ void for_each_outside(const double* position, double low, double high, IndexSpan
         }
         if (outside[0] == 0 && outside[1] == 0) continue;
         for (std::size_t k = i; k < i + block; ++k) {
-            if (!(position[k] >= low && position[k] <= high)) hit(k);
+            if (position[k] < low || position[k] > high) hit(k);
         }
     }
     for (; i < span.end; ++i) {
-        if (!(position[i] >= low && position[i] <= high)) hit(i);
+        if (position[i] < low || position[i] > high) hit(i);
     }
 }
 
@@ -81,7 +82,6 @@ void clamp_axis(std::vector<double>& position, std::vector<double>& velocity, do
                 const std::uint8_t* counted, IndexSpan span, ExactSum& removed) {
     for_each_outside(position.data(), low, high, span, [&](std::size_t i) {
         const double x = position[i];
-        if (!(x < low) && !(x > high)) return;  // NaN: left as it is
         const double u = velocity[i];
         position[i] = x < low ? low : high;
         velocity[i] = -e * u;
@@ -125,7 +125,6 @@ void reflect_axis(std::vector<double>& position, std::vector<double>& velocity, 
                   ExactSum& removed) {
     for_each_outside(position.data(), low, high, span, [&](std::size_t i) {
         const double x = position[i];
-        if (!(x < low) && !(x > high)) return;  // NaN: left as it is
         double impact = 0.0;
         if (x < low) {
             position[i] = std::min(low + bounce(low - x, velocity[i], acceleration[i], e, dt, impact), high);

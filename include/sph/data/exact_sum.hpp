@@ -79,8 +79,8 @@ inline void ExactSum::add(double value) {
 /// Many terms into an ExactSum, at a few operations each, for the loops that add one or two terms
 /// per particle every step. A term's signed integer mantissa goes into a 64-bit bin of its
 /// exponent; integer additions are exact and their order does not matter, so the bins, added into
-/// the ExactSum every batch_size terms and at the end, give
-/// the same exact sum as adding every term to the ExactSum.
+/// the ExactSum every batch_size terms and at the end, give the same exact sum as adding every
+/// term to the ExactSum.
 class ExactSumBins {
 public:
     ExactSumBins() {}  // the bins are set as the exponents seen reach them: 16 kB are not cleared per use
