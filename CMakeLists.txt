@@ -15,6 +15,14 @@ option(SPH_WITH_MPI "Build the MPI communicator (runs on several ranks under mpi
 option(SPH_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SPH_BUILD_BENCHMARKS "Build the Google Benchmark target" ON)
 
+# The release builds with and without VTK and MPI compile the same core and unit tests: through
+# ccache (scripts/setup.sh installs it) each of those objects is compiled once for all of them.
+# -DCMAKE_CXX_COMPILER_LAUNCHER= (empty) builds without it.
+find_program(SPH_CCACHE ccache)
+if(SPH_CCACHE AND NOT DEFINED CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${SPH_CCACHE})
+endif()
+
 include(GNUInstallDirs)
 # An installed binary keeps the paths of libraries outside the system's folders (a VTK built
 # with OSMesa in .cache/): without them it could not start.

@@ -13,6 +13,7 @@ packages=(
   dpkg-dev file  # cpack -G DEB: dpkg-shlibdeps finds the libraries the binaries need
   procps  # pgrep and pkill, for the tests that signal runs and their children
   hyperfine
+  ccache  # the builds of scripts/test-all.sh share the objects they have in common
 )
 
 missing=()

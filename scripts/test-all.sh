@@ -7,6 +7,8 @@
 # ThreadSanitizer; then scripts/stress-x.sh on the release build. Without VTK, the MPI library
 # tests (mpi_ranks_N) are left out: they are the same program as the release build's, which
 # runs them, and the build without VTK changes only sph-vis, whose tests run.
+# The sanitizer presets compile at -O1 -g1, which keeps the line tables their reports need: at
+# -O2 -g, UBSan's checks made the pair loop's one file take three minutes to compile.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 presets=(release release-novtk release-core)
@@ -27,6 +29,7 @@ summary=()
 failed=0
 for preset in "${presets[@]}"; do
   echo "== $preset" >&2
+  started=$SECONDS
   extra=()
   [ "$preset" != release-osmesa ] || extra=(-DVTK_DIR="$osmesa_vtk/lib/cmake/vtk-9.1")
   if ! cmake --preset "$preset" "${extra[@]}" >/dev/null; then
@@ -37,7 +40,7 @@ for preset in "${presets[@]}"; do
   elif ! ctest --preset "$preset" -j2; then
     summary+=("$preset: tests failed")
   else
-    summary+=("$preset: passed")
+    summary+=("$preset: passed in $((SECONDS - started)) s")
     continue
   fi
   failed=1
@@ -45,8 +48,9 @@ done
 # The MPI and rendering tests beside X servers that come and go, once (scripts/stress-x.sh alone
 # repeats them three times).
 echo "== stress-x" >&2
+started=$SECONDS
 if scripts/stress-x.sh release 1; then
-  summary+=("stress-x: passed")
+  summary+=("stress-x: passed in $((SECONDS - started)) s")
 else
   summary+=("stress-x: failed")
   failed=1
