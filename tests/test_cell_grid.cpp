@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -185,6 +186,46 @@ TEST(CellGrid, SortsTheSameOnAnyNumberOfThreads) {
                     << what;
                 EXPECT_TRUE(same_cells(grid.cells(), one_grid.cells())) << what;
             }
+        }
+    }
+}
+
+TEST(CellGrid, APositionsCellIsClampedToTheDomainAndNaNIsInCellZero) {
+    const CellGrid grid(h);  // the unit box: cells 0 to domain_columns() - 1
+    const int last = grid.domain_columns() - 1;
+    for (int k = 0; k <= last; ++k) {
+        if ((k + 0.5) * h > 1.0) break;
+        EXPECT_EQ(grid.column_of((k + 0.5) * h), k);
+        EXPECT_EQ(grid.row_of((k + 0.5) * h), k);
+    }
+    const double infinity = std::numeric_limits<double>::infinity();
+    for (const double below : {-0.0, -1e-300, -0.5 * h, -3.0, -infinity, std::nan("")}) {
+        EXPECT_EQ(grid.column_of(below), 0) << below;
+        EXPECT_EQ(grid.row_of(below), 0) << below;
+    }
+    for (const double beyond : {1.0 + 0.5 * h, 4.0, 1e300, infinity}) {
+        EXPECT_EQ(grid.column_of(beyond), last) << beyond;
+        EXPECT_EQ(grid.row_of(beyond), grid.domain_rows() - 1) << beyond;
+    }
+}
+
+TEST(CellGrid, BinsTheSameWithNoListOfKeptSlotsAsWithOneThatKeepsEvery) {
+    // With no list, the first pass takes its branch-free loop; particles with NaN and infinite
+    // positions among the others.
+    for (const auto& set : point_sets()) {
+        Particles initial = make_particles(set.points, 11);
+        initial.x[1] = std::nan("");
+        initial.y[2] = std::numeric_limits<double>::infinity();
+        initial.x[3] = -std::numeric_limits<double>::infinity();
+        const std::vector<std::uint8_t> every(initial.size(), 1);
+        for (const std::size_t threads : {1u, 3u}) {
+            const Threading threading{.threads = threads, .minimum_share = 1};
+            Particles listed = initial, unlisted = initial;
+            CellGrid listed_grid(set.h), unlisted_grid(set.h);
+            listed_grid.bin(listed, &every, {}, threading);
+            unlisted_grid.bin(unlisted, nullptr, {}, threading);
+            EXPECT_EQ(unlisted.id, listed.id) << set.name << ", " << threads << " threads";
+            EXPECT_TRUE(same_cells(unlisted_grid.cells(), listed_grid.cells())) << set.name;
         }
     }
 }

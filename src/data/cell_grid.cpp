@@ -38,14 +38,6 @@ CellGrid::CellGrid(double h, const Domain& box)
       last_column_(static_cast<int>(box.width() * inverse_cell_size_)),
       last_row_(static_cast<int>(box.height() * inverse_cell_size_)) {}
 
-int CellGrid::coordinate(double offset, double inverse_cell_size, int last) {
-    const double scaled = offset * inverse_cell_size;
-    // Clamping keeps cells of particles closer than h adjacent, so particles that left the box
-    // still find each other; written so that NaN lands in cell 0 instead of an undefined conversion.
-    if (!(scaled >= 0.0)) return 0;
-    return scaled < last ? static_cast<int>(scaled) : last;
-}
-
 void CellGrid::bin(Particles& particles, const std::vector<std::uint8_t>* keep, Carried carried,
                    const Threading& threading, Particles* before) {
     sort_by_cell(particles, keep, threading);
@@ -76,14 +68,18 @@ void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::u
     const double* y = particles.y.data();
     std::uint32_t* columns_out = column_of_.data();
     std::uint32_t* rows_out = row_of_.data();
-    run_shares(shares.count, [&](std::size_t s) {
-        // In locals, the extent and the grid's constants: in memory they would be loaded and
-        // stored again after every store to the arrays, which may alias them.
+    // In locals, the extent and the grid's constants: in memory they would be loaded and stored
+    // again after every store to the arrays, which may alias them. With every slot kept (one
+    // rank, no exclusions), the loop has no branch and the compiler takes particles two at a time.
+    const auto find_cells = [&]<bool every_slot_kept>(std::size_t s) {
         Extent e;
         const double inverse_size = inverse_cell_size_, x0 = origin_x_, y0 = origin_y_;
         const int last_column = last_column_, last_row = last_row_;
         for (std::size_t i = shares.begin(s); i < shares.end(s); ++i) {
-            if (kept_slot != nullptr && kept_slot[i] == 0) continue;
+            if constexpr (!every_slot_kept) {
+                if (kept_slot[i] == 0) continue;
+                ++e.kept;
+            }
             const int column = coordinate(x[i] - x0, inverse_size, last_column);
             const int row = coordinate(y[i] - y0, inverse_size, last_row);
             columns_out[i] = static_cast<std::uint32_t>(column);
@@ -92,9 +88,16 @@ void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::u
             e.column_max = std::max(e.column_max, column);
             e.row_min = std::min(e.row_min, row);
             e.row_max = std::max(e.row_max, row);
-            ++e.kept;
         }
+        if constexpr (every_slot_kept) e.kept = shares.end(s) - shares.begin(s);
         extents[s] = e;
+    };
+    run_shares(shares.count, [&](std::size_t s) {
+        if (kept_slot == nullptr) {
+            find_cells.template operator()<true>(s);
+        } else {
+            find_cells.template operator()<false>(s);
+        }
     });
     Extent all;
     for (const Extent& e : extents) {

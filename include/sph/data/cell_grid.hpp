@@ -63,7 +63,16 @@ public:
     int row_of(double y) const { return coordinate(y - origin_y_, inverse_cell_size_, last_row_); }
 
 private:
-    static int coordinate(double offset, double inverse_cell_size, int last);
+    // Clamping keeps cells of particles closer than h adjacent, so particles that left the box
+    // still find each other; NaN lands in cell 0 (0 < NaN is false), never in an undefined
+    // conversion. A max and a min, written so that they compile to maxpd and minpd: the binning
+    // takes particles two at a time.
+    static int coordinate(double offset, double inverse_cell_size, int last) {
+        const double scaled = offset * inverse_cell_size;
+        const double not_below = 0.0 < scaled ? scaled : 0.0;
+        const double within = not_below < last ? not_below : last;
+        return static_cast<int>(within);
+    }
     void sort_by_cell(const Particles& particles, const std::vector<std::uint8_t>* keep, const Threading& threading);
     void sort_in_box(int column_min, int row_min, std::size_t columns, std::size_t rows, const std::int64_t* id,
                      const Threading& threading);
