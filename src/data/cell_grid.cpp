@@ -129,7 +129,8 @@ void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::u
     // Within a cell, particles are then ordered by id: in the box, as each cell is listed (a
     // second pass over the cells was a sixth of the binning at 10^6 particles, a cell for every
     // 1.5 particles).
-    if (columns * rows <= 4 * kept + 4096) {
+    // (The box's cells are numbered in 32 bits.)
+    if (columns * rows <= 4 * kept + 4096 && columns * rows <= std::numeric_limits<std::uint32_t>::max()) {
         sort_in_box(all.column_min, all.row_min, columns, rows, particles.id.data(), threading);
     } else {
         sort_sparse();
@@ -153,10 +154,17 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
     const EvenShares shares(order_.size(), threading);
     count_.resize(shares.count * cells);
     const auto histogram = [&](std::size_t s) { return count_.data() + s * cells; };
+    // The histogram keeps each slot's cell for the scatter, which then reads one array, not two.
+    box_cell_.resize(order_.size());
     run_shares(shares.count, [&](std::size_t s) {
         std::uint32_t* counts = histogram(s);
         std::fill(counts, counts + cells, 0u);
-        for (std::size_t k = shares.begin(s); k < shares.end(s); ++k) ++counts[cell_in_box(order_[k])];
+        std::uint32_t* box_cell = box_cell_.data();
+        for (std::size_t k = shares.begin(s); k < shares.end(s); ++k) {
+            const auto cell = static_cast<std::uint32_t>(cell_in_box(order_[k]));
+            box_cell[k] = cell;
+            ++counts[cell];
+        }
     });
     // Each share's start in every cell, over shares of the box's rows on the same threads, from
     // the particles of the row shares before (a first pass, when there are several). The pass
@@ -205,10 +213,8 @@ void CellGrid::sort_in_box(int column_min, int row_min, std::size_t columns, std
     sorted_.resize(order_.size());
     run_shares(shares.count, [&](std::size_t s) {
         std::uint32_t* next = histogram(s);
-        for (std::size_t k = shares.begin(s); k < shares.end(s); ++k) {
-            const std::uint32_t slot = order_[k];
-            sorted_[next[cell_in_box(slot)]++] = slot;
-        }
+        const std::uint32_t* box_cell = box_cell_.data();
+        for (std::size_t k = shares.begin(s); k < shares.end(s); ++k) sorted_[next[box_cell[k]]++] = order_[k];
     });
     order_.swap(sorted_);
     // After the scatter, the last share's count of cell c is where cell c + 1 starts, and the box

@@ -86,6 +86,7 @@ private:
     std::vector<std::uint32_t> column_of_, row_of_;  // per particle, before sorting
     std::vector<std::uint32_t> order_, sorted_;      // the kept slots, in cell order after sorting
     std::vector<std::uint32_t> count_;               // histograms of the counting sort, one per share
+    std::vector<std::uint32_t> box_cell_;            // per kept slot in order_, its cell in the box
     std::vector<std::int64_t> keys_;                 // per cell, and one past the last
     std::vector<std::uint32_t> starts_;              // per cell, and the end of the last
     std::vector<double> scratch_;
