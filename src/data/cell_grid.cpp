@@ -124,13 +124,14 @@ void CellGrid::sort_by_cell(const Particles& particles, const std::vector<std::u
 
     // Where the bounding box of the occupied cells holds few cells per particle (a fluid, however
     // it is spread), one counting sort over that box; where the particles are sparse in a wide
-    // box (two far apart), a comparison sort, so that time and memory follow the particles.
+    // box (two far apart), a comparison sort, so that time and memory follow the particles. The
+    // box's cells are numbered in 32 bits, so a box of more goes to the comparison sort too.
     const std::size_t columns = all.column_max - all.column_min + 1, rows = all.row_max - all.row_min + 1;
+    const std::size_t box_cells = columns * rows;
     // Within a cell, particles are then ordered by id: in the box, as each cell is listed (a
     // second pass over the cells was a sixth of the binning at 10^6 particles, a cell for every
     // 1.5 particles).
-    // (The box's cells are numbered in 32 bits.)
-    if (columns * rows <= 4 * kept + 4096 && columns * rows <= std::numeric_limits<std::uint32_t>::max()) {
+    if (box_cells <= 4 * kept + 4096 && box_cells <= std::numeric_limits<std::uint32_t>::max()) {
         sort_in_box(all.column_min, all.row_min, columns, rows, particles.id.data(), threading);
     } else {
         sort_sparse();
