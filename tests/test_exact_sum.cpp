@@ -107,5 +107,29 @@ TEST(ExactSum, BinsFullOfTheLargestMantissasOfOneExponent) {
     EXPECT_EQ(exact_sum_of({subnormal, 1.0, subnormal, -1.0}), 2 * subnormal);
 }
 
+// The bins take the terms of one sign as they come, over exponents that widen both ways within a
+// batch; zeros, and terms of the other sign, go past them to the sum. The terms are integer
+// multiples of 2^-40, so their sum is known exactly as an integer (here below 2^63).
+TEST(ExactSum, TermsOfOneSignAmongZerosAndTheOtherSignSumToTheirIntegerTotal) {
+    std::mt19937_64 random(13);
+    for (const int sign : {1, -1}) {
+        for (const int other_sign_every : {0, 7, 1000}) {
+            std::vector<double> values;
+            std::int64_t truth = 0;
+            for (int i = 0; i < 20000; ++i) {
+                // From 1 unit to below 2^39: exponents a run of bins 39 wide.
+                std::int64_t units = static_cast<std::int64_t>(random() >> (random() % 63 + 1)) >> 24;
+                if (i % 11 == 0) units = 0;
+                if (other_sign_every != 0 && i % other_sign_every == 3) units = -units;
+                truth += sign * units;
+                values.push_back(std::ldexp(static_cast<double>(sign * units), -40));
+            }
+            // Converting the integer to a double rounds once, to nearest, as the exact sum must.
+            EXPECT_EQ(exact_sum_of(values), std::ldexp(static_cast<double>(truth), -40))
+                << "sign " << sign << ", other sign every " << other_sign_every;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace sph

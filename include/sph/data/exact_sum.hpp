@@ -77,13 +77,18 @@ inline void ExactSum::add(double value) {
 }
 
 /// Many terms into an ExactSum, at a few operations each, for the loops that add one or two terms
-/// per particle every step. A term's signed integer mantissa goes into a 64-bit bin of its
-/// exponent; integer additions are exact and their order does not matter, so the bins, added into
-/// the ExactSum every batch_size terms and at the end, give the same exact sum as adding every
-/// term to the ExactSum.
+/// per particle every step. A term's integer mantissa goes into a 64-bit bin of its sign and
+/// exponent (the top 12 bits of the double); integer additions are exact and their order does not
+/// matter, so the bins, added into the ExactSum every batch_size terms and at the end, give the
+/// same exact sum as adding every term to the ExactSum.
+///
+/// The bins in use are one run of normal exponents of one sign, so that a term in it needs no
+/// test of its exponent or sign: its bin index, one comparison, a mask and the bin's addition.
+/// Zeros, subnormals, infinities, NaN and terms of the other sign go to the ExactSum one by one:
+/// exact too, at a few times the cost. The loops that use this add terms of one sign.
 class ExactSumBins {
 public:
-    ExactSumBins() {}  // the bins are set as the exponents seen reach them: 16 kB are not cleared per use
+    ExactSumBins() {}  // the bins are set as the exponents seen reach them: 32 kB are not cleared per use
 
     /// The terms the bins take before they are emptied into the sum: below 2^53 each, 1024 of them
     /// stay below 2^63.
@@ -98,13 +103,13 @@ public:
     /// and each add would wait for the one before to store it.
     void add_to_batch(double value) {
         const auto bits = std::bit_cast<std::uint64_t>(value);
-        const auto exponent = static_cast<unsigned>((bits >> 52) & 0x7ff);
-        if (exponent == 0x7ff) {  // infinity or NaN: the sum records it
-            sum_.add(value);
+        const auto bin = static_cast<unsigned>(bits >> 52);
+        // One unsigned comparison: a bin below lowest_ wraps round to a large difference.
+        if (bin - lowest_ > span_) [[unlikely]] {
+            add_outside(value);
             return;
         }
-        if (exponent < lowest_ || exponent > highest_) widen(exponent);
-        bins_[exponent] += ExactSum::signed_mantissa(bits, exponent);
+        bins_[bin] += (bits & mantissa_bits) | implicit_bit;
     }
     void end_batch() { empty_bins(); }
     /// The exact sum of every term added so far.
@@ -114,31 +119,50 @@ public:
     }
 
 private:
-    // Bins lowest_ to highest_ are in use (none when lowest_ > highest_); a new exponent clears
-    // the bins between it and them.
-    [[gnu::noinline]] void widen(unsigned exponent) {
-        if (lowest_ > highest_) {
-            lowest_ = highest_ = exponent;
-            bins_[exponent] = 0;
+    static constexpr std::uint64_t mantissa_bits = (std::uint64_t{1} << 52) - 1, implicit_bit = std::uint64_t{1} << 52;
+    static constexpr unsigned sign_bin = 0x800, exponents = 0x7ff;
+    // No bin is in use: lowest_ is past every bin, so that no term's difference is within span_.
+    static constexpr unsigned no_bins = 0x1000;
+
+    // A term outside the bins in use: the first normal one of a batch starts them, one of their
+    // sign widens them (clearing the bins between), any other goes to the sum as it is.
+    [[gnu::noinline]] void add_outside(double value) {
+        const auto bin = static_cast<unsigned>(std::bit_cast<std::uint64_t>(value) >> 52);
+        const unsigned exponent = bin & exponents;
+        if (exponent == 0 || exponent == exponents || (lowest_ != no_bins && (bin ^ lowest_) & sign_bin)) {
+            sum_.add(value);
             return;
         }
-        for (unsigned e = exponent; e < lowest_; ++e) bins_[e] = 0;
-        for (unsigned e = highest_ + 1; e <= exponent; ++e) bins_[e] = 0;
-        lowest_ = std::min(lowest_, exponent);
-        highest_ = std::max(highest_, exponent);
+        if (lowest_ == no_bins) {
+            lowest_ = bin;
+            span_ = 0;
+            bins_[bin] = 0;
+        } else {
+            const unsigned highest = lowest_ + span_;
+            for (unsigned b = bin; b < lowest_; ++b) bins_[b] = 0;
+            for (unsigned b = highest + 1; b <= bin; ++b) bins_[b] = 0;
+            lowest_ = std::min(lowest_, bin);
+            span_ = std::max(highest, bin) - lowest_;
+        }
+        bins_[bin] += (std::bit_cast<std::uint64_t>(value) & mantissa_bits) | implicit_bit;
     }
     [[gnu::noinline]] void empty_bins() {
-        for (unsigned e = lowest_; e <= highest_; ++e) {
-            if (bins_[e] != 0) sum_.add_multiple(bins_[e], ExactSum::shift_of(e));
+        if (lowest_ != no_bins) {
+            const bool negative = (lowest_ & sign_bin) != 0;
+            for (unsigned b = lowest_; b <= lowest_ + span_; ++b) {
+                if (bins_[b] == 0) continue;
+                const auto multiple = static_cast<std::int64_t>(bins_[b]);
+                sum_.add_multiple(negative ? -multiple : multiple, ExactSum::shift_of(b & exponents));
+            }
         }
-        lowest_ = 1;
-        highest_ = 0;
+        lowest_ = no_bins;
+        span_ = 0;
         pending_ = 0;
     }
 
-    std::array<std::int64_t, 0x7ff> bins_;  // by biased exponent, finite values only
+    std::array<std::uint64_t, 0x1000> bins_;  // by sign and biased exponent; normal exponents only
     ExactSum sum_;
-    unsigned lowest_ = 1, highest_ = 0;
+    unsigned lowest_ = no_bins, span_ = 0;  // the bins in use: lowest_ to lowest_ + span_
     std::uint32_t pending_ = 0;
 };
 
