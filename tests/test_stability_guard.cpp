@@ -2,8 +2,12 @@
 // made to break each check; the diagnosis names the particle that broke it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <random>
+#include <vector>
 
 #include "sph/io/run_config.hpp"
 #include "sph/run/run_tally.hpp"
@@ -44,7 +48,8 @@ TEST(StabilityGuard, SurveysMeasureWhatTheirFormulasSay) {
     EXPECT_DOUBLE_EQ(forces.max_acceleration, 50.0);
     EXPECT_EQ(forces.max_density, 1200.0);
     EXPECT_EQ(forces.min_density, 900.0);
-    EXPECT_EQ(forces.deviation_units, static_cast<std::int64_t>(0.2 * 0x1p30) + static_cast<std::int64_t>(0.1 * 0x1p30));
+    EXPECT_EQ(forces.deviation_units,
+              static_cast<std::int64_t>(0.2 * 0x1p30) + static_cast<std::int64_t>(0.1 * 0x1p30));
 }
 
 TEST(StabilityGuard, TheElasticEnergyIsTheWorkOfCompressionByTheEquationOfState) {
@@ -66,7 +71,8 @@ TEST(StabilityGuard, TheElasticEnergyIsTheWorkOfCompressionByTheEquationOfState)
     }
     expected *= mass;
     const std::vector<std::uint8_t> first_two = {1, 1, 0};
-    EXPECT_NEAR(elastic_energy(p, first_two, mass, scene, comm), static_cast<double>(expected), 1e-9 * static_cast<double>(expected));
+    EXPECT_NEAR(elastic_energy(p, first_two, mass, scene, comm), static_cast<double>(expected),
+                1e-9 * static_cast<double>(expected));
     scene.terms = {Term::gravity};
     EXPECT_EQ(elastic_energy(p, first_two, mass, scene, comm), 0.0) << "no pressure, nothing stored";
 }
@@ -187,6 +193,87 @@ TEST(StabilityGuard, TheDiagnosisNamesTheFastestParticle) {
     EXPECT_TRUE(failing.went_unstable());
     EXPECT_EQ(failing.steps_done(), 0);  // back at the state it started the step from
     EXPECT_EQ(failing.energies().kinetic, 0.0);
+}
+
+// The force survey against the particles one by one, in the order of the slots, as its formulas
+// say: random states of every size from 0 to 40 and some large ones, slots not owned among them,
+// densities within a rounding of whole and half units of 2^-30 and beyond the cap of 64, on 1
+// and 3 threads; then infinities and NaN, which must be seen.
+TEST(StabilityGuard, TheForceSurveyIsTheOneByOneSurveyOfTheOwnedSlots) {
+    SerialComm comm;
+    const double rho0 = 1000.0;
+    std::mt19937_64 random(17);
+    std::uniform_real_distribution<double> acceleration(-50.0, 50.0), deviation(-0.3, 0.3);
+    const auto one_by_one = [&](const Particles& p, const std::vector<std::uint8_t>& owned) {
+        ForceSurvey expected;
+        std::uint64_t units = 0;  // wrapping, as a NaN's units make it
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            if (!owned[i]) continue;
+            const double a2 = p.ax[i] * p.ax[i] + p.ay[i] * p.ay[i];
+            expected.non_finite = expected.non_finite || !std::isfinite(a2 + p.rho[i]);
+            if (a2 > expected.max_acceleration) expected.max_acceleration = a2;
+            if (p.rho[i] > expected.max_density) expected.max_density = p.rho[i];
+            if (p.rho[i] < expected.min_density) expected.min_density = p.rho[i];
+            const double ratio = std::fabs(p.rho[i] - rho0) / rho0;
+            // The whole units toward zero, here by floor (the ratio is not negative); a NaN gives
+            // the lowest int64, as a conversion of NaN does on x86-64.
+            units += std::isnan(ratio) ? std::uint64_t{1} << 63
+                                       : static_cast<std::uint64_t>(std::floor(std::min(ratio, 64.0) * 0x1p30));
+        }
+        expected.max_acceleration = std::sqrt(expected.max_acceleration);
+        expected.deviation_units = static_cast<std::int64_t>(units);
+        return expected;
+    };
+    const auto expect_the_same = [&](const Particles& p, const std::vector<std::uint8_t>& owned) {
+        const ForceSurvey expected = one_by_one(p, owned);
+        for (const unsigned threads : {1u, 3u}) {
+            const ForceSurvey seen = survey_forces(p, owned, rho0, comm, {.threads = threads, .minimum_share = 4});
+            EXPECT_EQ(seen.non_finite, expected.non_finite) << p.size() << " particles, " << threads << " threads";
+            EXPECT_EQ(seen.max_acceleration, expected.max_acceleration) << p.size() << " particles";
+            EXPECT_EQ(seen.max_density, expected.max_density) << p.size() << " particles";
+            EXPECT_EQ(seen.min_density, expected.min_density) << p.size() << " particles";
+            EXPECT_EQ(seen.deviation_units, expected.deviation_units) << p.size() << " particles";
+        }
+    };
+    const auto random_state = [&](std::size_t n) {
+        Particles p;
+        p.resize(n);
+        std::vector<std::uint8_t> owned(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            p.ax[i] = acceleration(random);
+            p.ay[i] = acceleration(random);
+            switch (random() % 4) {
+                case 0:  // about a whole or a half number of units from rho0
+                    p.rho[i] = rho0 + rho0 * std::ldexp(static_cast<double>(random() % 4096) / 2 - 1024, -30);
+                    break;
+                case 1:  // beyond the cap
+                    p.rho[i] = rho0 * (70.0 + deviation(random));
+                    break;
+                default:
+                    p.rho[i] = rho0 * (1.0 + deviation(random));
+            }
+            owned[i] = random() % 5 != 0;
+        }
+        return std::pair{p, owned};
+    };
+    for (const std::size_t n : {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 17, 23, 31, 40, 1001, 4096}) {
+        auto [p, owned] = random_state(n);
+        expect_the_same(p, owned);
+        expect_the_same(p, std::vector<std::uint8_t>(n, 1));  // one rank's: no slot of a halo
+    }
+    constexpr double infinity = std::numeric_limits<double>::infinity();
+    for (const std::size_t at : {0, 1, 6, 7}) {
+        for (const double bad : {infinity, -infinity, std::numeric_limits<double>::quiet_NaN()}) {
+            auto [p, owned] = random_state(8);
+            owned[at] = 1;
+            p.rho[at] = bad;
+            expect_the_same(p, owned);
+            auto [q, owned_q] = random_state(8);
+            owned_q[at] = 1;
+            q.ax[at] = bad;
+            expect_the_same(q, owned_q);
+        }
+    }
 }
 
 }  // namespace

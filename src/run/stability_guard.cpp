@@ -3,11 +3,15 @@
 #include "sph/model/consistent_model.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 
 #include "sph/data/exact_sum.hpp"
 #include "sph/data/thread_shares.hpp"
+#include "sph/model/lanes.hpp"
 #include "sph/model/time_step.hpp"
 
 namespace sph {
@@ -96,29 +100,81 @@ MotionSurvey survey_motion(const Particles& particles, const std::vector<std::ui
 
 namespace {
 
+constexpr LaneMask sign_bits = {std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::min()};
+
+Lanes magnitude_of(Lanes value) {
+    return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(value) & ~sign_bits);
+}
+
+// |rho - rho0| / rho0, at most 64, in whole units of 2^-30, for two particles at once: the
+// integer part as a conversion would take it (toward zero; the lowest int64 for NaN), found with
+// doubles and integer lanes, since SSE2 converts no lanes of doubles to 64-bit integers. At most
+// 2^36, so adding 2^52 rounds it to a whole number, and that number's bits are 2^52's plus it.
+LaneMask deviation_units_of(Lanes rho, double rho0) {
+    const Lanes ratio = magnitude_of(rho - rho0) / rho0;
+    const Lanes units = min_of(ratio, Lanes{} + 64.0) * 0x1p30;
+    const Lanes rounded = (units + 0x1p52) - 0x1p52;
+    const Lanes whole = rounded - keep_if(rounded > units, Lanes{} + 1.0);
+    const LaneMask count = reinterpret_cast<LaneMask>(whole + 0x1p52) - std::bit_cast<std::int64_t>(0x1p52);
+    const LaneMask is_nan = units != units;
+    return (~is_nan & count) | (is_nan & sign_bits);
+}
+
+// Two particles at a time (lanes.hpp): the same comparisons as one at a time, lane by lane, so
+// the maxima and minima are the same; the counts are integers. `EveryOwned`: no slot of the
+// share is a halo's; otherwise one not owned counts as nothing (no acceleration, no density, no
+// units). The missing partner of a last odd particle counts as nothing either way.
+template <bool EveryOwned>
 ForceSurvey survey_forces_of(const Particles& p, const std::uint8_t* owned, double rho0, std::size_t begin,
                              std::size_t end) {
-    // Locals, not the fields of `survey` (the caller's memory, where each particle's update would
-    // wait for the one before to be stored); plain pointers, which a store cannot move.
     ForceSurvey survey;
     const double *ax = p.ax.data(), *ay = p.ay.data(), *rho = p.rho.data();
-    double max_acceleration2 = 0.0, max_density = survey.max_density, min_density = survey.min_density;
-    std::int64_t deviation_units = 0;
-    bool non_finite = false;
-    for (std::size_t i = begin; i < end; ++i) {
-        if (!owned[i]) continue;
-        const double acceleration2 = ax[i] * ax[i] + ay[i] * ay[i];
-        non_finite |= !std::isfinite(acceleration2 + rho[i]);
-        max_acceleration2 = std::max(max_acceleration2, acceleration2);
-        max_density = std::max(max_density, rho[i]);
-        min_density = std::min(min_density, rho[i]);
-        deviation_units += static_cast<std::int64_t>(std::min(std::abs(rho[i] - rho0) / rho0, 64.0) * 0x1p30);
+    constexpr double infinity = std::numeric_limits<double>::infinity();
+    Lanes max_acceleration2 = Lanes{} + survey.max_acceleration, max_density = Lanes{} + survey.max_density,
+          min_density = Lanes{} + survey.min_density;
+    LaneMask non_finite{}, deviation_units{};
+    // `Masked`: only the lanes `counted` sets count.
+    const auto survey_two = [&]<bool Masked>(Lanes ax2, Lanes ay2, Lanes rho2, LaneMask counted,
+                                             std::bool_constant<Masked>) {
+        const Lanes acceleration2 = ax2 * ax2 + ay2 * ay2;
+        const LaneMask finite = magnitude_of(acceleration2 + rho2) <= std::numeric_limits<double>::max();
+        const LaneMask units = deviation_units_of(rho2, rho0);
+        Lanes for_max = rho2, for_min = rho2, counted_acceleration2 = acceleration2;
+        if constexpr (Masked) {
+            non_finite |= counted & ~finite;
+            deviation_units += counted & units;
+            for_max = select(counted, rho2, Lanes{} - infinity);
+            for_min = select(counted, rho2, Lanes{} + infinity);
+            counted_acceleration2 = keep_if(counted, acceleration2);
+        } else {
+            non_finite |= ~finite;
+            deviation_units += units;
+        }
+        max_acceleration2 = max_of(max_acceleration2, counted_acceleration2);
+        max_density = max_of(max_density, for_max);
+        min_density = min_of(min_density, for_min);
+    };
+    const auto counted_of = [&](std::size_t i, std::size_t partner) {
+        return LaneMask{-static_cast<std::int64_t>(EveryOwned || owned[i] != 0),
+                        -static_cast<std::int64_t>(partner < end && (EveryOwned || owned[partner] != 0))};
+    };
+    std::size_t i = begin;
+    for (; i + lane_count <= end; i += lane_count) {
+        survey_two(load_lanes(ax + i), load_lanes(ay + i), load_lanes(rho + i),
+                   EveryOwned ? LaneMask{} : counted_of(i, i + 1), std::bool_constant<!EveryOwned>{});
     }
-    survey.non_finite = non_finite;
-    survey.max_density = max_density;
-    survey.min_density = min_density;
-    survey.deviation_units = deviation_units;
-    survey.max_acceleration = max_acceleration2;  // squared until the reduction
+    if (i < end)
+        survey_two(Lanes{ax[i], 0.0}, Lanes{ay[i], 0.0}, Lanes{rho[i], 0.0}, counted_of(i, end), std::true_type{});
+    for (std::uint32_t lane = 0; lane < lane_count; ++lane) {
+        survey.non_finite = survey.non_finite || non_finite[lane] != 0;
+        survey.max_acceleration =
+            std::max(survey.max_acceleration, max_acceleration2[lane]);  // squared until the reduction
+        survey.max_density = std::max(survey.max_density, max_density[lane]);
+        survey.min_density = std::min(survey.min_density, min_density[lane]);
+        // Wrapping, as the sum of a NaN's units does.
+        survey.deviation_units = static_cast<std::int64_t>(static_cast<std::uint64_t>(survey.deviation_units) +
+                                                           static_cast<std::uint64_t>(deviation_units[lane]));
+    }
     return survey;
 }
 
@@ -129,7 +185,11 @@ ForceSurvey survey_forces(const Particles& p, const std::vector<std::uint8_t>& o
     const EvenShares shares(p.size(), threading);
     std::vector<ForceSurvey> parts(shares.count);
     run_shares(shares.count, [&](std::size_t s) {
-        parts[s] = survey_forces_of(p, owned.data(), rho0, shares.begin(s), shares.end(s));
+        const std::size_t begin = shares.begin(s), end = shares.end(s);
+        // A share with no halo slot (every share on one rank) needs no mask.
+        const bool every_owned = begin == end || std::memchr(owned.data() + begin, 0, end - begin) == nullptr;
+        parts[s] = every_owned ? survey_forces_of<true>(p, owned.data(), rho0, begin, end)
+                               : survey_forces_of<false>(p, owned.data(), rho0, begin, end);
     });
     ForceSurvey survey = parts[0];
     for (std::size_t s = 1; s < parts.size(); ++s) {

@@ -30,6 +30,29 @@ inline Lanes keep_if(LaneMask keep, Lanes value) {
     return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(value) & keep);
 }
 
+/// `yes` where `mask` is set, `no` elsewhere: three bitwise operations (a vector ?: first tests
+/// the mask against zero, which SSE2 has no instruction for).
+inline Lanes select(LaneMask mask, Lanes yes, Lanes no) {
+    return reinterpret_cast<Lanes>((mask & reinterpret_cast<LaneMask>(yes)) | (~mask & reinterpret_cast<LaneMask>(no)));
+}
+
+/// std::max(a, b) and std::min(a, b) lane by lane, NaN and signed zeros included: (a < b) ? b : a
+/// and (b < a) ? b : a are what maxpd b, a and minpd b, a choose.
+inline Lanes max_of(Lanes a, Lanes b) {
+#if defined(__SSE2__)
+    return __builtin_ia32_maxpd(b, a);
+#else
+    return select(a < b, b, a);
+#endif
+}
+inline Lanes min_of(Lanes a, Lanes b) {
+#if defined(__SSE2__)
+    return __builtin_ia32_minpd(b, a);
+#else
+    return select(b < a, b, a);
+#endif
+}
+
 /// The square root of a double or of each lane (one sqrtpd: -fno-math-errno).
 inline double square_root(double value) {
     return std::sqrt(value);
