@@ -20,6 +20,7 @@ add_executable(sph_unit_tests
   test_observers.cpp
   test_physics.cpp
   test_oracle_references.cpp
+  test_particles.cpp
   test_regression.cpp
   test_snapshot.cpp
   test_stability_guard.cpp

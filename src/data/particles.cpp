@@ -1,5 +1,6 @@
 #include "sph/data/particles.hpp"
 
+#include <array>
 #include <type_traits>
 
 #include "sph/data/thread_shares.hpp"
@@ -25,12 +26,13 @@ void Particles::remove(const std::vector<std::uint8_t>& gone) {
 
 namespace {
 
-// Every field of a particle, once: `travels(member)` for those that move with it (the state, and
-// the derived fields `carried` names), `stays(member)` for the others.
+// The fields that carry a particle's state from step to step, besides its id.
+constexpr std::array state_fields = {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy};
+
+// The derived fields: `travels(member)` for those that move with the particle (the ones `carried`
+// names), `stays(member)` for the others.
 template <typename Travels, typename Stays>
-void for_each_field(Carried carried, Travels&& travels, Stays&& stays) {
-    for (auto member : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy}) travels(member);
-    travels(&Particles::id);
+void for_each_derived_field(Carried carried, Travels&& travels, Stays&& stays) {
     for (auto [member, carry] : {std::pair{&Particles::rho, carried.density_and_pressure},
                                  {&Particles::p, carried.density_and_pressure},
                                  {&Particles::ax, carried.accelerations},
@@ -44,23 +46,24 @@ void for_each_field(Carried carried, Travels&& travels, Stays&& stays) {
     }
 }
 
-// Reorders the state (positions, velocities, ids) and the fields `carried` names, each written
-// into the vector `buffer_for(member)` gives and then swapped with it; the other fields take the
-// new size. After a swap the buffer holds the field as it was.
-template <typename BufferFor>
-void reorder_fields(Particles& particles, const std::vector<std::uint32_t>& order, Carried carried,
-                    const Threading& threading, BufferFor&& buffer_for) {
-    const std::size_t n = order.size();
-    const auto reorder = [&](auto member) {
-        auto& field = particles.*member;
-        auto& into = buffer_for(member);
-        into.resize(n);
-        for_shares_of(n, threading, [&](std::size_t begin, std::size_t end) {
-            for (std::size_t k = begin; k < end; ++k) into[k] = field[order[k]];
-        });
-        field.swap(into);
-    };
-    for_each_field(carried, reorder, [&](auto member) { (particles.*member).resize(n); });
+// Every field of a particle, once: the state and the id travel, and the derived fields as
+// for_each_derived_field says.
+template <typename Travels, typename Stays>
+void for_each_field(Carried carried, Travels&& travels, Stays&& stays) {
+    for (auto member : state_fields) travels(member);
+    travels(&Particles::id);
+    for_each_derived_field(carried, travels, stays);
+}
+
+// One field reordered into `into`, which is then swapped with it: afterwards `into` holds the
+// field as it was.
+template <typename Field>
+void reorder_field(Field& field, Field& into, const std::vector<std::uint32_t>& order, const Threading& threading) {
+    into.resize(order.size());
+    for_shares_of(order.size(), threading, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) into[k] = field[order[k]];
+    });
+    field.swap(into);
 }
 
 }  // namespace
@@ -69,18 +72,44 @@ void Particles::permute(const std::vector<std::uint32_t>& order, std::vector<dou
                         std::vector<std::int64_t>& id_scratch, Carried carried, const Threading& threading) {
     // One field at a time through the one scratch buffer: a buffer per field would double the
     // memory of the fields.
-    reorder_fields(*this, order, carried, threading, [&](auto member) -> auto& {
+    const auto reorder = [&](auto member) {
         if constexpr (std::is_same_v<decltype(member), std::vector<std::int64_t> Particles::*>) {
-            return id_scratch;
+            reorder_field(this->*member, id_scratch, order, threading);
         } else {
-            return scratch;
+            reorder_field(this->*member, scratch, order, threading);
         }
-    });
+    };
+    for_each_field(carried, reorder, [&](auto member) { (this->*member).resize(order.size()); });
 }
 
 void Particles::permute_keeping(const std::vector<std::uint32_t>& order, Particles& before, Carried carried,
                                 const Threading& threading) {
-    reorder_fields(*this, order, carried, threading, [&before](auto member) -> auto& { return before.*member; });
+    // The state and the ids in one pass, which reads each particle's place in the old order once
+    // for its five fields (callgrind, BM_Step: 31 instructions a particle as five passes).
+    const std::size_t n = order.size();
+    for (auto member : state_fields) (before.*member).resize(n);
+    before.id.resize(n);
+    const std::uint32_t* __restrict from = order.data();
+    const double* __restrict x_in = x.data(), * __restrict y_in = y.data(), * __restrict vx_in = vx.data(), * __restrict vy_in = vy.data();
+    const std::int64_t* __restrict id_in = id.data();
+    double *__restrict x_out = before.x.data(), *__restrict y_out = before.y.data(),
+                       *__restrict vx_out = before.vx.data(), *__restrict vy_out = before.vy.data();
+    std::int64_t* __restrict id_out = before.id.data();
+    for_shares_of(n, threading, [=](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const std::uint32_t i = from[k];
+            x_out[k] = x_in[i];
+            y_out[k] = y_in[i];
+            vx_out[k] = vx_in[i];
+            vy_out[k] = vy_in[i];
+            id_out[k] = id_in[i];
+        }
+    });
+    for (auto member : state_fields) (this->*member).swap(before.*member);
+    id.swap(before.id);
+    for_each_derived_field(
+        carried, [&](auto member) { reorder_field(this->*member, before.*member, order, threading); },
+        [&](auto member) { (this->*member).resize(n); });
 }
 
 void Particles::swap_fields(Particles& other, Carried carried) {
