@@ -65,8 +65,17 @@ if(SPH_WITH_VTK AND SPH_WITH_MPI AND PROJECT_BINARY_DIR STREQUAL "${PROJECT_SOUR
   set_tests_properties(docs_commands PROPERTIES LABELS cli TIMEOUT 900)
 endif()
 
-# End-to-end tests: they run the sph-vis executable as a user would.
+# End-to-end tests: they run the sph-vis executable as a user would. In a sanitizer build what
+# they check is the program they start, so their own code may be built plain: with no
+# instrumentation and at -O0, test_user_cli.cpp compiled in 12.5 s against 38.6 s with
+# AddressSanitizer and UndefinedBehaviorSanitizer at -O1 (the asan preset sets this).
+option(SPH_PLAIN_LAUNCHER_TESTS "Build the tests that only start sph-vis with no sanitizer and no optimisation" OFF)
+set(launcher_test_options "")
+if(SPH_PLAIN_LAUNCHER_TESTS)
+  set(launcher_test_options -fno-sanitize=all -O0 -g0)
+endif()
 add_executable(sph_cli_tests test_cli.cpp test_restart_cli.cpp test_user_cli.cpp)
+target_compile_options(sph_cli_tests PRIVATE ${launcher_test_options})
 target_link_libraries(sph_cli_tests PRIVATE sph_core GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sph_cli_tests PRIVATE SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>"
   SPH_BUILT_WITH_VTK=$<BOOL:${SPH_WITH_VTK}> SPH_BUILT_WITH_MPI=$<BOOL:${SPH_WITH_MPI}>
@@ -100,6 +109,7 @@ if(SPH_WITH_MPI)
   endforeach()
 
   add_executable(sph_mpi_cli_tests test_mpi_cli.cpp)
+  target_compile_options(sph_mpi_cli_tests PRIVATE ${launcher_test_options})
   target_link_libraries(sph_mpi_cli_tests PRIVATE sph_core GTest::gtest_main nlohmann_json::nlohmann_json)
   target_compile_definitions(sph_mpi_cli_tests PRIVATE
     SPH_VIS_EXECUTABLE="$<TARGET_FILE:sph-vis>" SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
