@@ -90,10 +90,15 @@ void Particles::permute_keeping(const std::vector<std::uint32_t>& order, Particl
     for (auto member : state_fields) (before.*member).resize(n);
     before.id.resize(n);
     const std::uint32_t* __restrict from = order.data();
-    const double* __restrict x_in = x.data(), * __restrict y_in = y.data(), * __restrict vx_in = vx.data(), * __restrict vy_in = vy.data();
+    const double* __restrict x_in = x.data();
+    const double* __restrict y_in = y.data();
+    const double* __restrict vx_in = vx.data();
+    const double* __restrict vy_in = vy.data();
     const std::int64_t* __restrict id_in = id.data();
-    double *__restrict x_out = before.x.data(), *__restrict y_out = before.y.data(),
-                       *__restrict vx_out = before.vx.data(), *__restrict vy_out = before.vy.data();
+    double* __restrict x_out = before.x.data();
+    double* __restrict y_out = before.y.data();
+    double* __restrict vx_out = before.vx.data();
+    double* __restrict vy_out = before.vy.data();
     std::int64_t* __restrict id_out = before.id.data();
     for_shares_of(n, threading, [=](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {

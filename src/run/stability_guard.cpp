@@ -102,6 +102,11 @@ namespace {
 
 constexpr LaneMask sign_bits = {std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::min()};
 
+// a + b as the hardware adds them, wrapping: the units of a NaN density are the lowest int64.
+std::int64_t wrapping_sum(std::int64_t a, std::int64_t b) {
+    return static_cast<std::int64_t>(static_cast<std::uint64_t>(a) + static_cast<std::uint64_t>(b));
+}
+
 Lanes magnitude_of(Lanes value) {
     return reinterpret_cast<Lanes>(reinterpret_cast<LaneMask>(value) & ~sign_bits);
 }
@@ -116,8 +121,7 @@ LaneMask deviation_units_of(Lanes rho, double rho0) {
     const Lanes rounded = (units + 0x1p52) - 0x1p52;
     const Lanes whole = rounded - keep_if(rounded > units, Lanes{} + 1.0);
     const LaneMask count = reinterpret_cast<LaneMask>(whole + 0x1p52) - std::bit_cast<std::int64_t>(0x1p52);
-    const LaneMask is_nan = units != units;
-    return (~is_nan & count) | (is_nan & sign_bits);
+    return select(units != units, sign_bits, count);
 }
 
 // Two particles at a time (lanes.hpp): the same comparisons as one at a time, lane by lane, so
@@ -171,9 +175,7 @@ ForceSurvey survey_forces_of(const Particles& p, const std::uint8_t* owned, doub
             std::max(survey.max_acceleration, max_acceleration2[lane]);  // squared until the reduction
         survey.max_density = std::max(survey.max_density, max_density[lane]);
         survey.min_density = std::min(survey.min_density, min_density[lane]);
-        // Wrapping, as the sum of a NaN's units does.
-        survey.deviation_units = static_cast<std::int64_t>(static_cast<std::uint64_t>(survey.deviation_units) +
-                                                           static_cast<std::uint64_t>(deviation_units[lane]));
+        survey.deviation_units = wrapping_sum(survey.deviation_units, deviation_units[lane]);
     }
     return survey;
 }
@@ -197,7 +199,7 @@ ForceSurvey survey_forces(const Particles& p, const std::vector<std::uint8_t>& o
         survey.max_density = std::max(survey.max_density, parts[s].max_density);
         survey.min_density = std::min(survey.min_density, parts[s].min_density);
         survey.non_finite |= parts[s].non_finite;
-        survey.deviation_units += parts[s].deviation_units;
+        survey.deviation_units = wrapping_sum(survey.deviation_units, parts[s].deviation_units);
     }
     double reduced[] = {survey.max_acceleration, survey.max_density, -survey.min_density,
                         survey.non_finite ? 1.0 : 0.0};

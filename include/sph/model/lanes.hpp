@@ -32,8 +32,11 @@ inline Lanes keep_if(LaneMask keep, Lanes value) {
 
 /// `yes` where `mask` is set, `no` elsewhere: three bitwise operations (a vector ?: first tests
 /// the mask against zero, which SSE2 has no instruction for).
+inline LaneMask select(LaneMask mask, LaneMask yes, LaneMask no) {
+    return (mask & yes) | (~mask & no);
+}
 inline Lanes select(LaneMask mask, Lanes yes, Lanes no) {
-    return reinterpret_cast<Lanes>((mask & reinterpret_cast<LaneMask>(yes)) | (~mask & reinterpret_cast<LaneMask>(no)));
+    return reinterpret_cast<Lanes>(select(mask, reinterpret_cast<LaneMask>(yes), reinterpret_cast<LaneMask>(no)));
 }
 
 /// std::max(a, b) and std::min(a, b) lane by lane, NaN and signed zeros included: (a < b) ? b : a
